@@ -1,0 +1,80 @@
+//! `sym info`: what a shape file holds.
+
+use crate::{CliError, Diag, io};
+use clap::Args;
+use std::io::Write;
+use symcore::report::{InputSummary, Report, ShapeInfo};
+
+/// Arguments of `sym info`.
+#[derive(Debug, Args)]
+pub struct InfoArgs {
+    /// Input file (`-` = stdin, needs --from).
+    pub input: String,
+    /// Input format (obj, txt, geojson, wkt, svg); default: from the extension.
+    #[arg(long)]
+    pub from: Option<String>,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `sym info`.
+pub fn run(args: InfoArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
+    let loaded = io::load_shape(&args.input, args.from.as_deref())?;
+    let warnings: Vec<String> = loaded.warnings.iter().map(|w| w.to_string()).collect();
+    let info = ShapeInfo::of(&loaded.shape, warnings);
+    let input = InputSummary::of_shape(&loaded.path, loaded.format.name(), &loaded.shape);
+    if args.json {
+        return io::print_json(&Report::new("info", input, info), out);
+    }
+    for w in &info.warnings {
+        diag.warn(w);
+    }
+    let w = |r: std::io::Result<()>| r.map_err(|e| CliError::Io(format!("stdout: {e}")));
+    w(writeln!(
+        out,
+        "{}: {} rings, {} vertices, {} edges",
+        input.path, input.rings, input.vertices, input.edges
+    ))?;
+    if let Some(b) = info.bbox {
+        w(writeln!(
+            out,
+            "bbox: [{}, {}] .. [{}, {}]",
+            b.min.x, b.min.y, b.max.x, b.max.y
+        ))?;
+    }
+    w(writeln!(out, "area: {}", info.area))?;
+    if let Some(c) = info.centroid {
+        w(writeln!(out, "centroid: ({}, {})", c.x, c.y))?;
+    }
+    if let Some(c) = info.enclosing_circle {
+        w(writeln!(
+            out,
+            "enclosing circle: centre ({}, {}), radius {}",
+            c.center.x, c.center.y, c.radius
+        ))?;
+    }
+    for (r, d) in info.ring_details.iter().enumerate() {
+        let kind = if !d.closed {
+            "polyline"
+        } else if d.hole {
+            "hole"
+        } else {
+            "outer"
+        };
+        w(writeln!(
+            out,
+            "ring {r}: {} vertices, {kind}, signed area {}",
+            d.vertices, d.signed_area
+        ))?;
+    }
+    w(writeln!(
+        out,
+        "self-intersections: {}",
+        info.self_intersections.len()
+    ))?;
+    for [a, b] in &info.self_intersections {
+        w(writeln!(out, "  edges {a} and {b} cross"))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,31 @@
+//! # symcore — symmetry detection and symmetrization for 2D shapes and 2D/3D point sets
+//!
+//! The map of the library (one concept per module):
+//!
+//! | module | what it is for |
+//! |---|---|
+//! | [`shape`] | the data model: rings of vertices, global vertex/edge numbering, point clouds |
+//! | [`geometry`] | bounding box, area/centroid, minimum enclosing circle, transforms, self-intersections |
+//! | [`validate`] | input checks and normalisation with typed errors and warnings |
+//! | [`formats`] | readers and writers: OBJ, plain text, GeoJSON, WKT, SVG |
+//! | [`report`] | the JSON report envelope shared by the CLI and the wasm API |
+//! | [`clock`] | wasm-safe time limits |
+//! | [`error`] | typed errors |
+//!
+//! The engines (exact detection, approximate detection, the MIQP solver, symmetrization,
+//! rendering) each live in a module of their own and are listed here as they land.
+//!
+//! # Untrusted input
+//! No function in this crate panics on user data: bad input returns an [`Error`] that says
+//! what is wrong and where. Limits (time, nodes) are statuses in results, not errors.
+
+pub mod clock;
+pub mod error;
+pub mod formats;
+pub mod geometry;
+pub mod report;
+pub mod shape;
+pub mod validate;
+
+pub use error::{Error, Result};
+pub use shape::{Dim, Edge, PointCloud, Ring, Shape};

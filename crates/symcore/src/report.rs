@@ -1,0 +1,136 @@
+//! The JSON report envelope every command shares (CLI `--json` and the wasm API).
+//!
+//! Keys are snake_case with units in the name (`angle_deg`, `time_ms`). `schema_version`
+//! increases when a key changes meaning or disappears; new keys may appear at any time.
+
+use crate::geometry::{BBox, Circle};
+use crate::shape::Shape;
+use serde::Serialize;
+
+/// Version of the report schema.
+pub const SCHEMA_VERSION: u32 = 1;
+
+/// Name of the tool in reports.
+pub const TOOL: &str = "sym";
+
+/// Summary of the input a command worked on.
+#[derive(Clone, Debug, Serialize)]
+pub struct InputSummary {
+    /// File path or `-` for stdin (empty when not from a file).
+    pub path: String,
+    /// Format name.
+    pub format: String,
+    /// Number of rings (0 for point sets).
+    pub rings: usize,
+    /// Number of vertices or points.
+    pub vertices: usize,
+    /// Number of edges.
+    pub edges: usize,
+}
+
+impl InputSummary {
+    /// Summary of a shape.
+    pub fn of_shape(path: &str, format: &str, shape: &Shape) -> Self {
+        Self {
+            path: path.to_string(),
+            format: format.to_string(),
+            rings: shape.rings.len(),
+            vertices: shape.vertex_count(),
+            edges: shape.edge_count(),
+        }
+    }
+}
+
+/// The envelope: `{schema_version, tool, version, command, input, ...results}`.
+#[derive(Clone, Debug, Serialize)]
+pub struct Report<T: Serialize> {
+    /// [`SCHEMA_VERSION`].
+    pub schema_version: u32,
+    /// Always `"sym"`.
+    pub tool: &'static str,
+    /// Crate version.
+    pub version: &'static str,
+    /// Subcommand name (`info`, `detect`, `symmetrize`, ...).
+    pub command: String,
+    /// What was read.
+    pub input: InputSummary,
+    /// Command-specific results, flattened into the top-level object.
+    #[serde(flatten)]
+    pub results: T,
+}
+
+impl<T: Serialize> Report<T> {
+    /// Wraps results in the envelope.
+    pub fn new(command: &str, input: InputSummary, results: T) -> Self {
+        Self {
+            schema_version: SCHEMA_VERSION,
+            tool: TOOL,
+            version: env!("CARGO_PKG_VERSION"),
+            command: command.to_string(),
+            input,
+            results,
+        }
+    }
+}
+
+/// Geometry facts of `sym info`.
+#[derive(Clone, Debug, Serialize)]
+pub struct ShapeInfo {
+    /// Bounding box.
+    pub bbox: Option<BBox>,
+    /// Even-odd area.
+    pub area: f64,
+    /// Area centroid.
+    pub centroid: Option<glam::DVec2>,
+    /// Minimum enclosing circle.
+    pub enclosing_circle: Option<Circle>,
+    /// Pairs of crossing edges (global ids).
+    pub self_intersections: Vec<[usize; 2]>,
+    /// Per ring: vertex count, closed, hole, signed area.
+    pub ring_details: Vec<RingInfo>,
+    /// Validation warnings (merged repeats etc.).
+    pub warnings: Vec<String>,
+}
+
+/// One ring in [`ShapeInfo`].
+#[derive(Clone, Debug, Serialize)]
+pub struct RingInfo {
+    /// Vertices.
+    pub vertices: usize,
+    /// Closed ring or open polyline.
+    pub closed: bool,
+    /// Whether it is a hole under the even-odd rule.
+    pub hole: bool,
+    /// Signed area (CCW positive).
+    pub signed_area: f64,
+}
+
+impl ShapeInfo {
+    /// Computes the facts of a shape.
+    pub fn of(shape: &Shape, warnings: Vec<String>) -> Self {
+        let verts: Vec<_> = shape.vertices().collect();
+        let holes = shape.hole_flags();
+        Self {
+            bbox: shape.bbox(),
+            area: shape.area(),
+            centroid: shape.centroid(),
+            enclosing_circle: crate::geometry::min_enclosing_circle(&verts),
+            self_intersections: crate::geometry::self_intersections(shape)
+                .into_iter()
+                .map(|c| [c.a, c.b])
+                .collect(),
+            ring_details: shape
+                .rings
+                .iter()
+                .zip(holes)
+                .map(|(r, hole)| RingInfo {
+                    vertices: r.len(),
+                    closed: r.closed,
+                    hole,
+                    signed_area: r.signed_area(),
+                })
+                .collect(),
+            warnings,
+        }
+    }
+}

@@ -1,0 +1,2 @@
+//! Root package of the workspace: it owns the integration tests in `tests/` and the
+//! criterion benches in `benches/`. The library itself is `symcore`; the CLI is `symcli`.
