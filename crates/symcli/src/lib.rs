@@ -51,6 +51,11 @@ pub enum Command {
         after_help = "Examples:\n  sym convert in.obj out.geojson\n  cat in.wkt | sym convert - out.svg --from wkt"
     )]
     Convert(commands::convert::ConvertArgs),
+    /// Detect symmetry: exact (default) or approximate (--approx).
+    #[command(
+        after_help = "Examples:\n  sym detect assets/star5.obj --json\n  sym detect points.txt --approx\n  sym detect pts.xyz --exact --axis 0,0,0,0,0,1"
+    )]
+    Detect(commands::detect::DetectArgs),
 }
 
 /// Where diagnostics go, honouring `-q`/`-v`.
@@ -87,6 +92,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
     match cli.command {
         Command::Info(a) => commands::info::run(a, diag, out),
         Command::Convert(a) => commands::convert::run(a, diag, out),
+        Command::Detect(a) => commands::detect::run(a, diag, out),
     }
 }
 

@@ -1,4 +1,7 @@
 //! One module per subcommand.
 
 pub mod convert;
+pub mod detect;
+pub mod detect_approx;
+pub mod detect_exact;
 pub mod info;
