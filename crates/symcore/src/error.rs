@@ -72,6 +72,30 @@ pub enum FormatErrorKind {
     Empty,
     /// The format could not be guessed from the name.
     UnknownFormat,
+    /// Well-formed syntax but the wrong structure: an unknown geometry type, a missing
+    /// member, coordinates nested at the wrong depth.
+    Structure,
+    /// Nesting deeper than the reader accepts (GeoJSON collections, SVG groups, WKT
+    /// parentheses); guards against stack exhaustion.
+    TooDeep,
+}
+
+impl FormatErrorKind {
+    /// Stable name of the kind (the variant name, e.g. `"BadNumber"`), for manifests,
+    /// JSON reports and the wasm API.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Syntax => "Syntax",
+            Self::BadNumber => "BadNumber",
+            Self::NonFinite => "NonFinite",
+            Self::BadIndex => "BadIndex",
+            Self::Unsupported => "Unsupported",
+            Self::Empty => "Empty",
+            Self::UnknownFormat => "UnknownFormat",
+            Self::Structure => "Structure",
+            Self::TooDeep => "TooDeep",
+        }
+    }
 }
 
 /// The geometry is unusable as given.
@@ -116,6 +140,20 @@ pub enum GeometryError {
     /// The whole shape has zero extent (all vertices coincide).
     #[error("all vertices coincide: the shape has zero extent")]
     ZeroExtent,
+}
+
+impl GeometryError {
+    /// Stable name of the variant (e.g. `"TooFewVertices"`), for manifests, JSON reports
+    /// and the wasm API.
+    pub fn kind_name(&self) -> &'static str {
+        match self {
+            Self::NonFinite { .. } => "NonFinite",
+            Self::TooLarge { .. } => "TooLarge",
+            Self::TooFewVertices { .. } => "TooFewVertices",
+            Self::Empty => "Empty",
+            Self::ZeroExtent => "ZeroExtent",
+        }
+    }
 }
 
 /// An option has an absurd value.

@@ -1,19 +1,50 @@
 //! Readers and writers for the file formats the tools speak.
 //!
-//! | format | module | read | write |
-//! |---|---|---|---|
-//! | OBJ (`v`, `f`, `l`) | [`obj`] | shapes, point sets | shapes |
-//! | plain text (`x y [z]`, blank line between rings) | [`text`] | shapes, point sets | shapes, point sets |
+//! | format | module | extensions | read | write |
+//! |---|---|---|---|---|
+//! | OBJ (`v`, `f`, `l`) | [`obj`] | `.obj` | shapes, point sets (`v`) | shapes, point sets |
+//! | plain text (`x y [z]`, blank line between rings) | [`text`] | `.txt` `.xy` `.xyz` | shapes, point sets | shapes, point sets |
+//! | GeoJSON (RFC 7946) | [`geojson`] | `.geojson` | shapes (+ Feature properties), point sets | shapes, point sets |
+//! | WKT | [`wkt`] | `.wkt` | shapes, point sets (`MULTIPOINT`) | shapes, point sets |
+//! | SVG | [`svg`] | `.svg` | shapes (`polygon`, `polyline`, `path`), point sets (`circle`) | shapes, 2D point sets |
+//! | JSON (`{"points": …}` / `{"rings": …}`) | [`json`] | `.json` | point sets, shapes | point sets, shapes |
 //!
-//! Readers return typed [`FormatError`]s with the line where the problem is; they never
-//! panic. Writers print `f64` in shortest round-trip form, so write → read gives back the
-//! identical coordinates.
+//! # Untrusted input
+//! Readers return a typed [`FormatError`] with the line (and column where it is known) and
+//! a [`FormatErrorKind`]; they never panic, and nesting (GeoJSON collections, SVG groups,
+//! WKT parentheses) is bounded by [`MAX_NESTING`]. Readers only check what the format
+//! itself says; geometric checks (too few vertices, repeated vertices, huge coordinates)
+//! are [`crate::validate`]'s job, so every format gets the same policy.
+//!
+//! # Exact round trips
+//! Writers print `f64` in shortest round-trip form (Rust's `{:?}`, or serde_json's ryu), and
+//! the readers parse with correctly rounded `f64` parsing, so write → read gives back
+//! bit-identical coordinates in the same ring and vertex order (SVG's y flip is a negation,
+//! which is exact).
+//!
+//! # Examples
+//! ```
+//! use symcore::formats::{self, Format};
+//! let shape = formats::read_shape("POLYGON ((0 0, 4 0, 4 3, 0 0))", Format::Wkt).unwrap();
+//! assert_eq!(shape.vertex_count(), 3); // the closing repeat is dropped
+//! let svg = formats::write_shape(&shape, Format::Svg);
+//! assert_eq!(formats::read_shape(&svg, Format::Svg).unwrap(), shape);
+//! ```
 
+pub mod geojson;
+pub mod json;
 pub mod obj;
+pub mod svg;
 pub mod text;
+pub mod wkt;
 
-use crate::error::{FormatError, FormatErrorKind};
-use crate::shape::{PointCloud, Shape};
+use crate::error::{FormatError, FormatErrorKind, Position};
+use crate::shape::{Dim, PointCloud, Shape};
+
+/// Deepest nesting any reader accepts (GeoJSON `GeometryCollection`s, SVG `<g>` groups,
+/// WKT parentheses). Real files nest a handful of levels; the limit only stops inputs
+/// built to exhaust the stack.
+pub const MAX_NESTING: usize = 64;
 
 /// A supported file format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -21,36 +52,72 @@ use crate::shape::{PointCloud, Shape};
 pub enum Format {
     /// Wavefront OBJ.
     Obj,
-    /// Plain text `x y` per line.
+    /// Plain text `x y` per line (`x y z` for 3D point sets).
     Text,
+    /// GeoJSON (RFC 7946).
+    GeoJson,
+    /// Well-known text.
+    Wkt,
+    /// SVG (y flipped on import and export).
+    Svg,
+    /// JSON `{"points": [[x, y], …]}` point sets (or `{"rings": …}` shapes).
+    Json,
 }
 
 impl Format {
+    /// Every format, in a fixed order.
+    pub const ALL: [Format; 6] = [
+        Format::Obj,
+        Format::Text,
+        Format::GeoJson,
+        Format::Wkt,
+        Format::Svg,
+        Format::Json,
+    ];
+
     /// Short name, as `--from/--to` spell it.
     pub fn name(self) -> &'static str {
         match self {
             Format::Obj => "obj",
             Format::Text => "txt",
+            Format::GeoJson => "geojson",
+            Format::Wkt => "wkt",
+            Format::Svg => "svg",
+            Format::Json => "json",
         }
     }
 
-    /// Parses a `--from/--to` name.
+    /// Parses a `--from/--to` name (case-insensitive; `text`, `xy`, `xyz` mean [`Format::Text`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use symcore::formats::Format;
+    /// assert_eq!(Format::from_name("GeoJSON").unwrap(), Format::GeoJson);
+    /// assert_eq!(Format::from_name("xyz").unwrap(), Format::Text);
+    /// assert!(Format::from_name("dxf").is_err());
+    /// ```
     pub fn from_name(name: &str) -> Result<Format, FormatError> {
         match name.to_ascii_lowercase().as_str() {
             "obj" => Ok(Format::Obj),
             "txt" | "text" | "xy" | "xyz" => Ok(Format::Text),
+            "geojson" => Ok(Format::GeoJson),
+            "wkt" => Ok(Format::Wkt),
+            "svg" => Ok(Format::Svg),
+            "json" => Ok(Format::Json),
             other => Err(FormatError::new(
                 "unknown",
                 0,
                 FormatErrorKind::UnknownFormat,
-                format!("unknown format `{other}`"),
+                format!("unknown format `{other}` (known: obj, txt, geojson, wkt, svg, json)"),
             )),
         }
     }
 
-    /// Guesses the format from a file name's extension.
+    /// Guesses the format from a file name's extension
+    /// (`.obj .txt .xy .xyz .geojson .json .wkt .svg`).
     pub fn from_path(path: &str) -> Result<Format, FormatError> {
-        let ext = path.rsplit_once('.').map(|(_, e)| e).unwrap_or("");
+        let file = path.rsplit(['/', '\\']).next().unwrap_or(path);
+        let ext = file.rsplit_once('.').map(|(_, e)| e).unwrap_or("");
         Format::from_name(ext).map_err(|_| {
             FormatError::new(
                 "unknown",
@@ -62,11 +129,58 @@ impl Format {
     }
 }
 
+impl std::fmt::Display for Format {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A shape plus the metadata a format carries beside the geometry (today: GeoJSON
+/// Features), so that converting keeps it.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Document {
+    /// The geometry, rings in file order.
+    pub shape: Shape,
+    /// GeoJSON Features in file order, each owning the next [`FeatureMeta::rings`] rings of
+    /// [`Document::shape`]. Empty for formats without features.
+    pub features: Vec<FeatureMeta>,
+}
+
+/// The non-geometric part of one GeoJSON Feature.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FeatureMeta {
+    /// How many consecutive rings of the shape belong to this Feature.
+    pub rings: usize,
+    /// The Feature's `id`, if any.
+    pub id: Option<serde_json::Value>,
+    /// The Feature's `properties` object (`None` for `null`/absent).
+    pub properties: Option<serde_json::Map<String, serde_json::Value>>,
+}
+
 /// Reads a shape from text in the given format.
+///
+/// # Errors
+/// A [`FormatError`] with position and kind; point-only inputs (GeoJSON `MultiPoint`, WKT
+/// `MULTIPOINT`, JSON `{"points"}`) give [`FormatErrorKind::Unsupported`].
 pub fn read_shape(text: &str, format: Format) -> Result<Shape, FormatError> {
     match format {
         Format::Obj => obj::read(text),
         Format::Text => text::read_shape(text),
+        Format::GeoJson => geojson::read(text).map(|d| d.shape),
+        Format::Wkt => wkt::read_shape(text),
+        Format::Svg => svg::read_shape(text),
+        Format::Json => json::read_shape(text),
+    }
+}
+
+/// Reads a shape and its metadata (GeoJSON Feature ids and properties).
+pub fn read_document(text: &str, format: Format) -> Result<Document, FormatError> {
+    match format {
+        Format::GeoJson => geojson::read(text),
+        _ => Ok(Document {
+            shape: read_shape(text, format)?,
+            features: Vec::new(),
+        }),
     }
 }
 
@@ -75,38 +189,230 @@ pub fn write_shape(shape: &Shape, format: Format) -> String {
     match format {
         Format::Obj => obj::write(shape),
         Format::Text => text::write_shape(shape),
+        Format::GeoJson => geojson::write(&Document {
+            shape: shape.clone(),
+            features: Vec::new(),
+        }),
+        Format::Wkt => wkt::write_shape(shape),
+        Format::Svg => svg::write_shape(shape),
+        Format::Json => json::write_shape(shape),
+    }
+}
+
+/// Writes a shape with its metadata; formats without metadata write the shape only.
+/// Feature metadata whose ring counts do not add up to the shape's rings is dropped
+/// (the shape is then written as one Feature).
+pub fn write_document(doc: &Document, format: Format) -> String {
+    match format {
+        Format::GeoJson => geojson::write(doc),
+        _ => write_shape(&doc.shape, format),
     }
 }
 
 /// Reads a point set (2D or 3D) from text in the given format.
+///
+/// Formats that hold shapes give their vertices (OBJ `v` lines, SVG vertices, GeoJSON
+/// positions of any geometry); GeoJSON/WKT/JSON points with a third coordinate make a 3D set.
 pub fn read_points(text: &str, format: Format) -> Result<PointCloud, FormatError> {
     match format {
         Format::Obj => obj::read_points(text),
         Format::Text => text::read_points(text),
+        Format::GeoJson => geojson::read_points(text),
+        Format::Wkt => wkt::read_points(text),
+        Format::Svg => svg::read_points(text),
+        Format::Json => json::read_points(text),
     }
 }
 
-/// Parses one finite `f64` token, with a typed error naming the line.
-pub(crate) fn parse_number(
+/// Writes a point set in the given format.
+///
+/// # Errors
+/// [`FormatErrorKind::Unsupported`] for a 3D set in SVG (a 2D picture).
+pub fn write_points(cloud: &PointCloud, format: Format) -> Result<String, FormatError> {
+    Ok(match format {
+        Format::Obj => obj::write_points(cloud),
+        Format::Text => text::write_points(cloud),
+        Format::GeoJson => geojson::write_points(cloud),
+        Format::Wkt => wkt::write_points(cloud),
+        Format::Svg => {
+            if cloud.dim == Dim::Three {
+                return Err(FormatError::new(
+                    "svg",
+                    0,
+                    FormatErrorKind::Unsupported,
+                    "SVG cannot hold a 3D point set; use xyz, obj, json, geojson or wkt",
+                ));
+            }
+            svg::write_points(cloud)
+        }
+        Format::Json => json::write_points(cloud),
+    })
+}
+
+/// A [`FormatError`] at a line and column.
+pub(crate) fn error_at(
     format: &'static str,
     line: usize,
+    column: usize,
+    kind: FormatErrorKind,
+    message: impl Into<String>,
+) -> FormatError {
+    FormatError {
+        format,
+        position: Position { line, column },
+        kind,
+        message: message.into(),
+    }
+}
+
+/// 1-based column of `token` inside `line` when `token` is a sub-slice of it, else 0.
+pub(crate) fn column_of(line: &str, token: &str) -> usize {
+    let start = line.as_ptr() as usize;
+    let at = token.as_ptr() as usize;
+    if at >= start && at + token.len() <= start + line.len() {
+        line[..at - start].chars().count() + 1
+    } else {
+        0
+    }
+}
+
+/// 1-based `(line, column)` of byte offset `offset` in `text`.
+pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let mut offset = offset.min(text.len());
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let col = before
+        .rsplit_once('\n')
+        .map_or(before, |(_, rest)| rest)
+        .chars()
+        .count()
+        + 1;
+    (line, col)
+}
+
+/// Drops a leading UTF-8 byte-order mark.
+pub(crate) fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
+}
+
+/// Shortest round-trip decimal form of an `f64`.
+pub(crate) fn num(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// Parses one finite `f64` token, with a typed error naming the line and column.
+pub(crate) fn parse_number_at(
+    format: &'static str,
+    line: usize,
+    column: usize,
     token: &str,
 ) -> Result<f64, FormatError> {
     let v: f64 = token.parse().map_err(|_| {
-        FormatError::new(
+        error_at(
             format,
             line,
+            column,
             FormatErrorKind::BadNumber,
             format!("`{token}` is not a number"),
         )
     })?;
     if !v.is_finite() {
-        return Err(FormatError::new(
+        return Err(error_at(
             format,
             line,
+            column,
             FormatErrorKind::NonFinite,
             format!("`{token}` is not finite"),
         ));
     }
     Ok(v)
+}
+
+/// Maps a serde_json error to a [`FormatError`] with its line and column.
+pub(crate) fn json_error(format: &'static str, e: &serde_json::Error) -> FormatError {
+    use serde_json::error::Category;
+    let msg = e.to_string();
+    // serde_json has no error codes beyond the category; these two messages are stable
+    // parts of its API surface (documented in its error module).
+    let kind = if msg.contains("recursion limit exceeded") {
+        FormatErrorKind::TooDeep
+    } else if msg.contains("number out of range") {
+        FormatErrorKind::NonFinite
+    } else {
+        match e.classify() {
+            Category::Syntax | Category::Eof | Category::Io => FormatErrorKind::Syntax,
+            Category::Data => FormatErrorKind::Structure,
+        }
+    };
+    if e.line() == 0 && msg.is_empty() {
+        return error_at(format, 0, 0, FormatErrorKind::Empty, "no JSON value");
+    }
+    error_at(format, e.line(), e.column(), kind, msg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::{DVec2, DVec3};
+
+    #[test]
+    fn names_and_extensions() {
+        for f in Format::ALL {
+            assert_eq!(Format::from_name(f.name()).unwrap(), f);
+        }
+        assert_eq!(
+            Format::from_path("a/b.c/x.GeoJSON").unwrap(),
+            Format::GeoJson
+        );
+        assert_eq!(Format::from_path("pts.xyz").unwrap(), Format::Text);
+        assert_eq!(Format::from_path("p.json").unwrap(), Format::Json);
+        let e = Format::from_path("dir.obj/noext").unwrap_err();
+        assert_eq!(e.kind, FormatErrorKind::UnknownFormat);
+    }
+
+    #[test]
+    fn positions() {
+        let line = "v 1 x 3";
+        assert_eq!(column_of(line, &line[4..5]), 5);
+        assert_eq!(column_of(line, "other"), 0);
+        assert_eq!(line_col("ab\ncd\né", 7), (3, 1));
+        assert_eq!(line_col("ab\ncd", 4), (2, 2));
+    }
+
+    #[test]
+    fn every_format_round_trips_shapes_and_points() {
+        let shape = Shape::new(vec![
+            crate::shape::Ring::closed(vec![
+                DVec2::new(0.0, -0.0),
+                DVec2::new(10.0, 0.1),
+                DVec2::new(1.0 / 3.0, 1e-7),
+            ]),
+            crate::shape::Ring::open(vec![DVec2::new(-5.5, 2e20), DVec2::new(3.0, 4.0)]),
+        ]);
+        let planar = PointCloud::planar(vec![DVec2::new(0.1, 0.2), DVec2::new(-3.0, 1e-9)]);
+        let spatial =
+            PointCloud::spatial(vec![DVec3::new(0.1, 0.2, 0.3), DVec3::new(1.0, 2.0, -0.0)]);
+        for f in Format::ALL {
+            let text = write_shape(&shape, f);
+            let back = read_shape(&text, f).unwrap_or_else(|e| panic!("{f}: {e}\n{text}"));
+            let bits = |s: &Shape| -> Vec<(u64, u64)> {
+                s.vertices()
+                    .map(|p| (p.x.to_bits(), p.y.to_bits()))
+                    .collect()
+            };
+            assert_eq!(bits(&back), bits(&shape), "{f}");
+            assert_eq!(back, shape, "{f}");
+            for cloud in [&planar, &spatial] {
+                let Ok(text) = write_points(cloud, f) else {
+                    assert!(f == Format::Svg && cloud.dim == Dim::Three);
+                    continue;
+                };
+                let back = read_points(&text, f).unwrap_or_else(|e| panic!("{f}: {e}\n{text}"));
+                assert_eq!(&back, cloud, "{f}\n{text}");
+            }
+        }
+    }
 }

@@ -4,33 +4,37 @@
 //! `s`, `usemtl`, `mtllib` and comments are ignored, even when faces refer to texture or
 //! normal indices that do not exist.
 
-use super::parse_number;
+use super::{column_of, error_at, num, parse_number_at, strip_bom};
 use crate::error::{FormatError, FormatErrorKind};
-use crate::shape::{PointCloud, Ring, Shape};
-use glam::{DVec2, DVec3};
+use crate::shape::{Dim, PointCloud, Ring, Shape};
+use glam::DVec3;
 
 const NAME: &str = "obj";
 
 struct Parsed {
+    /// Vertex positions with the line each was read from.
     vertices: Vec<(DVec3, usize)>,
     rings: Vec<Ring>,
 }
 
-fn parse(text: &str) -> Result<Parsed, FormatError> {
+/// Parses the file; with `points_only`, `f`/`l` elements are skipped (point sets may have
+/// faces over 3D vertices, which would be rejected as shapes).
+fn parse(text: &str, points_only: bool) -> Result<Parsed, FormatError> {
     let mut vertices: Vec<(DVec3, usize)> = Vec::new();
     let mut rings = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
+    for (i, raw) in strip_bom(text).lines().enumerate() {
         let line_no = i + 1;
-        let line = raw.split('#').next().unwrap_or("").trim();
+        let line = raw.split('#').next().unwrap_or("");
         let mut tokens = line.split_whitespace();
         let Some(tag) = tokens.next() else { continue };
         match tag {
             "v" => {
                 let nums: Vec<&str> = tokens.collect();
                 if nums.len() < 2 || nums.len() > 4 {
-                    return Err(FormatError::new(
+                    return Err(error_at(
                         NAME,
                         line_no,
+                        column_of(raw, tag),
                         FormatErrorKind::Syntax,
                         format!(
                             "`v` needs 2 or 3 coordinates (optionally w), got {}",
@@ -38,59 +42,72 @@ fn parse(text: &str) -> Result<Parsed, FormatError> {
                         ),
                     ));
                 }
-                let x = parse_number(NAME, line_no, nums[0])?;
-                let y = parse_number(NAME, line_no, nums[1])?;
-                let z = match nums.get(2) {
-                    Some(t) => parse_number(NAME, line_no, t)?,
-                    None => 0.0,
-                };
-                vertices.push((DVec3::new(x, y, z), line_no));
+                let mut xyz = [0.0; 3];
+                for (slot, tok) in xyz.iter_mut().zip(&nums) {
+                    *slot = parse_number_at(NAME, line_no, column_of(raw, tok), tok)?;
+                }
+                vertices.push((DVec3::from_array(xyz), line_no));
             }
-            "f" | "l" => {
+            "f" | "l" if !points_only => {
                 let mut points = Vec::new();
                 for tok in tokens {
+                    let col = column_of(raw, tok);
                     let idx_str = tok.split('/').next().unwrap_or("");
                     let idx: i64 = idx_str.parse().map_err(|_| {
-                        FormatError::new(
+                        error_at(
                             NAME,
                             line_no,
-                            FormatErrorKind::Syntax,
-                            format!("bad index `{tok}`"),
+                            col,
+                            FormatErrorKind::BadIndex,
+                            format!("`{tok}` is not a vertex index"),
                         )
                     })?;
                     let n = vertices.len() as i64;
-                    let resolved = if idx > 0 { idx - 1 } else { n + idx };
-                    if idx == 0 || resolved < 0 || resolved >= n {
-                        return Err(FormatError::new(
+                    // Positive indices are 1-based; negative ones count back from the last
+                    // vertex read so far (-1 = the latest).
+                    let resolved = if idx > 0 {
+                        idx - 1
+                    } else {
+                        n.saturating_add(idx)
+                    };
+                    let Some(&(p, vline)) = usize::try_from(resolved)
+                        .ok()
+                        .filter(|_| idx != 0)
+                        .and_then(|r| vertices.get(r))
+                    else {
+                        return Err(error_at(
                             NAME,
                             line_no,
+                            col,
                             FormatErrorKind::BadIndex,
                             format!("vertex index {idx} refers to no vertex ({n} read so far)"),
                         ));
-                    }
-                    let (p, vline) = vertices[resolved as usize];
+                    };
                     if p.z != 0.0 {
-                        return Err(FormatError::new(
+                        return Err(error_at(
                             NAME,
                             vline,
+                            0,
                             FormatErrorKind::Unsupported,
-                            format!("vertex has z = {} but shapes are planar (z must be 0)", p.z),
+                            format!(
+                                "vertex has z = {} but shapes are planar (z must be 0); \
+                                 read it as a point set instead",
+                                p.z
+                            ),
                         ));
                     }
                     points.push(p.truncate());
                 }
-                let min = if tag == "f" { 3 } else { 2 };
-                if points.len() < min {
-                    return Err(FormatError::new(
+                if points.is_empty() {
+                    return Err(error_at(
                         NAME,
                         line_no,
+                        column_of(raw, tag),
                         FormatErrorKind::Syntax,
-                        format!(
-                            "`{tag}` needs at least {min} vertices, got {}",
-                            points.len()
-                        ),
+                        format!("`{tag}` lists no vertices"),
                     ));
                 }
+                // Too few vertices is a geometric problem: validation reports it per ring.
                 rings.push(if tag == "f" {
                     Ring::closed(points)
                 } else {
@@ -104,8 +121,14 @@ fn parse(text: &str) -> Result<Parsed, FormatError> {
 }
 
 /// Reads faces and lines as a shape.
+///
+/// # Examples
+/// ```
+/// let s = symcore::formats::obj::read("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1 2//2 -1\n").unwrap();
+/// assert_eq!((s.rings.len(), s.vertex_count()), (1, 3));
+/// ```
 pub fn read(text: &str) -> Result<Shape, FormatError> {
-    let parsed = parse(text)?;
+    let parsed = parse(text, false)?;
     if parsed.rings.is_empty() {
         return Err(FormatError::new(
             NAME,
@@ -119,7 +142,11 @@ pub fn read(text: &str) -> Result<Shape, FormatError> {
 
 /// Reads the `v` vertices as a point set (3D if any z is non-zero).
 pub fn read_points(text: &str) -> Result<PointCloud, FormatError> {
-    let parsed = parse_points_only(text)?;
+    let parsed: Vec<DVec3> = parse(text, true)?
+        .vertices
+        .into_iter()
+        .map(|(p, _)| p)
+        .collect();
     if parsed.is_empty() {
         return Err(FormatError::new(
             NAME,
@@ -135,31 +162,11 @@ pub fn read_points(text: &str) -> Result<PointCloud, FormatError> {
     }
 }
 
-fn parse_points_only(text: &str) -> Result<Vec<DVec3>, FormatError> {
-    // Faces may be 3D here: only the vertex lines matter.
-    let filtered: String = text
-        .lines()
-        .map(|l| {
-            if l.trim_start().starts_with("v ") {
-                l
-            } else {
-                ""
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
-    Ok(parse(&filtered)?
-        .vertices
-        .into_iter()
-        .map(|(p, _)| p)
-        .collect())
-}
-
 /// Writes vertices (z = 0), then one `f` per closed ring and one `l` per polyline.
 pub fn write(shape: &Shape) -> String {
     let mut out = String::from("# written by sym\n");
     for p in shape.vertices() {
-        out.push_str(&format!("v {:?} {:?} 0\n", p.x, p.y));
+        out.push_str(&format!("v {} {} 0\n", num(p.x), num(p.y)));
     }
     let mut base = 1;
     for ring in &shape.rings {
@@ -173,17 +180,20 @@ pub fn write(shape: &Shape) -> String {
     out
 }
 
-/// Writes a planar point list as `v` lines (helper for point-set output).
-pub fn write_points_2d(points: &[DVec2]) -> String {
-    points
-        .iter()
-        .map(|p| format!("v {:?} {:?} 0\n", p.x, p.y))
-        .collect()
+/// Writes a point set as `v` lines (z = 0 for planar sets).
+pub fn write_points(cloud: &PointCloud) -> String {
+    let mut out = String::from("# written by sym\n");
+    for p in &cloud.points {
+        let z = if cloud.dim == Dim::Two { 0.0 } else { p.z };
+        out.push_str(&format!("v {} {} {}\n", num(p.x), num(p.y), num(z)));
+    }
+    out
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::DVec2;
 
     #[test]
     fn faces_with_slashes_and_negative_indices() {
@@ -211,5 +221,15 @@ mod tests {
         assert_eq!((e.kind, e.position.line), (FormatErrorKind::BadIndex, 2));
         let e = read("v 0 0 1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap_err();
         assert_eq!((e.kind, e.position.line), (FormatErrorKind::Unsupported, 1));
+        let e = read("v 0 0 0\nv 1 0 0\nf 1 2 -3\n").unwrap_err();
+        assert_eq!((e.kind, e.position.column), (FormatErrorKind::BadIndex, 7));
+        let e = read("v 0 0 0\nf 0 1 1\n").unwrap_err();
+        assert_eq!(e.kind, FormatErrorKind::BadIndex);
+        let e = read("v 0 0 0\nf -9223372036854775808\n").unwrap_err();
+        assert_eq!(e.kind, FormatErrorKind::BadIndex);
+        assert_eq!(
+            read("# nothing\n").unwrap_err().kind,
+            FormatErrorKind::Empty
+        );
     }
 }
