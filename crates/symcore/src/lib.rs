@@ -8,6 +8,7 @@
 //! | [`geometry`] | bounding box, area/centroid, minimum enclosing circle, transforms, self-intersections |
 //! | [`validate`] | input checks and normalisation with typed errors and warnings |
 //! | [`formats`] | readers and writers: OBJ, plain text, GeoJSON, WKT, SVG |
+//! | [`exact`] | exact symmetry detection (Wolter–Woo–Volz KMP): polygons, planar point sets, 3D axial; mirror certificates |
 //! | [`report`] | the JSON report envelope shared by the CLI and the wasm API |
 //! | [`clock`] | wasm-safe time limits |
 //! | [`error`] | typed errors |
@@ -21,6 +22,7 @@
 
 pub mod clock;
 pub mod error;
+pub mod exact;
 pub mod formats;
 pub mod geometry;
 pub mod report;

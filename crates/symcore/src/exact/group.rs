@@ -1,0 +1,365 @@
+//! Candidate groups C_k / D_k acting on indexed points, and their geometric verification.
+//!
+//! Points live in a *local frame*: the symmetry centre (2D) or axis (3D) is the z axis
+//! through the origin. A candidate is the generator rotation `r` (by +2π/k about z) and
+//! optionally one mirror `s` (the vertical plane through the z axis at angle ψ), each with
+//! the vertex permutation it is claimed to induce.
+//!
+//! # Verification (the soundness argument)
+//! Call `q_g = g⁻¹(p_{g(i)})` for every element `g` of the group and a base vertex `i`.
+//! For any element `h` and vertex `j = g(i)` of the orbit, `|h(p_j) − p_{h(j)}| =
+//! |q_g − q_{hg}|` because `hg` is an isometry. So *every* operation maps *every* vertex to
+//! its claimed image within `tol` if and only if, for every orbit, all `q_g` lie within
+//! `tol` of each other. We check the sufficient condition "all `q_g` lie within `tol / 2` of
+//! their mean" in O(|G|) per orbit, O(n) in total, after checking that the permutations
+//! really form a group action (`r` is a bijection with `r^k = id`, `s² = id`, `(rs)² = id`).
+//! Group elements are `r^m` and `r^m ∘ s` (the mirror at angle ψ + πm/k).
+
+use glam::{DVec2, DVec3};
+use std::f64::consts::PI;
+
+/// A mirror: the plane through the z axis containing the direction (cos ψ, sin ψ, 0).
+#[derive(Clone, Debug)]
+pub struct Mirror {
+    /// Axis angle ψ in radians.
+    pub angle: f64,
+    /// Claimed permutation of `s`.
+    pub perm: Vec<u32>,
+}
+
+/// A candidate group: C_k (no mirror) or D_k.
+#[derive(Clone, Debug)]
+pub struct Candidate {
+    /// Rotation order.
+    pub k: usize,
+    /// Claimed permutation of the rotation by +2π/k.
+    pub perm_r: Vec<u32>,
+    /// The mirror, for D_k.
+    pub mirror: Option<Mirror>,
+}
+
+/// Rotates the xy part by `angle` (cos/sin given).
+fn rot(p: DVec3, c: f64, s: f64) -> DVec3 {
+    DVec3::new(c * p.x - s * p.y, s * p.x + c * p.y, p.z)
+}
+
+/// Reflects the xy part across the line at angle ψ (cos 2ψ / sin 2ψ given).
+fn refl(p: DVec3, c2: f64, s2: f64) -> DVec3 {
+    DVec3::new(c2 * p.x + s2 * p.y, s2 * p.x - c2 * p.y, p.z)
+}
+
+/// The identity permutation of `n` points.
+pub fn identity(n: usize) -> Vec<u32> {
+    (0..n as u32).collect()
+}
+
+/// Verifies a candidate (see the module docs). Returns the bound on the residual of every
+/// operation of the group (twice the largest distance of a `q_g` from its orbit mean), or
+/// `None` if the permutations are not a group action or the bound exceeds `tol`.
+pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
+    let n = local.len();
+    let k = cand.k.max(1);
+    if cand.perm_r.len() != n || cand.perm_r.iter().any(|&j| j as usize >= n) {
+        return None;
+    }
+    let r = &cand.perm_r;
+    let mirror = match &cand.mirror {
+        Some(m) => {
+            if m.perm.len() != n || m.perm.iter().any(|&j| j as usize >= n) {
+                return None;
+            }
+            let s = &m.perm;
+            for i in 0..n {
+                let si = s[i] as usize;
+                if s[si] as usize != i {
+                    return None;
+                }
+                // (r s)² = id  ⇔  s r s = r⁻¹
+                let x = r[s[r[si] as usize] as usize] as usize;
+                if x != i {
+                    return None;
+                }
+            }
+            let (s2, c2) = (2.0 * m.angle).sin_cos();
+            Some((s, c2, s2))
+        }
+        None => None,
+    };
+    let (sd, cd) = (-2.0 * PI / k as f64).sin_cos();
+    let mut visited = vec![false; n];
+    let mut qs: Vec<DVec3> = Vec::with_capacity(2 * k);
+    let mut bound = 0.0f64;
+    for start in 0..n {
+        if visited[start] {
+            continue;
+        }
+        qs.clear();
+        let mut j = start;
+        let (mut c, mut s) = (1.0f64, 0.0f64);
+        for m in 0..k {
+            if m % 64 == 0 {
+                // Re-synchronise the incremental rotation to keep round-off at 1 ulp-ish.
+                (s, c) = (-2.0 * PI * m as f64 / k as f64).sin_cos();
+            }
+            visited[j] = true;
+            qs.push(rot(local[j], c, s));
+            if let Some((sp, c2, s2)) = mirror {
+                let js = sp[j] as usize;
+                qs.push(rot(refl(local[js], c2, s2), c, s));
+            }
+            j = r[j] as usize;
+            (c, s) = (c * cd - s * sd, s * cd + c * sd);
+        }
+        if j != start {
+            return None;
+        }
+        let mean = qs.iter().copied().sum::<DVec3>() / qs.len() as f64;
+        let far = qs.iter().map(|q| q.distance(mean)).fold(0.0, f64::max);
+        bound = bound.max(2.0 * far);
+        if !(bound <= tol) {
+            return None;
+        }
+    }
+    Some(bound)
+}
+
+/// One element of a verified group: `r^m` or `r^m ∘ s`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Element {
+    /// Power of the generator rotation.
+    pub m: usize,
+    /// Whether the mirror is applied first.
+    pub reflect: bool,
+}
+
+/// Fast powers of `r` through its cycle decomposition.
+pub struct Powers {
+    cycle_of: Vec<u32>,
+    pos: Vec<u32>,
+    cycles: Vec<Vec<u32>>,
+}
+
+impl Powers {
+    /// Decomposes a permutation (assumed valid, as after [`verify`]).
+    pub fn new(perm: &[u32]) -> Self {
+        let n = perm.len();
+        let mut cycle_of = vec![u32::MAX; n];
+        let mut pos = vec![0u32; n];
+        let mut cycles = Vec::new();
+        for i in 0..n {
+            if cycle_of[i] != u32::MAX {
+                continue;
+            }
+            let id = cycles.len() as u32;
+            let mut cyc = Vec::new();
+            let mut j = i;
+            while cycle_of[j] == u32::MAX {
+                cycle_of[j] = id;
+                pos[j] = cyc.len() as u32;
+                cyc.push(j as u32);
+                j = perm[j] as usize;
+            }
+            cycles.push(cyc);
+        }
+        Self {
+            cycle_of,
+            pos,
+            cycles,
+        }
+    }
+
+    /// `r^m(i)`.
+    pub fn apply(&self, i: usize, m: usize) -> usize {
+        let c = &self.cycles[self.cycle_of[i] as usize];
+        c[(self.pos[i] as usize + m) % c.len()] as usize
+    }
+}
+
+/// The permutation an element induces.
+pub fn element_perm(cand: &Candidate, powers: &Powers, e: Element) -> Vec<usize> {
+    let n = cand.perm_r.len();
+    (0..n)
+        .map(|i| {
+            let base = match (&cand.mirror, e.reflect) {
+                (Some(m), true) => m.perm[i] as usize,
+                _ => i,
+            };
+            powers.apply(base, e.m)
+        })
+        .collect()
+}
+
+/// The element as a map of local points.
+pub fn element_map(cand: &Candidate, e: Element) -> impl Fn(DVec3) -> DVec3 + use<> {
+    let k = cand.k.max(1) as f64;
+    let rot_angle = 2.0 * PI * e.m as f64 / k;
+    let mirror_angle = cand.mirror.as_ref().map(|m| m.angle + PI * e.m as f64 / k);
+    move |p| match (e.reflect, mirror_angle) {
+        (true, Some(a)) => {
+            let (s2, c2) = (2.0 * a).sin_cos();
+            refl(p, c2, s2)
+        }
+        _ => {
+            let (s, c) = rot_angle.sin_cos();
+            rot(p, c, s)
+        }
+    }
+}
+
+/// Exact residual of one element: `max_i |g(p_i) − p_{perm(i)}|`.
+pub fn residual(local: &[DVec3], perm: &[usize], g: impl Fn(DVec3) -> DVec3) -> f64 {
+    local
+        .iter()
+        .zip(perm)
+        .map(|(&p, &j)| g(p).distance(local[j]))
+        .fold(0.0, f64::max)
+}
+
+/// Axis angle ψ (mod π) of the mirror that best explains the pairs `(p, image of p)` of
+/// centred points: ψ maximises Σ (u·(p_i + p_π(i)))² − Σ (u·(p_i − p_π(i)))² over unit `u`.
+pub fn fit_mirror_angle(pairs: impl Iterator<Item = (DVec3, DVec3)>) -> f64 {
+    let (mut a, mut b, mut d) = (0.0, 0.0, 0.0);
+    for (p, q) in pairs {
+        let (p, q) = (p.truncate(), q.truncate());
+        let (w, v): (DVec2, DVec2) = (p + q, p - q);
+        a += w.x * w.x - v.x * v.x;
+        b += w.x * w.y - v.x * v.y;
+        d += w.y * w.y - v.y * v.y;
+    }
+    0.5 * (2.0 * b).atan2(a - d)
+}
+
+/// Distance of `x` to the nearest multiple of `period`.
+pub fn dist_to_multiple(x: f64, period: f64) -> f64 {
+    let r = x.rem_euclid(period);
+    r.min(period - r)
+}
+
+/// Greatest common divisor.
+pub fn gcd(a: usize, b: usize) -> usize {
+    if b == 0 { a } else { gcd(b, a % b) }
+}
+
+/// Divisors of `n ≥ 1`, largest first.
+pub fn divisors_desc(n: usize) -> Vec<usize> {
+    let mut small = Vec::new();
+    let mut large = Vec::new();
+    let mut d = 1;
+    while d * d <= n {
+        if n % d == 0 {
+            small.push(d);
+            if d * d != n {
+                large.push(n / d);
+            }
+        }
+        d += 1;
+    }
+    large.extend(small.into_iter().rev());
+    large.sort_unstable_by(|a, b| b.cmp(a));
+    large
+}
+
+/// Inverse of `a` modulo `m` (`None` unless gcd(a, m) = 1).
+pub fn inv_mod(a: usize, m: usize) -> Option<usize> {
+    if m == 1 {
+        return Some(0);
+    }
+    let (mut old_r, mut r) = (a as i128, m as i128);
+    let (mut old_s, mut s) = (1i128, 0i128);
+    while r != 0 {
+        let q = old_r / r;
+        (old_r, r) = (r, old_r - q * r);
+        (old_s, s) = (s, old_s - q * s);
+    }
+    (old_r == 1).then(|| old_s.rem_euclid(m as i128) as usize)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Vec<DVec3> {
+        vec![
+            DVec3::new(1.0, 0.0, 0.0),
+            DVec3::new(0.0, 1.0, 0.0),
+            DVec3::new(-1.0, 0.0, 0.0),
+            DVec3::new(0.0, -1.0, 0.0),
+        ]
+    }
+
+    #[test]
+    fn square_is_d4_and_wrong_permutations_fail() {
+        let pts = square();
+        let r = vec![1, 2, 3, 0];
+        let s = vec![0, 3, 2, 1]; // mirror in the x axis
+        let cand = Candidate {
+            k: 4,
+            perm_r: r.clone(),
+            mirror: Some(Mirror {
+                angle: 0.0,
+                perm: s,
+            }),
+        };
+        assert!(verify(&pts, &cand, 1e-9).is_some());
+        // wrong direction of rotation
+        let bad = Candidate {
+            k: 4,
+            perm_r: vec![3, 0, 1, 2],
+            mirror: None,
+        };
+        assert!(verify(&pts, &bad, 1e-9).is_none());
+        // not a permutation
+        let bad = Candidate {
+            k: 4,
+            perm_r: vec![1, 1, 3, 0],
+            mirror: None,
+        };
+        assert!(verify(&pts, &bad, 1e-9).is_none());
+        // mirror at the wrong angle
+        let bad = Candidate {
+            k: 4,
+            perm_r: r,
+            mirror: Some(Mirror {
+                angle: 0.1,
+                perm: vec![0, 3, 2, 1],
+            }),
+        };
+        assert!(verify(&pts, &bad, 1e-3).is_none());
+    }
+
+    #[test]
+    fn every_element_residual_is_within_the_bound() {
+        let mut pts = square();
+        pts[1].x += 1e-4;
+        let cand = Candidate {
+            k: 4,
+            perm_r: vec![1, 2, 3, 0],
+            mirror: Some(Mirror {
+                angle: 0.0,
+                perm: vec![0, 3, 2, 1],
+            }),
+        };
+        let bound = verify(&pts, &cand, 1e-2).unwrap();
+        let pw = Powers::new(&cand.perm_r);
+        for m in 0..4 {
+            for reflect in [false, true] {
+                let e = Element { m, reflect };
+                let perm = element_perm(&cand, &pw, e);
+                let res = residual(&pts, &perm, element_map(&cand, e));
+                assert!(res <= bound + 1e-15, "{e:?} {res} {bound}");
+            }
+        }
+        assert!(verify(&pts, &cand, 1e-5).is_none());
+    }
+
+    #[test]
+    fn number_theory_helpers() {
+        assert_eq!(divisors_desc(12), vec![12, 6, 4, 3, 2, 1]);
+        assert_eq!(divisors_desc(1), vec![1]);
+        assert_eq!(inv_mod(2, 5), Some(3));
+        assert_eq!(inv_mod(2, 4), None);
+        assert_eq!(inv_mod(0, 1), Some(0));
+        assert_eq!(gcd(12, 18), 6);
+        assert!((dist_to_multiple(-0.1, 1.0) - 0.1).abs() < 1e-12);
+    }
+}

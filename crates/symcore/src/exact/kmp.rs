@@ -1,0 +1,155 @@
+//! Cyclic string matching with the Knuth–Morris–Pratt automaton, over any symbol type with
+//! the comparison passed in.
+//!
+//! [`cyclic_matches`] answers "for which shifts `k` is `rotate(s, k)` equal to `t`?", where
+//! `rotate(s, k)[i] = s[(i + k) mod n]`, in O(n): `t` is the pattern, `s + s[..n − 1]` the text.
+//! This is the primitive of Wolter, Woo and Volz: rotations of a symbol string `S` are the
+//! matches of `S` in `S[1..] + S`, reflections the matches of the reversed encoding.
+//!
+//! KMP is exact only when `eq` is an equivalence relation (transitive). The detectors
+//! therefore never call it with a raw tolerance comparison: they first map real-valued
+//! symbols to integer labels (see `super::labels`), so the comparison is plain equality.
+
+/// The KMP failure function of `pattern`: `fail[i]` is the length of the longest proper
+/// border (prefix that is also a suffix) of `pattern[..=i]`.
+pub fn failure<T>(pattern: &[T], eq: &impl Fn(&T, &T) -> bool) -> Vec<usize> {
+    let mut fail = vec![0usize; pattern.len()];
+    let mut k = 0usize;
+    for i in 1..pattern.len() {
+        while k > 0 && !eq(&pattern[i], &pattern[k]) {
+            k = fail[k - 1];
+        }
+        if eq(&pattern[i], &pattern[k]) {
+            k += 1;
+        }
+        fail[i] = k;
+    }
+    fail
+}
+
+/// Every shift `k` in `0..n` such that `rotate(s, k) == t` under `eq`, in increasing order.
+/// Empty when the lengths differ or `s` is empty. O(n) comparisons.
+///
+/// # Examples
+/// ```
+/// use symcore::exact::kmp::cyclic_matches;
+/// let s = b"abcabc";
+/// assert_eq!(cyclic_matches(s, s, |a, b| a == b), vec![0, 3]);
+/// // rotate("abcd", 2) = "cdab"
+/// assert_eq!(cyclic_matches(b"abcd", b"cdab", |a, b| a == b), vec![2]);
+/// assert!(cyclic_matches(b"abcd", b"abdc", |a, b| a == b).is_empty());
+/// ```
+pub fn cyclic_matches<T>(s: &[T], t: &[T], eq: impl Fn(&T, &T) -> bool) -> Vec<usize> {
+    let n = s.len();
+    if n == 0 || t.len() != n {
+        return Vec::new();
+    }
+    let fail = failure(t, &eq);
+    let mut out = Vec::new();
+    let mut q = 0usize; // matched prefix length of t
+    // Text = s[0..n] followed by s[0..n-1]: every rotation appears exactly once.
+    for pos in 0..(2 * n - 1) {
+        let c = &s[pos % n];
+        while q > 0 && !eq(c, &t[q]) {
+            q = fail[q - 1];
+        }
+        if eq(c, &t[q]) {
+            q += 1;
+        }
+        if q == n {
+            out.push(pos + 1 - n);
+            q = fail[n - 1];
+        }
+    }
+    out
+}
+
+/// The smallest shift `k ≥ 1` with `rotate(s, k) == s`, i.e. the first match of `s` in
+/// `s[1..] + s` (Algorithm 1's rotation step). Always divides `n`; equals `n` when `s`
+/// has no non-trivial rotational period. `0` for an empty `s`.
+///
+/// # Examples
+/// ```
+/// use symcore::exact::kmp::min_period;
+/// assert_eq!(min_period(b"abab", |a, b| a == b), 2);
+/// assert_eq!(min_period(b"abc", |a, b| a == b), 3);
+/// ```
+pub fn min_period<T>(s: &[T], eq: impl Fn(&T, &T) -> bool) -> usize {
+    let n = s.len();
+    if n == 0 {
+        return 0;
+    }
+    // For a string, the smallest cyclic period is n − border(n) when that divides n.
+    let fail = failure(s, &eq);
+    let p = n - fail[n - 1];
+    if n % p == 0 { p } else { n }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn naive(s: &[u8], t: &[u8]) -> Vec<usize> {
+        let n = s.len();
+        if n == 0 || t.len() != n {
+            return Vec::new();
+        }
+        (0..n)
+            .filter(|&k| (0..n).all(|i| s[(i + k) % n] == t[i]))
+            .collect()
+    }
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+        fn below(&mut self, n: u64) -> u64 {
+            self.next() % n
+        }
+    }
+
+    #[test]
+    fn matches_naive_on_random_and_periodic_strings() {
+        let mut rng = Rng(7);
+        for case in 0..3000 {
+            let alphabet = 1 + rng.below(3) as u8;
+            let n = 1 + rng.below(24) as usize;
+            let s: Vec<u8> = if case % 3 == 0 {
+                // periodic: a random block repeated, so many rotations match
+                let p = 1 + rng.below(n as u64) as usize;
+                let block: Vec<u8> = (0..p).map(|_| rng.below(alphabet as u64) as u8).collect();
+                (0..n).map(|i| block[i % p]).collect()
+            } else {
+                (0..n).map(|_| rng.below(alphabet as u64) as u8).collect()
+            };
+            let t: Vec<u8> = if case % 2 == 0 {
+                let k = rng.below(n as u64) as usize;
+                (0..n).map(|i| s[(i + k) % n]).collect()
+            } else {
+                (0..n).map(|_| rng.below(alphabet as u64) as u8).collect()
+            };
+            assert_eq!(
+                cyclic_matches(&s, &t, |a, b| a == b),
+                naive(&s, &t),
+                "{s:?} {t:?}"
+            );
+            let all = naive(&s, &s);
+            assert_eq!(min_period(&s, |a, b| a == b), all.get(1).copied().unwrap_or(n));
+        }
+    }
+
+    #[test]
+    fn degenerate_inputs() {
+        let e: [u8; 0] = [];
+        assert!(cyclic_matches(&e, &e, |a, b| a == b).is_empty());
+        assert!(cyclic_matches(b"ab", b"abc", |a, b| a == b).is_empty());
+        assert_eq!(cyclic_matches(b"a", b"a", |a, b| a == b), vec![0]);
+        assert_eq!(min_period(&e, |a, b| a == b), 0);
+        assert_eq!(cyclic_matches(b"aaaa", b"aaaa", |a, b| a == b), vec![0, 1, 2, 3]);
+    }
+}

@@ -1,0 +1,606 @@
+//! Exact symmetry detection (Wolter, Woo and Volz, 1985): KMP cyclic matching for polygons,
+//! planar point sets and 3D axial symmetry, with a round-off tolerance and geometric
+//! verification of everything reported.
+//!
+//! | entry point | input | algorithm |
+//! |---|---|---|
+//! | [`detect_shape`] | a [`Shape`]: one closed ring → [`polygon`] (Algorithm 1); several rings or polylines → [`multiring`] | KMP on (edge length, turning angle) |
+//! | [`detect_points_2d`] | planar points | [`points2d`] (Algorithm 2a): rings of equal radius, KMP per ring |
+//! | [`detect_axial_3d`] | 3D points + an axis | [`axial3d`] (Algorithm 2b): cycles of equal (r, z) |
+//! | [`certify_mirror`] | a shape + a line | checks one given mirror (for other engines) |
+//!
+//! The result, [`ExactResult`], names the group (`C5`, `D5`; `C5v` for 3D axial groups with
+//! mirror planes), its centre, and the operations with their vertex permutations.
+//!
+//! # Tolerance
+//! Real coordinates never match exactly, so symbols are compared with a tolerance:
+//! - lengths relative to the radius `R` of the minimum enclosing circle of all vertices:
+//!   `tol = eps · R` ([`ExactOptions::eps`], default `1e-3`). That finds the symmetry of shapes
+//!   written with 6 significant digits (round-off ≤ 5·10⁻⁶ of a coordinate, so up to ~50 R away
+//!   from the origin) and rejects a perturbation of 1 % of `R`;
+//! - angles absolutely: [`ExactOptions::angle_tol_deg`] (default 0.01°) plus what a
+//!   displacement of `tol` can do to an angle (e.g. `2·asin(2·tol/ℓ_min)` for a turning angle
+//!   between edges of length ≥ `ℓ_min`).
+//!
+//! The tolerant comparison is not transitive, so it is only used to *propose* candidates:
+//! real symbols are first mapped to integer labels by single linkage (values within the
+//! tolerance always share a label, so no symmetry that holds within `tol` is missed), KMP runs
+//! on the labels, and every candidate group is **verified geometrically**: each operation
+//! must map every vertex within `tol` of its claimed image, and the permutations must form a
+//! group action. The verification covers *all* operations in O(n) (see [`group`]), so a
+//! false symmetry is never reported, whatever the labels said. A 3D tolerance uses the
+//! largest distance of a point from the centroid as `R`.
+//!
+//! # Complexity
+//! Labelling sorts (O(n log n), fast in practice); matching and verification are O(n). The
+//! search tries the divisors of the candidate order from the largest down, so it is O(n·τ(K))
+//! in the worst case (τ = number of divisors), O(n) when the first candidate holds.
+//!
+//! # Examples
+//! ```
+//! use glam::DVec2;
+//! use symcore::exact::{detect_shape, ExactOptions};
+//! use symcore::Shape;
+//! let pentagon: Vec<DVec2> = (0..5)
+//!     .map(|i| DVec2::from_angle(i as f64 * std::f64::consts::TAU / 5.0) * 2.0 + DVec2::new(3.0, 1.0))
+//!     .collect();
+//! let r = detect_shape(&Shape::polygon(pentagon), &ExactOptions::default()).unwrap();
+//! assert_eq!((r.group.name.as_str(), r.group.order), ("D5", 10));
+//! assert_eq!(r.operations.len(), 9); // 4 rotations + 5 mirrors (the identity is not listed)
+//! assert!((r.center[0] - 3.0).abs() < 1e-12);
+//! ```
+
+pub mod axial3d;
+pub mod group;
+pub mod kmp;
+pub mod labels;
+pub mod multiring;
+pub mod points2d;
+pub mod polygon;
+
+mod certify;
+pub use certify::{MirrorCertificate, certify_mirror};
+
+use crate::error::{Error, GeometryError, OptionError};
+use crate::geometry::min_enclosing_circle;
+use crate::shape::Shape;
+use glam::{DVec2, DVec3};
+use group::{Element, Powers};
+use points2d::Found;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Options of the exact detector.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct ExactOptions {
+    /// Length tolerance relative to the minimum-enclosing-circle radius, in `(0, 1)`.
+    /// Default `1e-3`.
+    pub eps: f64,
+    /// Absolute angle tolerance floor in degrees, in `[0, 180)`. Default `0.01`.
+    pub angle_tol_deg: f64,
+    /// List at most this many operations (the group is verified whole anyway). Default 64.
+    pub max_listed_operations: usize,
+    /// List operations only while their permutations hold at most this many entries in
+    /// total (a regular million-gon has two million operations). Default `4_000_000`.
+    pub max_permutation_entries: usize,
+}
+
+impl Default for ExactOptions {
+    fn default() -> Self {
+        Self {
+            eps: 1e-3,
+            angle_tol_deg: 0.01,
+            max_listed_operations: 64,
+            max_permutation_entries: 4_000_000,
+        }
+    }
+}
+
+impl ExactOptions {
+    /// The defaults with another `eps`.
+    pub fn with_eps(eps: f64) -> Self {
+        Self {
+            eps,
+            ..Self::default()
+        }
+    }
+
+    /// Rejects absurd values, naming the option.
+    ///
+    /// # Errors
+    /// [`OptionError`] for `eps` NaN, ≤ 0 or ≥ 1, or `angle_tol_deg` NaN, < 0 or ≥ 180.
+    pub fn validate(&self) -> Result<(), OptionError> {
+        if !(self.eps > 0.0 && self.eps < 1.0) {
+            return Err(OptionError::new(
+                "eps",
+                self.eps,
+                "must be a number in (0, 1) (relative to the enclosing-circle radius)",
+            ));
+        }
+        if !(self.angle_tol_deg >= 0.0 && self.angle_tol_deg < 180.0) {
+            return Err(OptionError::new(
+                "angle_tol_deg",
+                self.angle_tol_deg,
+                "must be a number of degrees in [0, 180)",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The symmetry group's name and order.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct GroupName {
+    /// `C1`, `C2`, …, `D1`, `D2`, … (planar); `Ck` / `Ckv` for 3D axial groups.
+    pub name: String,
+    /// Number of elements, identity included.
+    pub order: usize,
+}
+
+/// Kind of an operation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OperationKind {
+    /// A rotation about the centre (2D) or the axis (3D).
+    Rotation,
+    /// A mirror line (2D) or a mirror plane containing the axis (3D).
+    Reflection,
+}
+
+/// One symmetry operation (never the identity).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Operation {
+    /// Rotation or reflection.
+    #[serde(rename = "type")]
+    pub kind: OperationKind,
+    /// Rotation angle counter-clockwise in `(0, 360)`; for a reflection, the angle of the
+    /// mirror line in `[0, 180)` (2D: from the x axis; 3D: from the frame's `e1`, see
+    /// [`axial3d::frame`]).
+    pub angle_deg: f64,
+    /// A point on the rotation axis / mirror (the centre).
+    pub point: Vec<f64>,
+    /// Direction: the rotation axis (`[0, 0, 1]` in 2D) or the mirror line's direction
+    /// (3D mirror planes: the axis direction; see `normal`).
+    pub direction: Vec<f64>,
+    /// Normal of a 3D mirror plane.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub normal: Option<Vec<f64>>,
+    /// `permutation[i]` = the index of the vertex (point) that vertex `i` maps to, in the
+    /// global numbering of [`crate::shape`].
+    pub permutation: Vec<usize>,
+    /// `max_i |g(p_i) − p_permutation[i]|`, in input units.
+    pub max_residual: f64,
+}
+
+/// The tolerance that was used.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ToleranceUsed {
+    /// Relative length tolerance.
+    pub eps: f64,
+    /// The radius `R` it is relative to.
+    pub radius: f64,
+    /// Absolute length tolerance `eps · R`.
+    pub abs: f64,
+    /// Absolute angle tolerance floor.
+    pub angle_deg: f64,
+}
+
+/// Which algorithm produced the result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Algorithm {
+    /// Algorithm 1 on a single closed ring.
+    Polygon,
+    /// Point-set search on all vertices of a multi-ring shape, with edge preservation.
+    MultiRing,
+    /// Algorithm 2a.
+    Points2d,
+    /// Algorithm 2b.
+    Axial3d,
+}
+
+/// The result of exact detection.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ExactResult {
+    /// Which algorithm ran.
+    pub algorithm: Algorithm,
+    /// Name and order of the symmetry group.
+    pub group: GroupName,
+    /// Order of the rotation subgroup.
+    pub rotation_order: usize,
+    /// Number of mirrors (lines in 2D, planes containing the axis in 3D).
+    pub mirror_count: usize,
+    /// Centre of symmetry (2D: the vertex mean, on every axis); 3D: the given axis point.
+    pub center: Vec<f64>,
+    /// 3D only: the unit axis direction.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub axis_direction: Option<Vec<f64>>,
+    /// Listed operations (see [`ExactOptions::max_listed_operations`]), rotations by angle,
+    /// then reflections by angle.
+    pub operations: Vec<Operation>,
+    /// Number of non-identity operations of the group (`order − 1`).
+    pub operations_total: usize,
+    /// Largest residual among the listed operations (0 when none is listed).
+    pub max_residual: f64,
+    /// Bound on the residual of *every* operation of the group, from the verification.
+    pub residual_bound: f64,
+    /// The tolerance used.
+    pub tolerance: ToleranceUsed,
+}
+
+/// Checks finiteness and size of every point, in input order.
+fn check_points<'a>(
+    points: impl Iterator<Item = &'a [f64]>,
+    min: usize,
+    what: &'static str,
+) -> Result<usize, Error> {
+    let mut count = 0;
+    for (i, p) in points.enumerate() {
+        if p.iter().any(|v| !v.is_finite()) {
+            return Err(GeometryError::NonFinite { ring: 0, vertex: i }.into());
+        }
+        let m = p.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        if m > crate::validate::MAX_COORDINATE {
+            return Err(GeometryError::TooLarge {
+                ring: 0,
+                vertex: i,
+                value: m,
+                limit: crate::validate::MAX_COORDINATE,
+            }
+            .into());
+        }
+        count += 1;
+    }
+    if count == 0 {
+        return Err(GeometryError::Empty.into());
+    }
+    if count < min {
+        return Err(GeometryError::TooFewVertices {
+            ring: 0,
+            count,
+            min,
+            what,
+        }
+        .into());
+    }
+    Ok(count)
+}
+
+/// Where the local frame sits in the world.
+struct Frame {
+    origin: DVec3,
+    e1: DVec3,
+    e2: DVec3,
+    e3: DVec3,
+    planar: bool,
+}
+
+impl Frame {
+    fn vec(&self, v: DVec3) -> Vec<f64> {
+        if self.planar {
+            vec![v.x, v.y]
+        } else {
+            vec![v.x, v.y, v.z]
+        }
+    }
+}
+
+/// Normalises an angle in degrees into `[0, period)`, snapping round-off at the top to 0.
+fn norm_deg(a: f64, period: f64) -> f64 {
+    let r = a.rem_euclid(period);
+    if period - r < 1e-9 { 0.0 } else { r }
+}
+
+fn build_result(
+    algorithm: Algorithm,
+    local: &[DVec3],
+    found: Found,
+    frame: &Frame,
+    tolerance: ToleranceUsed,
+    opts: &ExactOptions,
+) -> ExactResult {
+    let Found { cand, bound } = found;
+    let k = cand.k.max(1);
+    let mirrors = if cand.mirror.is_some() { k } else { 0 };
+    let order = k + mirrors;
+    let name = match (algorithm, mirrors > 0) {
+        (Algorithm::Axial3d, true) => format!("C{k}v"),
+        (Algorithm::Axial3d, false) => format!("C{k}"),
+        (_, true) => format!("D{k}"),
+        (_, false) => format!("C{k}"),
+    };
+    let n = local.len().max(1);
+    let budget = opts
+        .max_listed_operations
+        .min(opts.max_permutation_entries / n)
+        .min(order - 1);
+    // Canonical order: rotations by angle, then mirrors by axis angle. When the budget is
+    // short, keep the generators (r and one mirror) first.
+    let mut all: Vec<(Element, f64)> = (1..k)
+        .map(|m| {
+            let e = Element { m, reflect: false };
+            (e, 360.0 * m as f64 / k as f64)
+        })
+        .collect();
+    if let Some(mirror) = &cand.mirror {
+        for m in 0..k {
+            let a = (mirror.angle + PI * m as f64 / k as f64).to_degrees();
+            all.push((Element { m, reflect: true }, norm_deg(a, 180.0)));
+        }
+    }
+    all.sort_by(|a, b| (a.0.reflect, a.1).partial_cmp(&(b.0.reflect, b.1)).unwrap_or(std::cmp::Ordering::Equal));
+    let mut chosen: Vec<usize> = Vec::new();
+    let gen_rot = all.iter().position(|(e, _)| !e.reflect && e.m == 1);
+    let gen_mir = all.iter().position(|(e, _)| e.reflect && e.m == 0);
+    for g in [gen_rot, gen_mir].into_iter().flatten() {
+        if chosen.len() < budget {
+            chosen.push(g);
+        }
+    }
+    for i in 0..all.len() {
+        if chosen.len() >= budget {
+            break;
+        }
+        if !chosen.contains(&i) {
+            chosen.push(i);
+        }
+    }
+    chosen.sort_unstable();
+    let powers = Powers::new(&cand.perm_r);
+    let center = frame.vec(frame.origin);
+    let mut operations = Vec::with_capacity(chosen.len());
+    for &i in &chosen {
+        let (e, angle_deg) = all[i];
+        let perm = group::element_perm(&cand, &powers, e);
+        let res = group::residual(local, &perm, group::element_map(&cand, e));
+        let (kind, angle_deg, direction, normal) = if e.reflect {
+            let a = angle_deg.to_radians();
+            let d = frame.e1 * a.cos() + frame.e2 * a.sin();
+            if frame.planar {
+                (OperationKind::Reflection, angle_deg, frame.vec(d), None)
+            } else {
+                let nrm = frame.e3.cross(d);
+                (
+                    OperationKind::Reflection,
+                    angle_deg,
+                    frame.vec(frame.e3),
+                    Some(frame.vec(nrm)),
+                )
+            }
+        } else {
+            (OperationKind::Rotation, angle_deg, vec![0.0, 0.0, 1.0], None)
+        };
+        let direction = if !e.reflect && !frame.planar {
+            frame.vec(frame.e3)
+        } else {
+            direction
+        };
+        operations.push(Operation {
+            kind,
+            angle_deg,
+            point: center.clone(),
+            direction,
+            normal,
+            permutation: perm,
+            max_residual: res,
+        });
+    }
+    let max_residual = operations
+        .iter()
+        .map(|o| o.max_residual)
+        .fold(0.0, f64::max);
+    ExactResult {
+        algorithm,
+        group: GroupName { name, order },
+        rotation_order: k,
+        mirror_count: mirrors,
+        center,
+        axis_direction: (!frame.planar).then(|| frame.vec(frame.e3)),
+        operations,
+        operations_total: order - 1,
+        max_residual,
+        residual_bound: bound,
+        tolerance,
+    }
+}
+
+fn planar_setup(points: &[DVec2], opts: &ExactOptions) -> (Vec<DVec3>, DVec2, ToleranceUsed) {
+    let mean = points.iter().copied().sum::<DVec2>() / points.len().max(1) as f64;
+    let radius = min_enclosing_circle(points).map_or(0.0, |c| c.radius);
+    let local = points.iter().map(|&p| (p - mean).extend(0.0)).collect();
+    let tolerance = ToleranceUsed {
+        eps: opts.eps,
+        radius,
+        abs: opts.eps * radius,
+        angle_deg: opts.angle_tol_deg,
+    };
+    (local, mean, tolerance)
+}
+
+fn planar_frame(mean: DVec2) -> Frame {
+    Frame {
+        origin: mean.extend(0.0),
+        e1: DVec3::X,
+        e2: DVec3::Y,
+        e3: DVec3::Z,
+        planar: true,
+    }
+}
+
+/// The exact symmetry group of a shape: Algorithm 1 for a single closed ring, the
+/// multi-ring search (rings mapped to rings, edges to edges) otherwise.
+///
+/// Vertices are numbered as in [`crate::shape`]; the shape is used as given (validate it
+/// first to merge repeated vertices — a zero-length edge counts as a straight vertex).
+///
+/// # Errors
+/// [`Error::Option`] for absurd options; [`Error::Geometry`] for no rings, non-finite or too
+/// large coordinates, a closed ring with < 3 vertices or a polyline with < 2, or zero extent.
+///
+/// # Examples
+/// ```
+/// use glam::DVec2;
+/// use symcore::exact::{detect_shape, ExactOptions};
+/// use symcore::Shape;
+/// let rect = Shape::polygon(vec![
+///     DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0), DVec2::new(2.0, 1.0), DVec2::new(0.0, 1.0),
+/// ]);
+/// let r = detect_shape(&rect, &ExactOptions::default()).unwrap();
+/// assert_eq!(r.group.name, "D2");
+/// let para = Shape::polygon(vec![
+///     DVec2::new(0.0, 0.0), DVec2::new(2.0, 0.0), DVec2::new(2.5, 1.0), DVec2::new(0.5, 1.0),
+/// ]);
+/// assert_eq!(detect_shape(&para, &ExactOptions::default()).unwrap().group.name, "C2");
+/// ```
+pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, Error> {
+    opts.validate()?;
+    crate::validate::validate(shape)?;
+    let points: Vec<DVec2> = shape.vertices().collect();
+    let (local, mean, tolerance) = planar_setup(&points, opts);
+    if !(tolerance.radius > 0.0) {
+        return Err(GeometryError::ZeroExtent.into());
+    }
+    let angle_tol = opts.angle_tol_deg.to_radians();
+    let single = shape.rings.len() == 1 && shape.rings[0].closed;
+    let (algorithm, found) = if single {
+        (
+            Algorithm::Polygon,
+            polygon::detect_ring(&local, tolerance.abs, angle_tol),
+        )
+    } else {
+        (
+            Algorithm::MultiRing,
+            multiring::detect(shape, &local, tolerance.abs, angle_tol),
+        )
+    };
+    Ok(build_result(
+        algorithm,
+        &local,
+        found,
+        &planar_frame(mean),
+        tolerance,
+        opts,
+    ))
+}
+
+/// The exact symmetry group of a planar point set (Algorithm 2a). Points are numbered in
+/// input order.
+///
+/// # Errors
+/// As [`detect_shape`]; fewer than 3 points → [`GeometryError::TooFewVertices`]; all points
+/// equal → [`GeometryError::ZeroExtent`].
+///
+/// # Examples
+/// ```
+/// use glam::DVec2;
+/// use symcore::exact::{detect_points_2d, ExactOptions};
+/// // A square of 4 points plus its centre: D4.
+/// let pts = [DVec2::X, DVec2::Y, -DVec2::X, -DVec2::Y, DVec2::ZERO];
+/// let r = detect_points_2d(&pts, &ExactOptions::default()).unwrap();
+/// assert_eq!(r.group.name, "D4");
+/// assert!(r.operations.iter().all(|o| o.permutation[4] == 4));
+/// ```
+pub fn detect_points_2d(points: &[DVec2], opts: &ExactOptions) -> Result<ExactResult, Error> {
+    opts.validate()?;
+    check_points(points.iter().map(|p| p.as_ref().as_slice()), 3, "point set")?;
+    let (local, mean, tolerance) = planar_setup(points, opts);
+    if !(tolerance.radius > 0.0) {
+        return Err(GeometryError::ZeroExtent.into());
+    }
+    let rings = points2d::split_rings(&local, tolerance.abs, false);
+    let found = points2d::search(
+        &local,
+        &rings,
+        tolerance.abs,
+        opts.angle_tol_deg.to_radians(),
+        &|_| true,
+    );
+    Ok(build_result(
+        Algorithm::Points2d,
+        &local,
+        found,
+        &planar_frame(mean),
+        tolerance,
+        opts,
+    ))
+}
+
+/// Rotational symmetry of 3D points about the axis through `axis_point` along `axis_dir`,
+/// and the mirror planes containing it (Algorithm 2b). The group is named `Ck` (rotations
+/// only) or `Ckv` (with `k` mirror planes).
+///
+/// # Errors
+/// As [`detect_points_2d`]; a zero or non-finite axis → [`Error::Option`] naming `axis`.
+///
+/// # Examples
+/// ```
+/// use glam::DVec3;
+/// use symcore::exact::{detect_axial_3d, ExactOptions};
+/// // A triangle at z = 0 and a twisted triangle at z = 1 about the z axis: C3, no mirrors.
+/// let mut pts = Vec::new();
+/// for i in 0..3 {
+///     let a = i as f64 * std::f64::consts::TAU / 3.0;
+///     pts.push(DVec3::new(a.cos(), a.sin(), 0.0));
+///     pts.push(DVec3::new((a + 0.3).cos(), (a + 0.3).sin(), 1.0));
+/// }
+/// let r = detect_axial_3d(&pts, DVec3::ZERO, DVec3::Z, &ExactOptions::default()).unwrap();
+/// assert_eq!((r.group.name.as_str(), r.rotation_order, r.mirror_count), ("C3", 3, 0));
+/// ```
+pub fn detect_axial_3d(
+    points: &[DVec3],
+    axis_point: DVec3,
+    axis_dir: DVec3,
+    opts: &ExactOptions,
+) -> Result<ExactResult, Error> {
+    opts.validate()?;
+    check_points(points.iter().map(|p| p.as_ref().as_slice()), 2, "point set")?;
+    let bad_axis = |why: &str| {
+        Error::from(OptionError::new(
+            "axis",
+            format!("{axis_point},{axis_dir}"),
+            why.to_string(),
+        ))
+    };
+    if !axis_point.is_finite() || !axis_dir.is_finite() {
+        return Err(bad_axis("must be six finite numbers px,py,pz,dx,dy,dz"));
+    }
+    let (e1, e2, e3) = axial3d::frame(axis_dir).ok_or_else(|| bad_axis("direction must be non-zero"))?;
+    let mean = points.iter().copied().sum::<DVec3>() / points.len() as f64;
+    let radius = points.iter().map(|p| p.distance(mean)).fold(0.0, f64::max);
+    if !(radius > 0.0) {
+        return Err(GeometryError::ZeroExtent.into());
+    }
+    let local: Vec<DVec3> = points
+        .iter()
+        .map(|&p| {
+            let v = p - axis_point;
+            DVec3::new(v.dot(e1), v.dot(e2), v.dot(e3))
+        })
+        .collect();
+    let tolerance = ToleranceUsed {
+        eps: opts.eps,
+        radius,
+        abs: opts.eps * radius,
+        angle_deg: opts.angle_tol_deg,
+    };
+    let found = axial3d::detect(&local, tolerance.abs, opts.angle_tol_deg.to_radians());
+    let frame = Frame {
+        origin: axis_point,
+        e1,
+        e2,
+        e3,
+        planar: false,
+    };
+    Ok(build_result(
+        Algorithm::Axial3d,
+        &local,
+        found,
+        &frame,
+        tolerance,
+        opts,
+    ))
+}
+
+#[cfg(test)]
+mod tests;

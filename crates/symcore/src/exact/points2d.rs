@@ -1,0 +1,266 @@
+//! Algorithm 2a: symmetry of a planar point set, and the ring machinery the multi-ring and
+//! 3D axial detectors share.
+//!
+//! Points are grouped into *rings* of equal radius about the centroid (single linkage on the
+//! sorted radii with gap `2·tol`), each ring is sorted by angle and encoded by its successive
+//! angle differences (labelled, see [`super::labels`]); KMP on each ring gives its rotation
+//! order `k_r` (minimal period) and one mirror (a match of the reversed encoding). The set's
+//! rotation order is `gcd(k_r)`; its mirrors are the lines common to all rings. Points within
+//! `tol / 2` of the centre are fixed by every operation. Sorting makes it O(n log n).
+//!
+//! The search then tries the candidate groups from the largest down and returns the first
+//! one that [`super::group::verify`] accepts (and that an extra predicate, e.g. "edges map to
+//! edges", accepts), so nothing unverified is ever reported.
+
+use super::group::{self, Candidate, Mirror};
+use super::kmp;
+use super::labels::linear_labels;
+use glam::DVec3;
+use std::f64::consts::{PI, TAU};
+
+/// Points split into angle-sorted rings plus the points on the axis.
+#[derive(Clone, Debug, Default)]
+pub struct Rings {
+    /// Each ring's point ids, sorted by angle (counter-clockwise), ties by id.
+    pub rings: Vec<Vec<usize>>,
+    /// Points at the centre (fixed by every operation).
+    pub fixed: Vec<usize>,
+}
+
+fn radius(p: DVec3) -> f64 {
+    p.truncate().length()
+}
+
+fn angle(p: DVec3) -> f64 {
+    p.y.atan2(p.x)
+}
+
+/// Sorts a set of point ids by angle (ties by id).
+fn sort_by_angle(local: &[DVec3], ids: &mut [usize]) {
+    ids.sort_by(|&a, &b| angle(local[a]).total_cmp(&angle(local[b])).then(a.cmp(&b)));
+}
+
+/// Groups points into rings of equal radius (and, with `by_z`, equal height) within `2·tol`.
+pub fn split_rings(local: &[DVec3], tol: f64, by_z: bool) -> Rings {
+    let mut out = Rings::default();
+    let mut ids: Vec<usize> = Vec::with_capacity(local.len());
+    for (i, &p) in local.iter().enumerate() {
+        if radius(p) <= 0.5 * tol {
+            out.fixed.push(i);
+        } else {
+            ids.push(i);
+        }
+    }
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let gap = 2.0 * tol;
+    let split = |ids: &mut Vec<usize>, f: &dyn Fn(DVec3) -> f64, groups: &mut Vec<Vec<usize>>| {
+        ids.sort_by(|&a, &b| f(local[a]).total_cmp(&f(local[b])).then(a.cmp(&b)));
+        let mut cur: Vec<usize> = Vec::new();
+        for &i in ids.iter() {
+            if let Some(&last) = cur.last()
+                && f(local[i]) - f(local[last]) > gap
+            {
+                groups.push(std::mem::take(&mut cur));
+            }
+            cur.push(i);
+        }
+        if !cur.is_empty() {
+            groups.push(cur);
+        }
+    };
+    if by_z {
+        // Points on one ring share the height *and* the radius within the gap.
+        let mut by_height: Vec<Vec<usize>> = Vec::new();
+        split(&mut ids, &|p| p.z, &mut by_height);
+        for mut g in by_height {
+            split(&mut g, &radius, &mut groups);
+        }
+    } else {
+        split(&mut ids, &radius, &mut groups);
+    }
+    for mut g in groups {
+        sort_by_angle(local, &mut g);
+        out.rings.push(g);
+    }
+    out
+}
+
+/// What KMP says about one ring.
+#[derive(Clone, Debug)]
+struct RingSym {
+    /// Minimal shift of the rotation symmetry (divides the ring length).
+    period: usize,
+    /// One mirror: `j ↦ c − j` on the ring positions, with its axis angle (mod π).
+    mirror: Option<(usize, f64)>,
+    /// Angular noise allowance of this ring (radians).
+    angle_slack: f64,
+}
+
+fn analyse_ring(local: &[DVec3], ring: &[usize], tol: f64, angle_tol: f64) -> RingSym {
+    let len = ring.len();
+    let r_min = ring
+        .iter()
+        .map(|&i| radius(local[i]))
+        .fold(f64::INFINITY, f64::min);
+    // A point displaced by ≤ tol at radius r turns by ≤ asin(tol / r); a difference of two
+    // angles compared with another difference of two angles moves by ≤ 4 such turns.
+    let turn = (tol / r_min).min(1.0).asin();
+    let angle_slack = angle_tol + 4.0 * turn;
+    let angles: Vec<f64> = ring.iter().map(|&i| angle(local[i])).collect();
+    let diffs: Vec<f64> = (0..len)
+        .map(|j| {
+            if j + 1 < len {
+                angles[j + 1] - angles[j]
+            } else {
+                angles[0] + TAU - angles[j]
+            }
+        })
+        .collect();
+    let labels = linear_labels(&diffs, angle_slack);
+    let period = kmp::min_period(&labels, |a, b| a == b);
+    // Reversed encoding, built by rearranging: R_j = δ_{len−1−j}. S_i = R_{i−c} ⇔ j ↦ c − j.
+    let rev: Vec<u32> = (0..len).map(|j| labels[len - 1 - j]).collect();
+    let mirror = kmp::cyclic_matches(&rev, &labels, |a, b| a == b)
+        .first()
+        .map(|&k| {
+            let c = (len - k) % len;
+            let pairs = (0..len).map(|j| (local[ring[j]], local[ring[(c + len - j) % len]]));
+            (c, group::fit_mirror_angle(pairs))
+        });
+    RingSym {
+        period,
+        mirror,
+        angle_slack: angle_tol + 2.0 * turn,
+    }
+}
+
+/// The outcome of a search: a verified candidate and its residual bound.
+pub struct Found {
+    /// The verified group.
+    pub cand: Candidate,
+    /// Bound on every operation's residual.
+    pub bound: f64,
+}
+
+/// Finds the largest verified group C_k / D_k of the ring structure whose generators also
+/// satisfy `extra`. Never fails: C_1 (the identity) always verifies.
+pub fn search(
+    local: &[DVec3],
+    rings: &Rings,
+    tol: f64,
+    angle_tol: f64,
+    extra: &dyn Fn(&[u32]) -> bool,
+) -> Found {
+    let n = local.len();
+    let syms: Vec<RingSym> = rings
+        .rings
+        .iter()
+        .map(|r| analyse_ring(local, r, tol, angle_tol))
+        .collect();
+    let orders: Vec<usize> = rings
+        .rings
+        .iter()
+        .zip(&syms)
+        .map(|(r, s)| r.len() / s.period.max(1))
+        .collect();
+    let big_k = orders.iter().fold(0, |g, &k| group::gcd(g, k)).max(1);
+
+    // Mirror lines common to all rings, from the ring with the fewest.
+    let mut axes: Vec<f64> = Vec::new();
+    if syms.iter().all(|s| s.mirror.is_some())
+        && let Some(reference) = (0..syms.len()).min_by_key(|&i| (orders[i], i))
+        && let Some((_, psi_ref)) = syms[reference].mirror
+    {
+        let k_ref = orders[reference];
+        for m in 0..k_ref {
+            let psi = psi_ref + PI * m as f64 / k_ref as f64;
+            let common = syms.iter().zip(&orders).all(|(s, &k)| {
+                s.mirror.is_some_and(|(_, psi_r)| {
+                    group::dist_to_multiple(psi - psi_r, PI / k as f64) <= s.angle_slack
+                })
+            });
+            if common {
+                axes.push(psi);
+            }
+        }
+    }
+    if rings.rings.is_empty() {
+        // Only centre points: every line through the centre is a mirror; report one.
+        axes.push(0.0);
+    }
+
+    for k in group::divisors_desc(big_k) {
+        let mut perm_r = group::identity(n);
+        for ring in &rings.rings {
+            let len = ring.len();
+            let shift = len / k;
+            for j in 0..len {
+                perm_r[ring[j]] = ring[(j + shift) % len] as u32;
+            }
+        }
+        if k > 1 && !extra(&perm_r) {
+            continue;
+        }
+        let rot_only = Candidate {
+            k,
+            perm_r,
+            mirror: None,
+        };
+        let Some(bound) = group::verify(local, &rot_only, tol) else {
+            continue;
+        };
+        // Distinct mirror candidates modulo π/k (D_k has k mirrors, π/k apart).
+        let mut tried: Vec<f64> = Vec::new();
+        for &psi in &axes {
+            let key = psi.rem_euclid(PI / k as f64);
+            if tried
+                .iter()
+                .any(|&t| group::dist_to_multiple(t - key, PI / k as f64) <= 1e-9)
+            {
+                continue;
+            }
+            tried.push(key);
+            let mut perm_s = group::identity(n);
+            for ((ring, s), &k_r) in rings.rings.iter().zip(&syms).zip(&orders) {
+                let Some((c0, psi_r)) = s.mirror else {
+                    continue;
+                };
+                let len = ring.len();
+                // s_ψ = R(2(ψ − ψ_r)) ∘ s_{ψ_r}, and 2(ψ − ψ_r) is m ring steps of 2π/k_r.
+                let steps = ((psi - psi_r) / (PI / k_r as f64)).round() as i64;
+                let m = steps.rem_euclid(k_r as i64) as usize;
+                let c = (c0 + m * s.period) % len;
+                for j in 0..len {
+                    perm_s[ring[j]] = ring[(c + len - j) % len] as u32;
+                }
+            }
+            if !extra(&perm_s) {
+                continue;
+            }
+            let cand = Candidate {
+                k,
+                perm_r: rot_only.perm_r.clone(),
+                mirror: Some(Mirror {
+                    angle: psi,
+                    perm: perm_s,
+                }),
+            };
+            if let Some(b) = group::verify(local, &cand, tol) {
+                return Found { cand, bound: b };
+            }
+        }
+        return Found {
+            cand: rot_only,
+            bound,
+        };
+    }
+    // Unreachable in practice (k = 1 always verifies); keep a safe answer anyway.
+    Found {
+        cand: Candidate {
+            k: 1,
+            perm_r: group::identity(n),
+            mirror: None,
+        },
+        bound: 0.0,
+    }
+}
