@@ -19,6 +19,7 @@
 //! No function in this crate panics on user data: bad input returns an [`Error`] that says
 //! what is wrong and where. Limits (time, nodes) are statuses in results, not errors.
 
+pub mod approx;
 pub mod clock;
 pub mod error;
 pub mod formats;

@@ -1,0 +1,287 @@
+//! Group structure of the symmetries found: closure, the multiplication table, and names.
+//!
+//! 2D groups are named `Cn` (rotations only) or `Dn` (with reflections, order 2n). 3D groups
+//! get their Schoenflies symbol from their operations: the rotation axes and their orders,
+//! the mirror planes, the inversion and the rotoreflections (`C1 Cs Ci Cn Cnv Cnh Sn Dn
+//! Dnh Dnd T Td Th O Oh I Ih`). A planar set seen in 3D also has the reflection in its own
+//! plane, which induces the identity permutation; [`name_planar`] adds it.
+
+use glam::{DMat3, DVec3};
+use serde::Serialize;
+use std::collections::HashMap;
+
+/// Angle (radians) within which two rotation axes count as one: fitted maps of noisy sets
+/// are accurate to about the noise over the radius, a few degrees at worst.
+pub const AXIS_TOL_RAD: f64 = 0.15;
+
+/// The group facts reported for a grouping.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GroupInfo {
+    /// `Cn`/`Dn` for planar sets, the Schoenflies symbol for spatial ones.
+    pub name: String,
+    /// Number of symmetries (distinct approximate isometries).
+    pub order: usize,
+    /// Schoenflies symbol of the set as a 3D point set (planar sets embedded at z = 0).
+    pub point_group_3d: String,
+    /// Number of 3D operations (twice `order` for planar sets: the plane's own mirror).
+    pub order_3d: usize,
+    /// Proper 3D operations (rotations).
+    pub proper: usize,
+    /// Improper 3D operations (reflections, inversion, rotoreflections).
+    pub improper: usize,
+}
+
+/// `table[a * k + b]` = index of `perms[a] ∘ perms[b]` (apply b, then a), or `None` if some
+/// product is not in the set (the set is not a group).
+pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
+    let k = perms.len();
+    let index: HashMap<&[u32], usize> = perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
+    if index.len() != k {
+        return None;
+    }
+    let m = perms.first().map_or(0, |p| p.len());
+    let mut table = vec![0usize; k * k];
+    let mut buf = vec![0u32; m];
+    for (a, pa) in perms.iter().enumerate() {
+        for (b, pb) in perms.iter().enumerate() {
+            for (slot, &x) in buf.iter_mut().zip(pb.iter()) {
+                *slot = pa[x as usize];
+            }
+            table[a * k + b] = *index.get(buf.as_slice())?;
+        }
+    }
+    Some(table)
+}
+
+/// Kinds of 3D operations.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Op {
+    Identity,
+    /// Rotation about an axis by an angle in (0, π].
+    Rotation(DVec3),
+    Inversion,
+    /// Reflection in a plane with this normal.
+    Mirror(DVec3),
+    /// Rotoreflection about this axis.
+    Rotoreflection(DVec3),
+}
+
+fn rotation_axis(q: DMat3) -> Option<DVec3> {
+    let cos = ((q.x_axis.x + q.y_axis.y + q.z_axis.z - 1.0) / 2.0).clamp(-1.0, 1.0);
+    let angle = cos.acos();
+    if angle < AXIS_TOL_RAD {
+        return None;
+    }
+    // The symmetric part minus cos·I is (1 − cos) a aᵀ: its largest column is along a.
+    let s = (q + q.transpose()) * 0.5 - DMat3::from_diagonal(DVec3::splat(cos));
+    let cols = [s.x_axis, s.y_axis, s.z_axis];
+    let best = cols
+        .iter()
+        .copied()
+        .max_by(|a, b| a.length_squared().total_cmp(&b.length_squared()))
+        .unwrap_or(DVec3::Z);
+    Some(best.normalize_or_zero())
+}
+
+fn classify(q: DMat3) -> Op {
+    if q.determinant() > 0.0 {
+        match rotation_axis(q) {
+            None => Op::Identity,
+            Some(a) => Op::Rotation(a),
+        }
+    } else {
+        let r = -q;
+        match rotation_axis(r) {
+            None => Op::Inversion,
+            Some(a) => {
+                let cos = ((r.x_axis.x + r.y_axis.y + r.z_axis.z - 1.0) / 2.0).clamp(-1.0, 1.0);
+                if cos.acos() > std::f64::consts::PI - AXIS_TOL_RAD {
+                    Op::Mirror(a)
+                } else {
+                    Op::Rotoreflection(a)
+                }
+            }
+        }
+    }
+}
+
+fn parallel(a: DVec3, b: DVec3) -> bool {
+    a.dot(b).abs() > AXIS_TOL_RAD.cos()
+}
+
+fn perpendicular(a: DVec3, b: DVec3) -> bool {
+    a.dot(b).abs() < AXIS_TOL_RAD.sin()
+}
+
+/// Schoenflies symbol of a set of 3D orthogonal maps (assumed to be a point group).
+pub fn schoenflies(ops: &[DMat3]) -> String {
+    let ops: Vec<Op> = ops.iter().map(|&q| classify(q)).collect();
+    // Rotation axes with their orders (number of rotations about them + 1).
+    let mut axes: Vec<(DVec3, usize)> = Vec::new();
+    for op in &ops {
+        if let Op::Rotation(a) = op {
+            match axes.iter_mut().find(|(b, _)| parallel(*a, *b)) {
+                Some(e) => e.1 += 1,
+                None => axes.push((*a, 2)),
+            }
+        }
+    }
+    let inversion = ops.contains(&Op::Inversion);
+    let mirrors: Vec<DVec3> = ops
+        .iter()
+        .filter_map(|o| match o {
+            Op::Mirror(n) => Some(*n),
+            _ => None,
+        })
+        .collect();
+    let improper = ops
+        .iter()
+        .any(|o| matches!(o, Op::Inversion | Op::Mirror(_) | Op::Rotoreflection(_)));
+    let high = axes.iter().filter(|a| a.1 >= 3).count();
+    if high >= 2 {
+        let top = axes.iter().map(|a| a.1).max().unwrap_or(0);
+        return match top {
+            5.. => if inversion { "Ih" } else { "I" }.into(),
+            4 => if improper { "Oh" } else { "O" }.into(),
+            _ => if inversion {
+                "Th"
+            } else if !mirrors.is_empty() {
+                "Td"
+            } else {
+                "T"
+            }
+            .into(),
+        };
+    }
+    if axes.is_empty() {
+        return if inversion {
+            "Ci"
+        } else if !mirrors.is_empty() {
+            "Cs"
+        } else {
+            "C1"
+        }
+        .into();
+    }
+    let n = axes.iter().map(|a| a.1).max().unwrap_or(1);
+    let mut best: Option<(u8, String)> = None;
+    for &(a, order) in axes.iter().filter(|x| x.1 == n) {
+        let perp_c2 = axes.iter().any(|&(b, o)| o % 2 == 0 && perpendicular(a, b));
+        let sigma_h = mirrors.iter().any(|&m| parallel(m, a));
+        let sigma_v = mirrors.iter().any(|&m| perpendicular(m, a));
+        let (rank, name) = if perp_c2 {
+            if sigma_h {
+                (3, format!("D{order}h"))
+            } else if sigma_v {
+                (2, format!("D{order}d"))
+            } else {
+                (1, format!("D{order}"))
+            }
+        } else if sigma_h {
+            (3, format!("C{order}h"))
+        } else if sigma_v {
+            (2, format!("C{order}v"))
+        } else if improper {
+            (2, format!("S{}", 2 * order))
+        } else {
+            (1, format!("C{order}"))
+        };
+        if best.as_ref().is_none_or(|b| rank > b.0) {
+            best = Some((rank, name));
+        }
+    }
+    best.map_or_else(|| "C1".into(), |b| b.1)
+}
+
+/// Names for a planar set with `rotations` proper and `reflections` improper planar
+/// symmetries: the 2D name and the 3D point group of the set embedded in space.
+pub fn name_planar(rotations: usize, reflections: usize) -> (String, String) {
+    let n = rotations.max(1);
+    if reflections > 0 {
+        let three = if n == 1 {
+            "C2v".to_string()
+        } else {
+            format!("D{n}h")
+        };
+        (format!("D{n}"), three)
+    } else {
+        let three = if n == 1 {
+            "Cs".to_string()
+        } else {
+            format!("C{n}h")
+        };
+        (format!("C{n}"), three)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Closes a set of generators under multiplication (snapping round-off).
+    fn close(gens: &[DMat3]) -> Vec<DMat3> {
+        let mut g = vec![DMat3::IDENTITY];
+        let same = |a: &DMat3, b: &DMat3| (*a - *b).to_cols_array().iter().all(|d| d.abs() < 1e-6);
+        let mut k = 0;
+        while k < g.len() {
+            for s in gens {
+                let p = *s * g[k];
+                if !g.iter().any(|h| same(h, &p)) {
+                    g.push(p);
+                }
+            }
+            k += 1;
+        }
+        g
+    }
+
+    #[test]
+    fn names_of_generated_point_groups() {
+        let pi = std::f64::consts::PI;
+        let rz = |n: f64| DMat3::from_rotation_z(2.0 * pi / n);
+        let rx = DMat3::from_rotation_x(pi);
+        let sz = DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0));
+        let sx = DMat3::from_diagonal(DVec3::new(-1.0, 1.0, 1.0));
+        let inv = -DMat3::IDENTITY;
+        let c3_111 = DMat3::from_axis_angle(DVec3::ONE.normalize(), 2.0 * pi / 3.0);
+        let phi = (1.0 + 5f64.sqrt()) / 2.0;
+        let c5 = DMat3::from_axis_angle(DVec3::new(0.0, 1.0, phi).normalize(), 2.0 * pi / 5.0);
+        let cases: Vec<(Vec<DMat3>, &str, usize)> = vec![
+            (vec![], "C1", 1),
+            (vec![sz], "Cs", 2),
+            (vec![inv], "Ci", 2),
+            (vec![rz(5.0)], "C5", 5),
+            (vec![rz(3.0), sx], "C3v", 6),
+            (vec![rz(4.0), sz], "C4h", 8),
+            (vec![rz(4.0) * sz], "S4", 4),
+            (vec![rz(6.0), rx], "D6", 12),
+            (vec![rz(5.0), rx, sz], "D5h", 20),
+            (vec![rz(4.0) * sz, rx], "D2d", 8),
+            (vec![rz(3.0), rx, inv], "D3d", 12),
+            (vec![rx, c3_111], "T", 12),
+            (vec![rx, c3_111, inv], "Th", 24),
+            (vec![rz(4.0) * sz, c3_111], "Td", 24),
+            (vec![rz(4.0), c3_111], "O", 24),
+            (vec![rz(4.0), c3_111, inv], "Oh", 48),
+            (vec![rx, c3_111, c5], "I", 60),
+            (vec![rx, c3_111, c5, inv], "Ih", 120),
+        ];
+        for (gens, name, order) in cases {
+            let g = close(&gens);
+            assert_eq!(g.len(), order, "{name}");
+            assert_eq!(schoenflies(&g), name);
+        }
+    }
+
+    #[test]
+    fn compose_table_checks_closure() {
+        let e: &[u32] = &[0, 1, 2];
+        let r: &[u32] = &[1, 2, 0];
+        let r2: &[u32] = &[2, 0, 1];
+        let t = compose_table(&[e, r, r2]);
+        assert_eq!(t, Some(vec![0, 1, 2, 1, 2, 0, 2, 0, 1]));
+        assert_eq!(compose_table(&[e, r]), None);
+        assert_eq!(name_planar(5, 5), ("D5".into(), "D5h".into()));
+        assert_eq!(name_planar(1, 1), ("D1".into(), "C2v".into()));
+    }
+}

@@ -1,0 +1,291 @@
+//! Stage 1: consistent tolerance levels by union-find over the sorted pair distances.
+//!
+//! All pairs are sorted by distance and merged one *level* at a time (distances equal within
+//! [`TIE_REL`] form one level). The partition after a level is *consistent* when every class
+//! is a complete graph of the pairs merged so far, i.e. every two points of a class are at
+//! most the level's distance apart and every two points of different classes further. Each
+//! consistent level is a [`Grouping`]: its classes replaced by their centroids, valid for
+//! tolerances in `[distance just merged, next distance)`.
+//!
+//! Cost: `O(n² log n)` for the sort, near-constant time per merge.
+
+use glam::DVec3;
+use serde::Serialize;
+
+/// Distances equal within this relative amount are one level: sets built with exactly tied
+/// edges (the cube's triangles, the prism's pairs) must merge them together, and round-off in
+/// the input makes exact equality useless.
+pub const TIE_REL: f64 = 1e-9;
+
+/// One consistent grouping.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Grouping {
+    /// The distance merged at this level (0 for the raw set).
+    pub merge_distance: f64,
+    /// The next distance in the sorted list: the grouping holds for tolerances in
+    /// `[merge_distance, next_distance)`.
+    pub next_distance: f64,
+    /// The classes as sorted indices into the input, ordered by their smallest member.
+    pub classes: Vec<Vec<usize>>,
+    /// The centroid of each class, in the order of `classes`.
+    pub centroids: Vec<DVec3>,
+}
+
+/// Union-find with per-class node and edge counts.
+struct Dsu {
+    parent: Vec<usize>,
+    nodes: Vec<usize>,
+    edges: Vec<usize>,
+    /// Classes that are not (yet) complete graphs.
+    incomplete: usize,
+}
+
+impl Dsu {
+    fn new(n: usize) -> Self {
+        Self {
+            parent: (0..n).collect(),
+            nodes: vec![1; n],
+            edges: vec![0; n],
+            incomplete: 0,
+        }
+    }
+
+    fn find(&mut self, mut x: usize) -> usize {
+        while self.parent[x] != x {
+            self.parent[x] = self.parent[self.parent[x]];
+            x = self.parent[x];
+        }
+        x
+    }
+
+    fn complete(&self, r: usize) -> bool {
+        let m = self.nodes[r];
+        self.edges[r] == m * (m - 1) / 2
+    }
+
+    fn add_edge(&mut self, a: usize, b: usize) {
+        let (ra, rb) = (self.find(a), self.find(b));
+        if ra == rb {
+            let was = self.complete(ra);
+            self.edges[ra] += 1;
+            self.update(was, self.complete(ra));
+            return;
+        }
+        let before = usize::from(!self.complete(ra)) + usize::from(!self.complete(rb));
+        // Union by size keeps the trees shallow.
+        let (big, small) = if self.nodes[ra] >= self.nodes[rb] {
+            (ra, rb)
+        } else {
+            (rb, ra)
+        };
+        self.parent[small] = big;
+        self.nodes[big] += self.nodes[small];
+        self.edges[big] += self.edges[small] + 1;
+        let after = usize::from(!self.complete(big));
+        self.incomplete = self.incomplete + after - before;
+    }
+
+    fn update(&mut self, was_complete: bool, is_complete: bool) {
+        match (was_complete, is_complete) {
+            (true, false) => self.incomplete += 1,
+            (false, true) => self.incomplete -= 1,
+            _ => {}
+        }
+    }
+}
+
+/// Options of stage 1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroupingLimits {
+    /// Stop after this many groupings.
+    pub max_groupings: usize,
+    /// Skip groupings with fewer classes than this.
+    pub min_points: usize,
+    /// Stop at merge distances at or above this absolute length.
+    pub max_tolerance: f64,
+}
+
+/// All consistent groupings of `points` in increasing merge distance, without the trivial
+/// one-class grouping, limited by `limits`. `points` must be finite (checked by the caller).
+pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Grouping> {
+    let n = points.len();
+    let mut pairs: Vec<(f64, u32, u32)> = Vec::with_capacity(n * n.saturating_sub(1) / 2);
+    for i in 0..n {
+        for j in i + 1..n {
+            pairs.push((points[i].distance(points[j]), i as u32, j as u32));
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    let mut out = Vec::new();
+    let first = pairs.first().map_or(f64::INFINITY, |p| p.0);
+    let emit_ok = |classes: usize, lo: f64, out: &Vec<Grouping>| {
+        classes >= limits.min_points.max(2)
+            && lo < limits.max_tolerance
+            && out.len() < limits.max_groupings
+    };
+    if first > 0.0 && emit_ok(n, 0.0, &out) {
+        out.push(Grouping {
+            merge_distance: 0.0,
+            next_distance: first,
+            classes: (0..n).map(|i| vec![i]).collect(),
+            centroids: points.to_vec(),
+        });
+    }
+    let mut dsu = Dsu::new(n);
+    let mut classes = n;
+    let mut k = 0;
+    while k < pairs.len() {
+        let d0 = pairs[k].0;
+        if d0 >= limits.max_tolerance || out.len() >= limits.max_groupings {
+            break;
+        }
+        let mut end = k;
+        while end < pairs.len() && pairs[end].0 - d0 <= TIE_REL * pairs[end].0 {
+            let (_, a, b) = pairs[end];
+            if dsu.find(a as usize) != dsu.find(b as usize) {
+                classes -= 1;
+            }
+            dsu.add_edge(a as usize, b as usize);
+            end += 1;
+        }
+        k = end;
+        let Some(next) = pairs.get(k).map(|p| p.0) else {
+            break; // the last level is the trivial one-class grouping
+        };
+        if dsu.incomplete == 0 && emit_ok(classes, d0, &out) {
+            out.push(snapshot(&mut dsu, points, d0, next));
+        }
+    }
+    out
+}
+
+fn snapshot(dsu: &mut Dsu, points: &[DVec3], lo: f64, hi: f64) -> Grouping {
+    let n = points.len();
+    let mut slot = vec![usize::MAX; n];
+    let mut classes: Vec<Vec<usize>> = Vec::new();
+    for i in 0..n {
+        let r = dsu.find(i);
+        if slot[r] == usize::MAX {
+            slot[r] = classes.len();
+            classes.push(Vec::new());
+        }
+        classes[slot[r]].push(i);
+    }
+    let centroids = classes
+        .iter()
+        .map(|c| c.iter().map(|&i| points[i]).sum::<DVec3>() / c.len() as f64)
+        .collect();
+    Grouping {
+        merge_distance: lo,
+        next_distance: hi,
+        classes,
+        centroids,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn all() -> GroupingLimits {
+        GroupingLimits {
+            max_groupings: usize::MAX,
+            min_points: 2,
+            max_tolerance: f64::INFINITY,
+        }
+    }
+
+    /// Brute force: the partition at a level is consistent iff the "closer than or equal to
+    /// d" relation is already transitive (an equivalence).
+    fn brute(points: &[DVec3]) -> Vec<(f64, usize)> {
+        let n = points.len();
+        let mut ds: Vec<f64> = Vec::new();
+        for i in 0..n {
+            for j in i + 1..n {
+                ds.push(points[i].distance(points[j]));
+            }
+        }
+        ds.sort_by(f64::total_cmp);
+        ds.dedup();
+        let mut out = vec![(0.0, n)];
+        for (k, &d) in ds.iter().enumerate() {
+            if k + 1 == ds.len() {
+                break;
+            }
+            let close = |i: usize, j: usize| points[i].distance(points[j]) <= d;
+            let mut ok = true;
+            for i in 0..n {
+                for j in 0..n {
+                    for l in 0..n {
+                        if close(i, j) && close(j, l) && !close(i, l) {
+                            ok = false;
+                        }
+                    }
+                }
+            }
+            if ok {
+                let mut seen = vec![false; n];
+                let mut c = 0;
+                for i in 0..n {
+                    if !seen[i] {
+                        c += 1;
+                        for j in 0..n {
+                            if close(i, j) {
+                                seen[j] = true;
+                            }
+                        }
+                    }
+                }
+                out.push((d, c));
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn matches_transitivity_brute_force() {
+        let mut s = 12345u64;
+        let mut rnd = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..50 {
+            let pts: Vec<DVec3> = (0..7)
+                .map(|_| DVec3::new(rnd(), rnd(), rnd() * 0.3))
+                .collect();
+            let got: Vec<(f64, usize)> = consistent_groupings(&pts, all())
+                .iter()
+                .map(|g| (g.merge_distance, g.classes.len()))
+                .collect();
+            assert_eq!(got, brute(&pts));
+        }
+    }
+
+    #[test]
+    fn ties_merge_at_one_level() {
+        // An isosceles triple whose two short sides tie: merging one alone would be
+        // inconsistent, so no 2-class level may appear.
+        let pts = [
+            DVec3::ZERO,
+            DVec3::new(1.0, 0.0, 0.0),
+            DVec3::new(0.5, 0.8, 0.0),
+            DVec3::new(10.0, 0.0, 0.0),
+        ];
+        let got = consistent_groupings(&pts, all());
+        let sizes: Vec<usize> = got.iter().map(|g| g.classes.len()).collect();
+        assert_eq!(sizes, vec![4, 2]);
+        assert_eq!(got[1].classes, vec![vec![0, 1, 2], vec![3]]);
+        assert!((got[1].centroids[0] - DVec3::new(0.5, 0.8 / 3.0, 0.0)).length() < 1e-15);
+    }
+
+    #[test]
+    fn duplicates_skip_the_empty_raw_interval() {
+        let pts = [DVec3::ZERO, DVec3::ZERO, DVec3::X, DVec3::Y * 3.0];
+        let got = consistent_groupings(&pts, all());
+        assert_eq!(got[0].classes.len(), 3);
+        assert_eq!(got[0].merge_distance, 0.0);
+        assert_eq!(got[0].next_distance, 1.0);
+    }
+}

@@ -1,0 +1,609 @@
+//! Approximate symmetry detection for 2D and 3D point sets (Mills, Langbein, Marshall,
+//! Martin 2001): the tolerance is found, not given.
+//!
+//! | stage | module | what it does |
+//! |---|---|---|
+//! | 1 | [`grouping`] | union-find over the sorted pair distances: the consistent tolerance levels, each a grouping of the points into clusters replaced by their centroids |
+//! | 2 | [`search`] | the symmetries of one grouping: depth-first search over images of the reference points, isometry fit, nearest-neighbour extension |
+//! | τ | [`tolerance`] | the automatic stage-2 tolerance: the widest plateau of the symmetry count where the permutations form a group |
+//! | | [`group`] | closure, multiplication table, 2D and Schoenflies names |
+//! | | [`rectify`] | the exactly symmetric set nearest a grouping (orbit averaging) |
+//! | | [`linalg`] | 3×3 Jacobi eigen solver and best-fit orthogonal maps |
+//!
+//! The entry point is [`detect`]; results ([`ApproxResult`]) are serde-serialisable and
+//! shared by the CLI (`sym detect --approx`, `sym rectify`) and the wasm API.
+//!
+//! # What counts as a symmetry
+//! A permutation π of a grouping's points is a symmetry at tolerance τ when
+//! `|d(pᵢ,pⱼ) − d(p_π(i),p_π(j))| ≤ τ` for all pairs and it comes from an orthogonal map
+//! about the centroid (each point goes to the point nearest its image). `symmetries`
+//! counts distinct approximate isometries: permutations whose fitted maps agree within 2τ
+//! on every point count once. Planar sets count planar maps (a regular pentagon has 10).
+//!
+//! # Example
+//! ```
+//! use symcore::approx::{detect, ApproxOptions};
+//! use symcore::PointCloud;
+//! use glam::DVec2;
+//! // A slightly noisy square: one grouping, the dihedral group D4 of order 8.
+//! let cloud = PointCloud::planar([
+//!     DVec2::new(1.0, 1.01), DVec2::new(-0.99, 1.0),
+//!     DVec2::new(-1.0, -1.0), DVec2::new(1.0, -0.98),
+//! ]);
+//! let r = detect(&cloud, &ApproxOptions::default())?;
+//! assert_eq!(r.groupings[0].points, 4);
+//! assert_eq!(r.groupings[0].symmetries, 8);
+//! assert_eq!(r.groupings[0].group.name, "D4");
+//! assert_eq!(r.groupings[0].group.point_group_3d, "D4h");
+//! # Ok::<(), symcore::approx::ApproxError>(())
+//! ```
+
+pub mod group;
+pub mod grouping;
+pub mod linalg;
+pub mod rectify;
+pub mod search;
+pub mod tolerance;
+
+use crate::clock::Deadline;
+use crate::error::{GeometryError, OptionError};
+use crate::shape::{Dim, PointCloud};
+use crate::validate::MAX_COORDINATE;
+use glam::{DMat3, DVec3};
+use group::GroupInfo;
+use search::{Frame, SearchStatus};
+use serde::Serialize;
+use thiserror::Error;
+use tolerance::Plateau;
+
+/// In automatic mode the search runs up to this fraction of the grouping's median
+/// nearest-neighbour distance; beyond about half the spacing every point is within τ of
+/// two others and the count stops meaning anything.
+pub const AUTO_TOP_SPACING: f64 = 0.5;
+
+/// A 3D set whose thickness (smallest principal axis) is below this fraction of its size
+/// is planar: its symmetries are searched as planar maps and it gains its plane's mirror.
+pub const PLANAR_REL: f64 = 1e-9;
+
+/// Options of [`detect`]. `Default` gives the documented defaults.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct ApproxOptions {
+    /// Fixed stage-2 tolerance (absolute length); `None` = automatic (default).
+    pub eps: Option<f64>,
+    /// Analyse at most this many consistent groupings (default 32).
+    pub max_groupings: usize,
+    /// Skip groupings with fewer points (default 3: two points are always symmetric).
+    pub min_points: usize,
+    /// Ignore groupings whose merge distance is at or above this multiple of the set's
+    /// radius about its centroid (default 2.0, i.e. every level).
+    pub max_tolerance_rel: f64,
+    /// Deterministic work limit per grouping (search nodes; default 20 000 000).
+    pub node_limit: u64,
+    /// Wall-clock limit for the whole analysis in seconds (default none).
+    pub time_limit_s: Option<f64>,
+}
+
+impl Default for ApproxOptions {
+    fn default() -> Self {
+        Self {
+            eps: None,
+            max_groupings: 32,
+            min_points: 3,
+            max_tolerance_rel: 2.0,
+            node_limit: 20_000_000,
+            time_limit_s: None,
+        }
+    }
+}
+
+impl ApproxOptions {
+    /// Sets a fixed tolerance.
+    pub fn eps(mut self, eps: f64) -> Self {
+        self.eps = Some(eps);
+        self
+    }
+
+    /// Sets the maximum number of groupings.
+    pub fn max_groupings(mut self, n: usize) -> Self {
+        self.max_groupings = n;
+        self
+    }
+
+    /// Sets the node limit.
+    pub fn node_limit(mut self, n: u64) -> Self {
+        self.node_limit = n;
+        self
+    }
+
+    /// Sets the time limit.
+    pub fn time_limit_s(mut self, s: Option<f64>) -> Self {
+        self.time_limit_s = s;
+        self
+    }
+
+    /// Sets the minimum grouping size.
+    pub fn min_points(mut self, n: usize) -> Self {
+        self.min_points = n;
+        self
+    }
+
+    /// Checks every field; the error names the bad one.
+    pub fn validate(&self) -> Result<(), OptionError> {
+        if let Some(e) = self.eps
+            && !(e.is_finite() && e > 0.0)
+        {
+            return Err(OptionError::new("eps", e, "must be a finite length > 0"));
+        }
+        if self.max_groupings == 0 {
+            return Err(OptionError::new("max-groupings", 0, "must be at least 1"));
+        }
+        if !(self.max_tolerance_rel.is_finite() && self.max_tolerance_rel > 0.0) {
+            return Err(OptionError::new(
+                "max-tolerance-rel",
+                self.max_tolerance_rel,
+                "must be a finite number > 0",
+            ));
+        }
+        if self.node_limit == 0 {
+            return Err(OptionError::new("node-limit", 0, "must be at least 1"));
+        }
+        if let Some(t) = self.time_limit_s
+            && !(t.is_finite() && t > 0.0)
+        {
+            return Err(OptionError::new(
+                "time-limit",
+                t,
+                "must be a finite number of seconds > 0",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Why [`detect`] refused its input.
+#[derive(Clone, Debug, PartialEq, Error)]
+#[non_exhaustive]
+pub enum ApproxError {
+    /// Fewer than two points.
+    #[error("{count} point(s): approximate symmetry needs at least 2")]
+    TooFewPoints {
+        /// Points given.
+        count: usize,
+    },
+    /// A coordinate is NaN or infinite.
+    #[error("point {index}: coordinate is not finite")]
+    NonFinite {
+        /// Index of the point.
+        index: usize,
+    },
+    /// A coordinate is too large for squared distances.
+    #[error("point {index}: |coordinate| = {value:e} exceeds {MAX_COORDINATE:e}")]
+    TooLarge {
+        /// Index of the point.
+        index: usize,
+        /// The magnitude.
+        value: f64,
+    },
+    /// All points coincide.
+    #[error("all points coincide: the set has zero extent")]
+    ZeroExtent,
+    /// An option is absurd.
+    #[error(transparent)]
+    Option(#[from] OptionError),
+}
+
+impl From<ApproxError> for crate::Error {
+    fn from(e: ApproxError) -> Self {
+        match e {
+            ApproxError::TooFewPoints { count } => GeometryError::TooFewVertices {
+                ring: 0,
+                count,
+                min: 2,
+                what: "point set",
+            }
+            .into(),
+            ApproxError::NonFinite { index } => GeometryError::NonFinite {
+                ring: 0,
+                vertex: index,
+            }
+            .into(),
+            ApproxError::TooLarge { index, value } => GeometryError::TooLarge {
+                ring: 0,
+                vertex: index,
+                value,
+                limit: MAX_COORDINATE,
+            }
+            .into(),
+            ApproxError::ZeroExtent => GeometryError::ZeroExtent.into(),
+            ApproxError::Option(o) => o.into(),
+        }
+    }
+}
+
+/// Whether an analysis ran to the end.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// Every grouping was fully analysed.
+    Complete,
+    /// A node limit cut some search short: results are what was found.
+    NodeLimit,
+    /// The time limit passed: results are what was found, later groupings may be missing.
+    TimeLimit,
+}
+
+/// One symmetry: a permutation with its fitted map.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Isometry {
+    /// Index into the grouping's `permutations`.
+    pub permutation: usize,
+    /// The orthogonal map about the grouping's centroid, row-major, in input coordinates.
+    pub matrix: [[f64; 3]; 3],
+    /// Determinant +1 (rotation) or −1.
+    pub proper: bool,
+    /// Largest change of a pairwise distance under the permutation.
+    pub pair_deviation: f64,
+    /// Largest distance between a mapped point and its partner.
+    pub residual_max: f64,
+    /// Root-mean-square of the same.
+    pub residual_rms: f64,
+    /// Which distinct isometry this is (permutations whose maps agree within 2τ share it).
+    pub class: usize,
+}
+
+/// The analysis of one consistent grouping.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GroupingResult {
+    /// Number of points (clusters) in the grouping.
+    pub points: usize,
+    /// Number of distinct approximate isometries.
+    pub symmetries: usize,
+    /// Stage-1 interval `[merge distance, next distance)`.
+    pub tolerance: [f64; 2],
+    /// The stage-2 tolerance used.
+    pub eps: f64,
+    /// `"auto"` or `"fixed"`.
+    pub eps_source: &'static str,
+    /// The plateau of the count the automatic tolerance lies on (`None` when fixed).
+    pub eps_plateau: Option<[f64; 2]>,
+    /// The clusters, as sorted indices into the input.
+    pub classes: Vec<Vec<usize>>,
+    /// Cluster centroids (the grouping's points).
+    pub centroids: Vec<DVec3>,
+    /// Symmetry permutations: `p[i]` is where point `i` goes. Identity first.
+    pub permutations: Vec<Vec<usize>>,
+    /// One fitted map per permutation.
+    pub isometries: Vec<Isometry>,
+    /// Group order, names, proper/improper counts.
+    pub group: GroupInfo,
+    /// Whether the permutations form a group (tolerance effects can break closure).
+    pub closed: bool,
+    /// The exactly symmetric set nearest the grouping (`None` if not closed).
+    pub rectified: Option<Vec<DVec3>>,
+    /// The count-versus-tolerance curve: which count holds over which range.
+    pub sweep: Vec<Plateau>,
+    /// Search work (nodes).
+    pub nodes: u64,
+    /// Whether the search finished.
+    pub search_status: SearchStatus,
+}
+
+/// Everything [`detect`] found.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ApproxResult {
+    /// 2 or 3.
+    pub dim: u8,
+    /// Consistent groupings in increasing merge distance.
+    pub groupings: Vec<GroupingResult>,
+    /// Complete, or which limit was hit.
+    pub status: Status,
+    /// Elapsed time.
+    pub time_ms: f64,
+}
+
+impl ApproxResult {
+    /// The default grouping for rectification: among the groupings that keep the most
+    /// points and have more than the identity, the one with the largest group; else the
+    /// first grouping.
+    pub fn default_grouping(&self) -> Option<usize> {
+        let symmetric: Vec<usize> = (0..self.groupings.len())
+            .filter(|&k| self.groupings[k].symmetries > 1 && self.groupings[k].closed)
+            .collect();
+        let most = symmetric.iter().map(|&k| self.groupings[k].points).max()?;
+        symmetric
+            .into_iter()
+            .filter(|&k| self.groupings[k].points == most)
+            .max_by(|&a, &b| {
+                self.groupings[a]
+                    .symmetries
+                    .cmp(&self.groupings[b].symmetries)
+                    .then(b.cmp(&a))
+            })
+            .or(if self.groupings.is_empty() {
+                None
+            } else {
+                Some(0)
+            })
+    }
+}
+
+fn check_points(cloud: &PointCloud) -> Result<f64, ApproxError> {
+    let pts = &cloud.points;
+    if pts.len() < 2 {
+        return Err(ApproxError::TooFewPoints { count: pts.len() });
+    }
+    for (index, p) in pts.iter().enumerate() {
+        if !p.is_finite() {
+            return Err(ApproxError::NonFinite { index });
+        }
+        let value = p.abs().max_element();
+        if value > MAX_COORDINATE {
+            return Err(ApproxError::TooLarge { index, value });
+        }
+    }
+    let c = pts.iter().sum::<DVec3>() / pts.len() as f64;
+    let radius = pts.iter().map(|p| p.distance(c)).fold(0.0, f64::max);
+    if radius == 0.0 {
+        return Err(ApproxError::ZeroExtent);
+    }
+    Ok(radius)
+}
+
+/// Finds the consistent groupings of a point set and the approximate symmetries of each.
+///
+/// # Errors
+/// [`ApproxError`] for fewer than 2 points, non-finite or huge coordinates, coincident
+/// points and absurd options. Hitting a node or time limit is not an error: see
+/// [`ApproxResult::status`].
+pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, ApproxError> {
+    opts.validate()?;
+    let radius = check_points(cloud)?;
+    let deadline = Deadline::new(opts.time_limit_s);
+    let pts: Vec<DVec3> = match cloud.dim {
+        Dim::Two => cloud
+            .points
+            .iter()
+            .map(|p| p.truncate().extend(0.0))
+            .collect(),
+        Dim::Three => cloud.points.clone(),
+    };
+    let limits = grouping::GroupingLimits {
+        max_groupings: opts.max_groupings,
+        min_points: opts.min_points,
+        max_tolerance: opts.max_tolerance_rel * radius,
+    };
+    let groupings = grouping::consistent_groupings(&pts, limits);
+    let mut status = Status::Complete;
+    let mut out = Vec::with_capacity(groupings.len());
+    for g in groupings {
+        if deadline.expired() {
+            status = Status::TimeLimit;
+            break;
+        }
+        let r = analyse(&g, cloud.dim, opts, &deadline);
+        match r.search_status {
+            SearchStatus::Complete => {}
+            SearchStatus::NodeLimit if status == Status::Complete => status = Status::NodeLimit,
+            SearchStatus::NodeLimit => {}
+            SearchStatus::TimeLimit => status = Status::TimeLimit,
+        }
+        out.push(r);
+    }
+    Ok(ApproxResult {
+        dim: match cloud.dim {
+            Dim::Two => 2,
+            Dim::Three => 3,
+        },
+        groupings: out,
+        status,
+        time_ms: deadline.elapsed_ms(),
+    })
+}
+
+/// The working frame: centroid, basis (columns; the third is the normal when planar),
+/// and whether the set is planar.
+fn working_basis(x: &[DVec3], dim: Dim) -> (DMat3, bool) {
+    if dim == Dim::Two {
+        return (DMat3::IDENTITY, true);
+    }
+    let mut cov = DMat3::ZERO;
+    for p in x {
+        cov += linalg::outer(*p, *p);
+    }
+    let (vals, vecs) = linalg::sym_eigen(cov);
+    let planar = vals[2].max(0.0).sqrt() <= PLANAR_REL * vals[0].max(0.0).sqrt();
+    if !planar {
+        return (DMat3::IDENTITY, false);
+    }
+    // A right-handed basis so that planar proper maps stay proper in 3D.
+    let (u, v) = (vecs.x_axis, vecs.y_axis);
+    (DMat3::from_cols(u, v, u.cross(v)), true)
+}
+
+fn analyse(
+    g: &grouping::Grouping,
+    dim: Dim,
+    opts: &ApproxOptions,
+    deadline: &Deadline,
+) -> GroupingResult {
+    let m = g.centroids.len();
+    let c = g.centroids.iter().sum::<DVec3>() / m as f64;
+    let centred: Vec<DVec3> = g.centroids.iter().map(|p| *p - c).collect();
+    let (basis, planar) = working_basis(&centred, dim);
+    let local: Vec<DVec3> = centred
+        .iter()
+        .map(|p| {
+            let q = basis.transpose() * *p;
+            if planar { DVec3::new(q.x, q.y, 0.0) } else { q }
+        })
+        .collect();
+    let frame = Frame::new(local, planar);
+    let top = opts.eps.unwrap_or(AUTO_TOP_SPACING * frame.spacing);
+    let outcome = search::search(
+        &frame,
+        top,
+        search::Limits {
+            node_limit: opts.node_limit,
+            deadline,
+        },
+    );
+    let mut by_dev: Vec<usize> = (0..outcome.found.len()).collect();
+    by_dev.sort_by(|&a, &b| {
+        outcome.found[a]
+            .pair_dev
+            .total_cmp(&outcome.found[b].pair_dev)
+            .then(a.cmp(&b))
+    });
+    let devs: Vec<f64> = by_dev.iter().map(|&k| outcome.found[k].pair_dev).collect();
+    let perms_by_dev: Vec<&[u32]> = by_dev
+        .iter()
+        .map(|&k| outcome.found[k].perm.as_slice())
+        .collect();
+    let mut sweep = tolerance::plateaus(&devs, top);
+    let (eps, plateau) = match opts.eps {
+        Some(e) => (e, None),
+        None => match tolerance::choose(&mut sweep, &perms_by_dev) {
+            Some((k, _)) => (tolerance::position(&sweep[k]), Some(sweep[k].tolerance)),
+            None => (top, None),
+        },
+    };
+    // The symmetries at eps, identity first then lexicographic (the search's order).
+    let chosen: Vec<usize> = (0..outcome.found.len())
+        .filter(|&k| outcome.found[k].pair_dev <= eps)
+        .collect();
+    let perms: Vec<&[u32]> = chosen
+        .iter()
+        .map(|&k| outcome.found[k].perm.as_slice())
+        .collect();
+    let table = group::compose_table(&perms);
+    let qs: Vec<DMat3> = chosen.iter().map(|&k| outcome.found[k].q).collect();
+    let classes = isometry_classes(&frame, &qs, eps);
+    let n_classes = classes.iter().copied().max().map_or(0, |k| k + 1);
+    let to_input = |q: DMat3| basis * q * basis.transpose();
+    let isometries: Vec<Isometry> = chosen
+        .iter()
+        .enumerate()
+        .map(|(idx, &k)| {
+            let f = &outcome.found[k];
+            let q = to_input(f.q);
+            Isometry {
+                permutation: idx,
+                matrix: rows(q),
+                proper: q.determinant() > 0.0,
+                pair_deviation: f.pair_dev,
+                residual_max: f.res_max,
+                residual_rms: f.res_rms,
+                class: classes[idx],
+            }
+        })
+        .collect();
+    let group = group_info(&qs, &classes, n_classes, planar, dim);
+    let rectified = table.as_ref().map(|t| {
+        let exact = rectify::exact_representation(&qs, t);
+        rectify::orbit_average(&frame.pts, &perms, &exact)
+            .into_iter()
+            .map(|p| c + basis * p)
+            .collect()
+    });
+    GroupingResult {
+        points: m,
+        symmetries: n_classes,
+        tolerance: [g.merge_distance, g.next_distance],
+        eps,
+        eps_source: if opts.eps.is_some() { "fixed" } else { "auto" },
+        eps_plateau: plateau,
+        classes: g.classes.clone(),
+        centroids: g.centroids.clone(),
+        permutations: perms
+            .iter()
+            .map(|p| p.iter().map(|&j| j as usize).collect())
+            .collect(),
+        isometries,
+        group,
+        closed: table.is_some(),
+        rectified,
+        sweep,
+        nodes: outcome.nodes,
+        search_status: outcome.status,
+    }
+}
+
+fn rows(q: DMat3) -> [[f64; 3]; 3] {
+    let r = q.transpose();
+    [
+        r.x_axis.to_array(),
+        r.y_axis.to_array(),
+        r.z_axis.to_array(),
+    ]
+}
+
+/// Class index per map: maps agreeing within `2 eps` on every point share a class
+/// (first-come order, so the identity is class 0).
+fn isometry_classes(frame: &Frame, qs: &[DMat3], eps: f64) -> Vec<usize> {
+    let far = frame
+        .pts
+        .iter()
+        .copied()
+        .max_by(|a, b| a.length_squared().total_cmp(&b.length_squared()))
+        .unwrap_or(DVec3::ZERO);
+    let mut rep: Vec<usize> = Vec::new();
+    let mut class = Vec::with_capacity(qs.len());
+    for (k, q) in qs.iter().enumerate() {
+        let same = rep.iter().position(|&r| {
+            let d = |p: DVec3| (*q * p - qs[r] * p).length();
+            d(far) <= 2.0 * eps && frame.pts.iter().all(|&p| d(p) <= 2.0 * eps)
+        });
+        match same {
+            Some(c) => class.push(c),
+            None => {
+                class.push(rep.len());
+                rep.push(k);
+            }
+        }
+    }
+    class
+}
+
+fn group_info(
+    qs: &[DMat3],
+    classes: &[usize],
+    n_classes: usize,
+    planar: bool,
+    dim: Dim,
+) -> GroupInfo {
+    // One map per distinct isometry.
+    let mut reps: Vec<DMat3> = Vec::with_capacity(n_classes);
+    for c in 0..n_classes {
+        if let Some(k) = classes.iter().position(|&x| x == c) {
+            reps.push(qs[k]);
+        }
+    }
+    let proper2 = reps.iter().filter(|q| q.determinant() > 0.0).count();
+    if planar {
+        let (name2, name3) = group::name_planar(proper2, reps.len() - proper2);
+        return GroupInfo {
+            name: if dim == Dim::Two {
+                name2
+            } else {
+                name3.clone()
+            },
+            order: reps.len(),
+            point_group_3d: name3,
+            order_3d: 2 * reps.len(),
+            proper: reps.len(),
+            improper: reps.len(),
+        };
+    }
+    GroupInfo {
+        name: group::schoenflies(&reps),
+        order: reps.len(),
+        point_group_3d: group::schoenflies(&reps),
+        order_3d: reps.len(),
+        proper: proper2,
+        improper: reps.len() - proper2,
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,96 @@
+//! Rectification: the exactly symmetric point set nearest a grouping.
+//!
+//! The fitted maps `Q_g` of a closed set of permutations are only approximately a group. They
+//! are first made an exact representation by averaging, `Q_g ← polar((1/|G|) Σ_h Q_{gh} Q_hᵀ)`,
+//! repeated until it stops changing (the fixed points are exactly the representations of
+//! the group; convergence is quadratic). Then every point is replaced by the average of its
+//! aligned orbit, `rᵢ = (1/|G|) Σ_g Q_gᵀ x_{π_g(i)}`, which satisfies `r_{π_k(i)} = Q_k rᵢ`
+//! exactly for every `k`: the rectified set has the group as exact symmetries.
+
+use super::linalg::best_orthogonal;
+use glam::{DMat3, DVec3};
+
+/// Averaging rounds; each squares the error, so 8 rounds reach round-off from any
+/// reasonable start.
+const ROUNDS: usize = 8;
+
+/// Turns approximate maps into an exact representation of the group given by `table`
+/// (`table[a * k + b]` = index of `a ∘ b`).
+pub fn exact_representation(qs: &[DMat3], table: &[usize]) -> Vec<DMat3> {
+    let k = qs.len();
+    let mut cur = qs.to_vec();
+    for _ in 0..ROUNDS {
+        let mut next = Vec::with_capacity(k);
+        let mut change: f64 = 0.0;
+        for g in 0..k {
+            let mut acc = DMat3::ZERO;
+            for h in 0..k {
+                acc += cur[table[g * k + h]] * cur[h].transpose();
+            }
+            let q = best_orthogonal(acc * (1.0 / k as f64));
+            change = change.max(
+                (q - cur[g])
+                    .to_cols_array()
+                    .iter()
+                    .fold(0.0, |a, d| a.max(d.abs())),
+            );
+            next.push(q);
+        }
+        cur = next;
+        if change < 1e-15 {
+            break;
+        }
+    }
+    cur
+}
+
+/// Orbit averages of the centred points `x` under the exact maps `qs` and their
+/// permutations.
+pub fn orbit_average(x: &[DVec3], perms: &[&[u32]], qs: &[DMat3]) -> Vec<DVec3> {
+    let k = perms.len().max(1) as f64;
+    (0..x.len())
+        .map(|i| {
+            perms
+                .iter()
+                .zip(qs)
+                .map(|(p, q)| q.transpose() * x[p[i] as usize])
+                .sum::<DVec3>()
+                / k
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::approx::group::compose_table;
+
+    #[test]
+    fn rectified_square_is_exactly_symmetric() {
+        // A noisy square with its rotation group C4.
+        let x = [
+            DVec3::new(1.02, 0.0, 0.0),
+            DVec3::new(0.01, 0.97, 0.0),
+            DVec3::new(-1.0, 0.03, 0.0),
+            DVec3::new(0.0, -1.01, 0.0),
+        ];
+        let perms: Vec<Vec<u32>> = (0..4u32)
+            .map(|s| (0..4u32).map(|i| (i + s) % 4).collect())
+            .collect();
+        let refs: Vec<&[u32]> = perms.iter().map(|p| p.as_slice()).collect();
+        let qs: Vec<DMat3> = (0..4)
+            .map(|s| {
+                DMat3::from_rotation_z(s as f64 * std::f64::consts::FRAC_PI_2 + 0.01 * s as f64)
+            })
+            .collect();
+        let table = compose_table(&refs).unwrap_or_default();
+        let exact = exact_representation(&qs, &table);
+        let r = orbit_average(&x, &refs, &exact);
+        for (g, p) in refs.iter().enumerate() {
+            for i in 0..4 {
+                assert!((exact[g] * r[i] - r[p[i] as usize]).length() < 1e-12);
+            }
+        }
+        assert!((r[0].length() - 1.0).abs() < 0.03);
+    }
+}

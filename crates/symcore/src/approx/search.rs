@@ -1,0 +1,630 @@
+//! Stage 2: the symmetries of one grouping (the proto-symmetry search).
+//!
+//! The points are ordered as reference points: the centroid `c` (fixed by every symmetry),
+//! the point farthest from it, the point making the largest triangle with those two, and in
+//! 3D the point making the largest tetrahedron. A depth-first search tries every image of the
+//! reference points that keeps all their pairwise distances (and their distances to `c`)
+//! within the tolerance τ. Each complete assignment fixes an orthogonal map `Q` about `c`
+//! (in 3D the orthogonal polar factor, proper or improper; in 2D both handednesses are tried);
+//! every point is then sent to the nearest point of its image (spade's Delaunay
+//! nearest-neighbour query in 2D, a uniform grid in 3D), the result must be a bijection
+//! (a small augmenting-path matching repairs near ties), `Q` is refitted by least squares on
+//! all points and the match redone until it is stable. The permutation is kept if every
+//! pairwise distance is preserved within τ.
+//!
+//! One search at the top of a tolerance range finds every permutation any smaller tolerance
+//! would find, with its *pair deviation* `max |d(pᵢ,pⱼ) − d(p_π(i),p_π(j))|`; the automatic
+//! tolerance ([`super::tolerance`]) reads the whole count-versus-tolerance curve from it.
+
+use super::linalg::{best_orthogonal, best_orthogonal_2d, outer};
+use crate::clock::Deadline;
+use glam::{DMat3, DVec3};
+use spade::{DelaunayTriangulation, HasPosition, Point2};
+use std::collections::HashMap;
+
+/// The image of a point must lie within this many tolerances of its match: the frame fit
+/// from three or four reference points can be off by a few τ at the far side of the set.
+pub const MATCH_RADIUS_TAUS: f64 = 3.0;
+
+/// Refit-and-rematch rounds after the frame fit; the match is stable after one or two.
+const REFIT_ROUNDS: usize = 3;
+
+/// Why a search stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SearchStatus {
+    /// Every branch was explored.
+    Complete,
+    /// The deterministic node limit was reached; the result is what was found so far.
+    NodeLimit,
+    /// The time limit passed; the result is what was found so far.
+    TimeLimit,
+}
+
+/// The points of one grouping in the working frame.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    /// Points relative to their centroid, in the working basis (z = 0 when planar).
+    pub pts: Vec<DVec3>,
+    /// Whether the search is planar (2D input, or a 3D set lying in a plane).
+    pub planar: bool,
+    /// Row-major distance matrix.
+    pub dist: Vec<f64>,
+    /// The largest distance from the centroid.
+    pub radius: f64,
+    /// The median nearest-neighbour distance (the typical point spacing).
+    pub spacing: f64,
+}
+
+impl Frame {
+    /// Builds the frame from centred points.
+    pub fn new(pts: Vec<DVec3>, planar: bool) -> Self {
+        let m = pts.len();
+        let mut dist = vec![0.0; m * m];
+        for i in 0..m {
+            for j in i + 1..m {
+                let d = pts[i].distance(pts[j]);
+                dist[i * m + j] = d;
+                dist[j * m + i] = d;
+            }
+        }
+        let radius = pts.iter().map(|p| p.length()).fold(0.0, f64::max);
+        let mut nn: Vec<f64> = (0..m)
+            .map(|i| {
+                (0..m)
+                    .filter(|&j| j != i)
+                    .map(|j| dist[i * m + j])
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect();
+        nn.sort_by(f64::total_cmp);
+        let spacing = nn
+            .get(m / 2)
+            .copied()
+            .filter(|d| d.is_finite())
+            .unwrap_or(radius);
+        Self {
+            pts,
+            planar,
+            dist,
+            radius,
+            spacing,
+        }
+    }
+
+    fn d(&self, i: usize, j: usize) -> f64 {
+        self.dist[i * self.pts.len() + j]
+    }
+
+    /// `max |d(i,j) − d(π i, π j)|` over all pairs.
+    pub fn pair_deviation(&self, perm: &[u32], stop_above: f64) -> f64 {
+        let m = self.pts.len();
+        let mut worst: f64 = 0.0;
+        for i in 0..m {
+            let pi = perm[i] as usize;
+            let row = &self.dist[i * m..(i + 1) * m];
+            let prow = &self.dist[pi * m..(pi + 1) * m];
+            for j in i + 1..m {
+                let dev = (row[j] - prow[perm[j] as usize]).abs();
+                worst = worst.max(dev);
+            }
+            if worst > stop_above {
+                return worst;
+            }
+        }
+        worst
+    }
+}
+
+/// One permutation found, with its fitted map.
+#[derive(Clone, Debug)]
+pub struct Found {
+    /// `perm[i]` is the index point `i` maps to.
+    pub perm: Vec<u32>,
+    /// The least-squares orthogonal map in the working frame.
+    pub q: DMat3,
+    /// Largest pairwise-distance change.
+    pub pair_dev: f64,
+    /// Largest `|Q xᵢ − x_π(i)|`.
+    pub res_max: f64,
+    /// Root-mean-square of the same.
+    pub res_rms: f64,
+}
+
+/// What a search returns.
+#[derive(Clone, Debug)]
+pub struct Outcome {
+    /// Distinct permutations, identity first then lexicographic.
+    pub found: Vec<Found>,
+    /// Work done (DFS nodes plus nearest-neighbour queries).
+    pub nodes: u64,
+    /// Whether it finished.
+    pub status: SearchStatus,
+}
+
+#[derive(Clone, Copy)]
+struct Vtx {
+    p: Point2<f64>,
+    idx: u32,
+}
+
+impl HasPosition for Vtx {
+    type Scalar = f64;
+    fn position(&self) -> Point2<f64> {
+        self.p
+    }
+}
+
+/// Nearest-neighbour and radius queries.
+struct Index {
+    cell: f64,
+    planar: bool,
+    grid: HashMap<(i64, i64, i64), Vec<u32>>,
+    delaunay: Option<DelaunayTriangulation<Vtx>>,
+}
+
+impl Index {
+    fn new(pts: &[DVec3], planar: bool, spacing: f64) -> Self {
+        // Cells about one typical point spacing: O(1) points per cell, O(1) cells per query.
+        let cell = spacing.max(f64::MIN_POSITIVE);
+        let mut grid: HashMap<(i64, i64, i64), Vec<u32>> = HashMap::new();
+        for (i, p) in pts.iter().enumerate() {
+            grid.entry(key(*p, cell)).or_default().push(i as u32);
+        }
+        let delaunay = if planar {
+            let v: Vec<Vtx> = pts
+                .iter()
+                .enumerate()
+                .map(|(i, p)| Vtx {
+                    p: Point2::new(p.x, p.y),
+                    idx: i as u32,
+                })
+                .collect();
+            DelaunayTriangulation::<Vtx>::bulk_load_stable(v).ok()
+        } else {
+            None
+        };
+        Self {
+            cell,
+            planar,
+            grid,
+            delaunay,
+        }
+    }
+
+    /// Visits the cells at Chebyshev distance exactly `s` from cell `k`.
+    fn shell(&self, k: (i64, i64, i64), s: i64, mut f: impl FnMut(&[u32])) {
+        let zr = if self.planar { 0 } else { s };
+        for dx in -s..=s {
+            for dy in -s..=s {
+                for dz in -zr..=zr {
+                    if dx.abs().max(dy.abs()).max(dz.abs()) != s {
+                        continue;
+                    }
+                    if let Some(v) = self.grid.get(&(k.0 + dx, k.1 + dy, k.2 + dz)) {
+                        f(v);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Indices within `r` of `y`, sorted by distance then index.
+    fn within(&self, pts: &[DVec3], y: DVec3, r: f64, out: &mut Vec<(f64, u32)>) {
+        out.clear();
+        let k = key(y, self.cell);
+        let reach = ((r / self.cell).ceil() as i64).clamp(1, 1 << 20);
+        for s in 0..=reach {
+            self.shell(k, s, |v| {
+                for &j in v {
+                    let d = pts[j as usize].distance(y);
+                    if d <= r {
+                        out.push((d, j));
+                    }
+                }
+            });
+        }
+        out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    }
+
+    fn nearest(&self, pts: &[DVec3], y: DVec3, r: f64) -> Option<u32> {
+        if let Some(dt) = &self.delaunay {
+            let h = dt.nearest_neighbor(Point2::new(y.x, y.y))?;
+            let j = h.data().idx;
+            return (pts[j as usize].distance(y) <= r).then_some(j);
+        }
+        let k = key(y, self.cell);
+        let reach = ((r / self.cell).ceil() as i64).clamp(1, 1 << 20);
+        let mut best: Option<(f64, u32)> = None;
+        for s in 0..=reach {
+            self.shell(k, s, |v| {
+                for &j in v {
+                    let d = pts[j as usize].distance(y);
+                    if d <= r && best.is_none_or(|b| (d, j) < b) {
+                        best = Some((d, j));
+                    }
+                }
+            });
+            // Cells further out are at least s·cell away.
+            if best.is_some_and(|b| b.0 <= s as f64 * self.cell) {
+                break;
+            }
+        }
+        best.map(|b| b.1)
+    }
+}
+
+fn key(p: DVec3, cell: f64) -> (i64, i64, i64) {
+    let f = |v: f64| (v / cell).floor().clamp(-1e15, 1e15) as i64;
+    (f(p.x), f(p.y), f(p.z))
+}
+
+/// Limits for one search.
+#[derive(Clone, Copy, Debug)]
+pub struct Limits<'a> {
+    /// Deterministic work limit.
+    pub node_limit: u64,
+    /// Wall-clock limit.
+    pub deadline: &'a Deadline,
+}
+
+struct Searcher<'a> {
+    f: &'a Frame,
+    tau: f64,
+    match_r: f64,
+    index: Index,
+    refs: Vec<usize>,
+    bands: Vec<Vec<usize>>,
+    /// Rows of the distance matrix sorted by distance, built on first use.
+    rows: Vec<Option<Vec<(f64, u32)>>>,
+    nodes: u64,
+    limits: Limits<'a>,
+    status: SearchStatus,
+    seen: HashMap<Vec<u32>, ()>,
+    found: Vec<Found>,
+    buf: Vec<(f64, u32)>,
+}
+
+/// Finds every permutation of the frame's points that preserves all pairwise distances
+/// within `tau` and comes from an orthogonal map about the centroid.
+pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
+    let m = f.pts.len();
+    let refs = reference_points(f);
+    let match_r = MATCH_RADIUS_TAUS * tau;
+    let index = Index::new(&f.pts, f.planar, f.spacing);
+    let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
+    by_norm.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let bands = refs
+        .iter()
+        .map(|&r| {
+            let nr = f.pts[r].length();
+            let lo = by_norm.partition_point(|e| e.0 < nr - tau);
+            let hi = by_norm.partition_point(|e| e.0 <= nr + tau);
+            let mut v: Vec<usize> = by_norm[lo..hi].iter().map(|e| e.1).collect();
+            v.sort_unstable();
+            v
+        })
+        .collect();
+    let mut s = Searcher {
+        f,
+        tau,
+        match_r,
+        index,
+        refs,
+        bands,
+        rows: vec![None; m],
+        nodes: 0,
+        limits,
+        status: SearchStatus::Complete,
+        seen: HashMap::new(),
+        found: Vec::new(),
+        buf: Vec::new(),
+    };
+    let mut images = Vec::with_capacity(4);
+    s.dfs(&mut images);
+    let mut found = s.found;
+    found.sort_by(|a, b| a.perm.cmp(&b.perm));
+    Outcome {
+        found,
+        nodes: s.nodes,
+        status: s.status,
+    }
+}
+
+/// Farthest point, largest triangle, largest tetrahedron (skipping degenerate ones).
+fn reference_points(f: &Frame) -> Vec<usize> {
+    let argmax = |score: &dyn Fn(DVec3) -> f64| {
+        let mut best = (0usize, f64::NEG_INFINITY);
+        for (i, p) in f.pts.iter().enumerate() {
+            let s = score(*p);
+            if s > best.1 {
+                best = (i, s);
+            }
+        }
+        best
+    };
+    let (r1, n1) = argmax(&|p| p.length());
+    let mut refs = vec![r1];
+    let a = f.pts[r1];
+    let (r2, area) = argmax(&|p| a.cross(p).length());
+    if area <= 1e-9 * n1 * n1 {
+        return refs;
+    }
+    refs.push(r2);
+    if !f.planar {
+        let b = f.pts[r2];
+        let (r3, vol) = argmax(&|p| a.cross(b).dot(p).abs());
+        if vol > 1e-9 * n1 * n1 * n1 {
+            refs.push(r3);
+        }
+    }
+    refs
+}
+
+impl Searcher<'_> {
+    fn tick(&mut self, work: u64) -> bool {
+        if self.status != SearchStatus::Complete {
+            return false;
+        }
+        self.nodes += work;
+        if self.nodes >= self.limits.node_limit {
+            self.status = SearchStatus::NodeLimit;
+            return false;
+        }
+        if self.nodes % 4096 < work && self.limits.deadline.expired() {
+            self.status = SearchStatus::TimeLimit;
+            return false;
+        }
+        true
+    }
+
+    fn dfs(&mut self, images: &mut Vec<usize>) {
+        let level = images.len();
+        if level == self.refs.len() {
+            self.complete(images);
+            return;
+        }
+        let r = self.refs[level];
+        let cands: Vec<usize> = if level == 0 {
+            self.bands[0].clone()
+        } else {
+            // Candidates at the right distance from the first image, from its sorted row.
+            let j0 = images[0];
+            let target = self.f.d(r, self.refs[0]);
+            let m = self.f.pts.len() as u64;
+            if self.rows[j0].is_none() {
+                if !self.tick(m) {
+                    return;
+                }
+                let mut row: Vec<(f64, u32)> = (0..self.f.pts.len())
+                    .map(|k| (self.f.d(j0, k), k as u32))
+                    .collect();
+                row.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                self.rows[j0] = Some(row);
+            }
+            let row = self.rows[j0].as_deref().unwrap_or(&[]);
+            let lo = row.partition_point(|e| e.0 < target - self.tau);
+            let hi = row.partition_point(|e| e.0 <= target + self.tau);
+            let nr = self.f.pts[r].length();
+            row[lo..hi]
+                .iter()
+                .map(|e| e.1 as usize)
+                .filter(|&j| (self.f.pts[j].length() - nr).abs() <= self.tau)
+                .collect()
+        };
+        for j in cands {
+            if !self.tick(1) {
+                return;
+            }
+            if images.contains(&j) {
+                continue;
+            }
+            let ok = (1..level)
+                .all(|l| (self.f.d(j, images[l]) - self.f.d(r, self.refs[l])).abs() <= self.tau);
+            if ok {
+                images.push(j);
+                self.dfs(images);
+                images.pop();
+            }
+        }
+    }
+
+    /// Whether `j` can be the image of `i` given the reference images: distances to the
+    /// centroid and to every reference point kept within τ.
+    fn admissible(&self, i: usize, j: usize, images: &[usize]) -> bool {
+        (self.f.pts[i].length() - self.f.pts[j].length()).abs() <= self.tau
+            && self
+                .refs
+                .iter()
+                .zip(images)
+                .all(|(&r, &img)| (self.f.d(i, r) - self.f.d(j, img)).abs() <= self.tau)
+    }
+
+    fn complete(&mut self, images: &[usize]) {
+        let pairs: Vec<(DVec3, DVec3)> = self
+            .refs
+            .iter()
+            .zip(images)
+            .map(|(&r, &j)| (self.f.pts[r], self.f.pts[j]))
+            .collect();
+        let qs: Vec<DMat3> = if self.f.planar {
+            vec![
+                best_orthogonal_2d(pairs.iter().copied(), true),
+                best_orthogonal_2d(pairs.iter().copied(), false),
+            ]
+        } else if pairs.len() == 3 {
+            let mut mm = DMat3::ZERO;
+            for (x, y) in &pairs {
+                mm += outer(*y, *x);
+            }
+            vec![best_orthogonal(mm)]
+        } else {
+            // A degenerate 3D set (collinear) is handled as planar by the caller; with
+            // fewer than three references nothing sensible can be fitted here.
+            Vec::new()
+        };
+        for q in qs {
+            self.try_map(q, images);
+        }
+    }
+
+    fn try_map(&mut self, mut q: DMat3, images: &[usize]) {
+        let mut perm = None;
+        for _ in 0..REFIT_ROUNDS {
+            let Some(p) = self.extend(q, images) else {
+                return;
+            };
+            let q2 = self.refit(&p);
+            let stable = perm.as_ref() == Some(&p);
+            perm = Some(p);
+            q = q2;
+            if stable {
+                break;
+            }
+        }
+        let Some(perm) = perm else {
+            return;
+        };
+        if self.seen.contains_key(&perm) {
+            return;
+        }
+        let m = self.f.pts.len() as u64;
+        if !self.tick(m * m / 16 + 1) {
+            return;
+        }
+        let dev = self.f.pair_deviation(&perm, self.tau);
+        self.seen.insert(perm.clone(), ());
+        if dev > self.tau {
+            return;
+        }
+        let (mut rmax, mut rss) = (0.0f64, 0.0);
+        for (i, &j) in perm.iter().enumerate() {
+            let r = (q * self.f.pts[i] - self.f.pts[j as usize]).length();
+            rmax = rmax.max(r);
+            rss += r * r;
+        }
+        if rmax > self.match_r {
+            return; // not close to any orthogonal map
+        }
+        self.found.push(Found {
+            perm,
+            q,
+            pair_dev: dev,
+            res_max: rmax,
+            res_rms: (rss / m as f64).sqrt(),
+        });
+    }
+
+    /// Least-squares orthogonal map for a permutation (in 2D the better handedness).
+    fn refit(&self, perm: &[u32]) -> DMat3 {
+        let pairs = perm
+            .iter()
+            .enumerate()
+            .map(|(i, &j)| (self.f.pts[i], self.f.pts[j as usize]));
+        if self.f.planar {
+            let a = best_orthogonal_2d(pairs.clone(), true);
+            let b = best_orthogonal_2d(pairs.clone(), false);
+            let err = |q: DMat3| {
+                pairs
+                    .clone()
+                    .map(|(x, y)| (q * x - y).length_squared())
+                    .sum::<f64>()
+            };
+            if err(b) < err(a) { b } else { a }
+        } else {
+            let mut mm = DMat3::ZERO;
+            for (x, y) in pairs {
+                mm += outer(y, x);
+            }
+            best_orthogonal(mm)
+        }
+    }
+
+    /// Nearest admissible images, repaired into a bijection if needed.
+    fn extend(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
+        let m = self.f.pts.len();
+        let mut perm = vec![0u32; m];
+        let mut used = vec![false; m];
+        let mut clash = false;
+        for i in 0..m {
+            if !self.tick(1) {
+                return None;
+            }
+            let y = q * self.f.pts[i];
+            let mut j = self.index.nearest(&self.f.pts, y, self.match_r);
+            if let Some(jj) = j
+                && !self.admissible(i, jj as usize, images)
+            {
+                self.index
+                    .within(&self.f.pts, y, self.match_r, &mut self.buf);
+                j = self
+                    .buf
+                    .iter()
+                    .map(|e| e.1)
+                    .find(|&k| self.admissible(i, k as usize, images));
+            }
+            let j = j?;
+            perm[i] = j;
+            if std::mem::replace(&mut used[j as usize], true) {
+                clash = true;
+            }
+        }
+        if !clash {
+            return Some(perm);
+        }
+        self.matching(q, images)
+    }
+
+    /// Kuhn's augmenting paths over the admissible candidates within the match radius,
+    /// nearest first.
+    fn matching(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
+        let m = self.f.pts.len();
+        let mut cand: Vec<Vec<u32>> = Vec::with_capacity(m);
+        for i in 0..m {
+            let y = q * self.f.pts[i];
+            self.index
+                .within(&self.f.pts, y, self.match_r, &mut self.buf);
+            let c: Vec<u32> = self
+                .buf
+                .iter()
+                .map(|e| e.1)
+                .filter(|&k| self.admissible(i, k as usize, images))
+                .collect();
+            if c.is_empty() {
+                return None;
+            }
+            cand.push(c);
+        }
+        let work: u64 = cand.iter().map(|c| c.len() as u64).sum();
+        if !self.tick(work) {
+            return None;
+        }
+        let mut owner = vec![u32::MAX; m];
+        for i in 0..m {
+            let mut visited = vec![false; m];
+            if !augment(i, &cand, &mut owner, &mut visited) {
+                return None;
+            }
+        }
+        let mut perm = vec![0u32; m];
+        for (j, &i) in owner.iter().enumerate() {
+            perm[i as usize] = j as u32;
+        }
+        Some(perm)
+    }
+}
+
+fn augment(i: usize, cand: &[Vec<u32>], owner: &mut [u32], visited: &mut [bool]) -> bool {
+    for &j in &cand[i] {
+        let j = j as usize;
+        if visited[j] {
+            continue;
+        }
+        visited[j] = true;
+        if owner[j] == u32::MAX || augment(owner[j] as usize, cand, owner, visited) {
+            owner[j] = i as u32;
+            return true;
+        }
+    }
+    false
+}

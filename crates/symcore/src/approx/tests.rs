@@ -1,0 +1,100 @@
+//! Unit tests of the entry point: errors, degenerate inputs, determinism.
+
+use super::*;
+use glam::DVec2;
+
+fn square() -> PointCloud {
+    PointCloud::planar([
+        DVec2::new(1.0, 1.0),
+        DVec2::new(-1.0, 1.0),
+        DVec2::new(-1.0, -1.0),
+        DVec2::new(1.0, -1.0),
+    ])
+}
+
+#[test]
+fn bad_inputs_are_typed_errors() {
+    let one = PointCloud::planar([DVec2::ZERO]);
+    assert_eq!(
+        detect(&one, &ApproxOptions::default()),
+        Err(ApproxError::TooFewPoints { count: 1 })
+    );
+    let empty = PointCloud::spatial(vec![]);
+    assert!(matches!(
+        detect(&empty, &ApproxOptions::default()),
+        Err(ApproxError::TooFewPoints { count: 0 })
+    ));
+    let nan = PointCloud::planar([DVec2::ZERO, DVec2::new(f64::NAN, 0.0)]);
+    assert_eq!(
+        detect(&nan, &ApproxOptions::default()),
+        Err(ApproxError::NonFinite { index: 1 })
+    );
+    let inf = PointCloud::spatial(vec![DVec3::ZERO, DVec3::new(0.0, 0.0, f64::INFINITY)]);
+    assert_eq!(
+        detect(&inf, &ApproxOptions::default()),
+        Err(ApproxError::NonFinite { index: 1 })
+    );
+    let same = PointCloud::planar([DVec2::ONE; 5]);
+    assert_eq!(
+        detect(&same, &ApproxOptions::default()),
+        Err(ApproxError::ZeroExtent)
+    );
+    let huge = PointCloud::planar([DVec2::ZERO, DVec2::new(1e200, 0.0)]);
+    assert!(matches!(
+        detect(&huge, &ApproxOptions::default()),
+        Err(ApproxError::TooLarge { index: 1, .. })
+    ));
+    for eps in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let r = detect(&square(), &ApproxOptions::default().eps(eps));
+        assert!(
+            matches!(r, Err(ApproxError::Option(ref o)) if o.name == "eps"),
+            "{eps}"
+        );
+    }
+    let r = detect(&square(), &ApproxOptions::default().max_groupings(0));
+    assert!(matches!(r, Err(ApproxError::Option(ref o)) if o.name == "max-groupings"));
+    let e: crate::Error = ApproxError::ZeroExtent.into();
+    assert!(matches!(
+        e,
+        crate::Error::Geometry(GeometryError::ZeroExtent)
+    ));
+}
+
+#[test]
+fn duplicates_and_tiny_sets_do_not_panic() {
+    // Duplicates merge at distance 0: the square with a doubled corner is the square.
+    let mut pts = square().points;
+    pts.push(pts[0]);
+    let r = detect(
+        &PointCloud {
+            dim: Dim::Two,
+            points: pts,
+        },
+        &ApproxOptions::default(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.groupings[0].points, 4);
+    assert_eq!(r.groupings[0].symmetries, 8);
+    assert_eq!(r.groupings[0].classes[0], vec![0, 4]);
+    // Two points: below the default minimum grouping size, so nothing to report.
+    let two = PointCloud::planar([DVec2::ZERO, DVec2::X]);
+    let r = detect(&two, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert!(r.groupings.is_empty());
+    let r = detect(&two, &ApproxOptions::default().min_points(2)).unwrap_or_else(|e| panic!("{e}"));
+    // Planar sets count permutations: the identity and the swap.
+    assert_eq!(r.groupings[0].symmetries, 2);
+    // Collinear 3D points: handled as planar.
+    let line = PointCloud::spatial(vec![DVec3::ZERO, DVec3::ONE, DVec3::ONE * 2.0]);
+    let r = detect(&line, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.groupings[0].permutations.len(), 2);
+}
+
+#[test]
+fn limits_return_a_status_not_an_error() {
+    let r = detect(&square(), &ApproxOptions::default().node_limit(3))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.status, Status::NodeLimit);
+    let a = detect(&square(), &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    let b = detect(&square(), &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(a.groupings, b.groupings);
+}
