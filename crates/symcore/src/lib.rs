@@ -9,6 +9,7 @@
 //! | [`validate`] | input checks and normalisation with typed errors and warnings |
 //! | [`formats`] | readers and writers: OBJ, plain text, GeoJSON, WKT, SVG |
 //! | [`report`] | the JSON report envelope shared by the CLI and the wasm API |
+//! | [`miqp`] | exact MIQP solver: dense active-set QP + branch-and-bound with indicators |
 //! | [`clock`] | wasm-safe time limits |
 //! | [`error`] | typed errors |
 //!
@@ -23,6 +24,7 @@ pub mod clock;
 pub mod error;
 pub mod formats;
 pub mod geometry;
+pub mod miqp;
 pub mod report;
 pub mod shape;
 pub mod validate;
