@@ -10,7 +10,7 @@
 //! | [`problem`] | the problem data, a by-value builder and `validate()` |
 //! | `qp` | the dense convex QP (Goldfarb–Idnani dual active set + proximal outer loop for semidefinite H) |
 //! | [`relaxation`] | the node-relaxation trait and the reference dense-QP relaxation |
-//! | `bnb` | the branch-and-bound search |
+//! | [`bnb`] | the branch-and-bound search |
 //! | [`settings`] | settings with documented defaults and `validate()` |
 //! | [`result`] | status, solution, bound, gap, statistics |
 //! | `json` | the problem JSON format of `sym miqp` |
@@ -18,6 +18,7 @@
 //! Statuses (optimal, infeasible, limits) live in results; errors ([`MiqpError`]) are for
 //! bad data and settings only.
 
+pub mod bnb;
 pub mod error;
 mod linalg;
 pub mod problem;
@@ -25,6 +26,7 @@ pub mod relaxation;
 pub mod result;
 pub mod settings;
 
+pub use bnb::solve_with;
 pub use error::MiqpError;
 pub use problem::{BinaryLinear, Indicator, LinearConstraint, MixedConstraint, Problem, Sense};
 pub use relaxation::{

@@ -2,7 +2,7 @@
 //! node description, and (in [`DenseRelaxation`]) the reference implementation on the dense QP.
 //!
 //! A problem-specific oracle (a closed form, a cheaper bound) implements [`Relaxation`] and is
-//! handed to `miqp::solve_with(model, relaxation, settings, start)` together with a [`BinaryModel`] (costs and
+//! handed to [`solve_with`](super::solve_with) together with a [`BinaryModel`] (costs and
 //! linear constraints of the binaries, which the search propagates itself).
 //!
 //! # Contract

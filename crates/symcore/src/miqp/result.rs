@@ -5,6 +5,7 @@ use serde::{Serialize, Serializer};
 /// How the search ended. Limits are statuses, not errors.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
+#[non_exhaustive]
 pub enum MiqpStatus {
     /// The incumbent is proven optimal within the gap tolerances.
     Optimal,
@@ -17,6 +18,9 @@ pub enum MiqpStatus {
     TimeLimit,
     /// The node limit stopped the search (incumbent, if any, with the proven bound).
     NodeLimit,
+    /// The search finished without an incumbent, but some node could not be resolved
+    /// (numerical trouble), so infeasibility is not proven either.
+    Unknown,
 }
 
 impl MiqpStatus {
@@ -28,6 +32,7 @@ impl MiqpStatus {
             MiqpStatus::Infeasible => "infeasible",
             MiqpStatus::TimeLimit => "time_limit",
             MiqpStatus::NodeLimit => "node_limit",
+            MiqpStatus::Unknown => "unknown",
         }
     }
 }
