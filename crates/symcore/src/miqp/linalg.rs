@@ -29,20 +29,17 @@ pub(crate) fn cholesky_in_place(a: &mut [f64], n: usize) -> Result<(), (usize, f
 
 /// Dot product.
 #[inline]
-#[allow(dead_code)]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// y = A x for an n×n row-major A.
-#[allow(dead_code)]
 pub(crate) fn matvec(a: &[f64], x: &[f64], n: usize) -> Vec<f64> {
     (0..n).map(|i| dot(&a[i * n..(i + 1) * n], x)).collect()
 }
 
 /// Solves the square system A x = b by Gaussian elimination with partial pivoting.
 /// Returns `None` when a pivot is below `tol` times the largest |a_ij| (singular).
-#[allow(dead_code)]
 pub(crate) fn solve_dense(
     mut a: Vec<f64>,
     mut b: Vec<f64>,

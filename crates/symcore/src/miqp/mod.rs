@@ -8,7 +8,7 @@
 //! | file | what it is for |
 //! |---|---|
 //! | [`problem`] | the problem data, a by-value builder and `validate()` |
-//! | `qp` | the dense convex QP (Goldfarb–Idnani dual active set + proximal outer loop for semidefinite H) |
+//! | [`qp`] | the dense convex QP (Goldfarb–Idnani dual active set + proximal outer loop for semidefinite H) |
 //! | [`relaxation`] | the node-relaxation trait and the reference dense-QP relaxation |
 //! | [`bnb`] | the branch-and-bound search |
 //! | [`settings`] | settings with documented defaults and `validate()` |
@@ -22,9 +22,12 @@ pub mod bnb;
 pub mod error;
 mod linalg;
 pub mod problem;
+pub mod qp;
 pub mod relaxation;
 pub mod result;
 pub mod settings;
+#[cfg(test)]
+mod testutil;
 
 pub use bnb::solve_with;
 pub use error::MiqpError;
