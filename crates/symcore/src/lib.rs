@@ -10,6 +10,7 @@
 //! | [`formats`] | readers and writers: OBJ, plain text, GeoJSON, WKT, SVG |
 //! | [`exact`] | exact symmetry detection (Wolter–Woo–Volz KMP): polygons, planar point sets, 3D axial; mirror certificates |
 //! | [`report`] | the JSON report envelope shared by the CLI and the wasm API |
+//! | [`miqp`] | exact MIQP solver: dense active-set QP + branch-and-bound with indicators |
 //! | [`clock`] | wasm-safe time limits |
 //! | [`error`] | typed errors |
 //!
@@ -26,6 +27,7 @@ pub mod error;
 pub mod exact;
 pub mod formats;
 pub mod geometry;
+pub mod miqp;
 pub mod report;
 pub mod shape;
 pub mod validate;
