@@ -25,6 +25,7 @@ pub mod formats;
 pub mod geometry;
 pub mod report;
 pub mod shape;
+pub mod symmetrize;
 pub mod validate;
 
 pub use error::{Error, Result};

@@ -1,0 +1,553 @@
+//! The problem-specific relaxation: exact energies of fixed selections in closed form, and a
+//! cheap valid lower bound on every completion of a partial selection.
+//!
+//! # Closed form for fixed binaries
+//! With the selected pairs fixed, the constraints are only `x_a = −x_b`, `y_a = y_b` (and the
+//! optional H/V `x_s = x_t`, `y_s = y_t`), so the QP splits into connected components:
+//! - **y**: a component's vertices share one `y`, the weighted mean of their `y0`;
+//! - **x**: a component has sign labels `s_v = ±1` with `x_v = s_v·t`, and
+//!   `t = Σ w s x0 / Σ w`; when the x-constraints form an odd cycle (a parity conflict), the
+//!   only solution is `x = 0` on the whole component (pinned to the axis).
+//!
+//! A union-find with parity and an undo log ([`Dsu`]) keeps the component sums
+//! `(Σw, Σ w s x0, Σ w x0², conflict)` and the total energy, so adding a pair and taking it back
+//! costs a few `find`s.
+//!
+//! # The bound
+//! Let `F1` be the selected pairs and `V1` the vertices of non-trivial components (per
+//! coordinate). For any completion `S = F1 ∪ T`:
+//! 1. the energy on `V1` is at least `E(F1)`: those vertices still satisfy all of `F1`'s
+//!    constraints, which involve no other vertex;
+//! 2. a vertex `v ∉ V1` lies in at most `c_v` pairs of `T`, where `c_v` is the number of its
+//!    incident edges that are *alive* (unused and with an open candidate), since every pair
+//!    uses both endpoints of each of its two edges and each edge is in at most one pair. So
+//!    `Σ_{v∉V1} w_v d_v² ≥ Σ_{p∈T} s'_p`, where `s'_p` is the least energy of `p`'s own
+//!    constraints counting vertex `v ∉ V1` with weight `w_v / c_v` and `V1` vertices with 0.
+//!
+//! Hence `bound = E(F1) + λ(P − |F1|) − max_{T compatible} Σ_{p∈T} (λ − s'_p)`, and the max is a
+//! maximum-weight matching on the polygon edges (pair = graph edge), bounded above by any
+//! dual `y_e ≥ 0` with `y_i + y_j ≥ (λ − s'_p)⁺` for every open pair: we start from
+//! `y_e = ½ max_{p∋e} (λ − s'_p)⁺` and tighten by coordinate descent. `brute_force` tests
+//! check `bound ≤` the optimum of every completion on small instances.
+
+use super::hypotheses::Problem;
+
+/// One entry of the undo log of a [`Dsu`].
+#[derive(Clone, Copy, Debug)]
+enum Undo {
+    Merge {
+        child: u32,
+        parent: u32,
+        old: Agg,
+        energy: f64,
+    },
+    Conflict {
+        root: u32,
+        energy: f64,
+    },
+}
+
+/// Aggregates of one component (at its root).
+#[derive(Clone, Copy, Debug, Default)]
+struct Agg {
+    w: f64,
+    s: f64,
+    ss: f64,
+    size: u32,
+    conflict: bool,
+}
+
+impl Agg {
+    fn cost(&self) -> f64 {
+        if self.conflict {
+            self.ss
+        } else if self.w > 0.0 {
+            (self.ss - self.s * self.s / self.w).max(0.0)
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Union-find with parity, component energy sums and an undo log (no path compression, so
+/// every operation can be taken back exactly).
+#[derive(Clone, Debug)]
+pub struct Dsu {
+    parent: Vec<u32>,
+    odd: Vec<bool>,
+    agg: Vec<Agg>,
+    log: Vec<Undo>,
+    energy: f64,
+}
+
+impl Dsu {
+    /// Singletons with weights `w` and rest coordinates `c0` (zero energy).
+    pub fn new(w: &[f64], c0: &[f64]) -> Self {
+        let n = w.len().min(c0.len());
+        Self {
+            parent: (0..n as u32).collect(),
+            odd: vec![false; n],
+            agg: (0..n)
+                .map(|v| Agg {
+                    w: w[v],
+                    s: w[v] * c0[v],
+                    ss: w[v] * c0[v] * c0[v],
+                    size: 1,
+                    conflict: false,
+                })
+                .collect(),
+            log: Vec::new(),
+            energy: 0.0,
+        }
+    }
+
+    /// Root of `v` and the parity of `v` relative to it.
+    pub fn find(&self, mut v: usize) -> (usize, bool) {
+        let mut p = false;
+        while let Some(&u) = self.parent.get(v) {
+            if u as usize == v {
+                break;
+            }
+            p ^= self.odd[v];
+            v = u as usize;
+        }
+        (v, p)
+    }
+
+    /// Whether `v` is in a component of more than one vertex or with a parity conflict.
+    pub fn nontrivial(&self, v: usize) -> bool {
+        let (r, _) = self.find(v);
+        self.agg.get(r).is_some_and(|a| a.size > 1 || a.conflict)
+    }
+
+    /// Total energy `Σ` of the component costs.
+    pub fn energy(&self) -> f64 {
+        self.energy
+    }
+
+    /// Current log length, to [`Dsu::rollback`] to.
+    pub fn mark(&self) -> usize {
+        self.log.len()
+    }
+
+    /// Adds the constraint `c_a = −c_b` (`odd`) or `c_a = c_b`.
+    pub fn union(&mut self, a: usize, b: usize, odd: bool) {
+        if a >= self.parent.len() || b >= self.parent.len() {
+            return;
+        }
+        let (mut ra, mut pa) = self.find(a);
+        let (mut rb, mut pb) = self.find(b);
+        if ra == rb {
+            if (pa ^ pb) != odd && !self.agg[ra].conflict {
+                self.log.push(Undo::Conflict {
+                    root: ra as u32,
+                    energy: self.energy,
+                });
+                self.energy -= self.agg[ra].cost();
+                self.agg[ra].conflict = true;
+                self.energy += self.agg[ra].cost();
+            }
+            return;
+        }
+        if self.agg[ra].size < self.agg[rb].size {
+            std::mem::swap(&mut ra, &mut rb);
+            std::mem::swap(&mut pa, &mut pb);
+        }
+        let rel = pa ^ pb ^ odd;
+        let old = self.agg[ra];
+        let child = self.agg[rb];
+        self.log.push(Undo::Merge {
+            child: rb as u32,
+            parent: ra as u32,
+            old,
+            energy: self.energy,
+        });
+        self.energy -= old.cost() + child.cost();
+        let sign = if rel { -1.0 } else { 1.0 };
+        let merged = Agg {
+            w: old.w + child.w,
+            s: old.s + sign * child.s,
+            ss: old.ss + child.ss,
+            size: old.size + child.size,
+            conflict: old.conflict || child.conflict,
+        };
+        self.agg[ra] = merged;
+        self.parent[rb] = ra as u32;
+        self.odd[rb] = rel;
+        self.energy += merged.cost();
+    }
+
+    /// Takes back every operation after `mark`.
+    pub fn rollback(&mut self, mark: usize) {
+        while self.log.len() > mark {
+            match self.log.pop() {
+                Some(Undo::Merge {
+                    child,
+                    parent,
+                    old,
+                    energy,
+                }) => {
+                    self.agg[parent as usize] = old;
+                    self.parent[child as usize] = child;
+                    self.odd[child as usize] = false;
+                    self.energy = energy;
+                }
+                Some(Undo::Conflict { root, energy }) => {
+                    self.agg[root as usize].conflict = false;
+                    self.energy = energy;
+                }
+                None => break,
+            }
+        }
+    }
+
+    /// The optimal coordinates: `c_v = s_v · t` per component (0 on conflicts).
+    pub fn solution(&self) -> Vec<f64> {
+        (0..self.parent.len())
+            .map(|v| {
+                let (r, p) = self.find(v);
+                let a = self.agg[r];
+                if a.conflict || a.w <= 0.0 {
+                    0.0
+                } else {
+                    let t = a.s / a.w;
+                    if p { -t } else { t }
+                }
+            })
+            .collect()
+    }
+}
+
+/// State of a candidate during the search.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CandState {
+    /// Not decided.
+    Free,
+    /// Selected (`z = 1`).
+    One,
+    /// Excluded (`z = 0`).
+    Zero,
+}
+
+/// The search state: selected pairs, the two component structures and scratch for bounds.
+#[derive(Clone, Debug)]
+pub struct Oracle<'a> {
+    /// The problem.
+    pub problem: &'a Problem,
+    dx: Dsu,
+    dy: Dsu,
+    /// Per candidate, its state.
+    pub state: Vec<CandState>,
+    /// Per edge, whether a selected pair uses it.
+    pub edge_used: Vec<bool>,
+    /// Number of selected pairs.
+    pub selected: usize,
+    edge_cands: Vec<Vec<usize>>,
+    vertex_edges: Vec<[u32; 2]>,
+    // scratch
+    alive: Vec<bool>,
+    fac: Vec<f64>,
+    gain: Vec<f64>,
+    dual: Vec<f64>,
+    trivial_x: Vec<bool>,
+    trivial_y: Vec<bool>,
+}
+
+/// What a bound evaluation found.
+#[derive(Clone, Copy, Debug)]
+pub struct NodeBound {
+    /// Lower bound on every completion of the current selection.
+    pub bound: f64,
+    /// The open candidate with the largest optimistic gain `λ − s'_p` (> 0), if any.
+    pub branch: Option<usize>,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl<'a> Oracle<'a> {
+    /// The root state (nothing selected; H/V constraints applied).
+    pub fn new(problem: &'a Problem) -> Self {
+        let n = problem.vertex_count();
+        let mut dx = Dsu::new(&problem.w, &problem.x0);
+        let mut dy = Dsu::new(&problem.w, &problem.y0);
+        for &(s, t) in &problem.hv_x {
+            dx.union(s, t, false);
+        }
+        for &(s, t) in &problem.hv_y {
+            dy.union(s, t, false);
+        }
+        let mut vertex_edges = vec![[NONE; 2]; n];
+        for (e, &(s, t)) in problem.edge_vertices.iter().enumerate() {
+            for v in [s, t] {
+                if let Some(slot) = vertex_edges.get_mut(v) {
+                    if slot[0] == NONE {
+                        slot[0] = e as u32;
+                    } else {
+                        slot[1] = e as u32;
+                    }
+                }
+            }
+        }
+        let m = problem.edge_count();
+        let k = problem.candidates.len();
+        Self {
+            problem,
+            dx,
+            dy,
+            state: vec![CandState::Free; k],
+            edge_used: vec![false; m],
+            selected: 0,
+            edge_cands: problem.edge_candidates(),
+            vertex_edges,
+            alive: vec![false; m],
+            fac: vec![0.0; n],
+            gain: vec![0.0; k],
+            dual: vec![0.0; m],
+            trivial_x: vec![true; n],
+            trivial_y: vec![true; n],
+        }
+    }
+
+    /// Deformation energy `E_d` of the current selection (exact).
+    pub fn energy(&self) -> f64 {
+        self.dx.energy() + self.dy.energy()
+    }
+
+    /// Eq. 8 value of the current selection.
+    pub fn value(&self) -> f64 {
+        self.energy() + self.problem.lambda * (self.problem.candidates.len() - self.selected) as f64
+    }
+
+    /// Whether candidate `p` can still be selected (free and both edges unused).
+    pub fn is_open(&self, p: usize) -> bool {
+        self.state.get(p) == Some(&CandState::Free)
+            && self.problem.candidates[p]
+                .edges
+                .iter()
+                .all(|&e| !self.edge_used.get(e).copied().unwrap_or(true))
+    }
+
+    /// Undo marks of the two structures.
+    pub fn mark(&self) -> (usize, usize) {
+        (self.dx.mark(), self.dy.mark())
+    }
+
+    /// Selects candidate `p` (caller checks [`Oracle::is_open`]); undo with [`Oracle::deselect`].
+    pub fn select(&mut self, p: usize) {
+        let c = self.problem.candidates[p];
+        for (a, b) in c.matches {
+            self.dx.union(a, b, true);
+            self.dy.union(a, b, false);
+        }
+        for e in c.edges {
+            self.edge_used[e] = true;
+        }
+        self.state[p] = CandState::One;
+        self.selected += 1;
+    }
+
+    /// Takes back [`Oracle::select`] of `p` done at `mark`.
+    pub fn deselect(&mut self, p: usize, mark: (usize, usize)) {
+        self.dx.rollback(mark.0);
+        self.dy.rollback(mark.1);
+        let c = self.problem.candidates[p];
+        for e in c.edges {
+            self.edge_used[e] = false;
+        }
+        self.state[p] = CandState::Free;
+        self.selected -= 1;
+    }
+
+    /// Energy increase if `p` were added now (exact), leaving the state unchanged.
+    pub fn marginal(&mut self, p: usize) -> f64 {
+        let before = self.energy();
+        let mark = self.mark();
+        self.select(p);
+        let after = self.energy();
+        self.deselect(p, mark);
+        after - before
+    }
+
+    /// Optimal vertex positions of the current selection, `(x, y)`.
+    pub fn positions(&self) -> (Vec<f64>, Vec<f64>) {
+        (self.dx.solution(), self.dy.solution())
+    }
+
+    /// Selected candidate ids (ascending).
+    pub fn selection(&self) -> Vec<usize> {
+        (0..self.state.len())
+            .filter(|&p| self.state[p] == CandState::One)
+            .collect()
+    }
+
+    /// The lower bound of the module docs on every completion of the current selection.
+    pub fn bound(&mut self) -> NodeBound {
+        let pr = self.problem;
+        let lambda = pr.lambda;
+        // Alive edges: unused and with an open candidate.
+        self.alive.iter_mut().for_each(|a| *a = false);
+        for (p, c) in pr.candidates.iter().enumerate() {
+            if self.state[p] == CandState::Free
+                && !self.edge_used[c.edges[0]]
+                && !self.edge_used[c.edges[1]]
+            {
+                self.alive[c.edges[0]] = true;
+                self.alive[c.edges[1]] = true;
+            }
+        }
+        for v in 0..pr.vertex_count() {
+            let c = self.vertex_edges[v]
+                .iter()
+                .filter(|&&e| e != NONE && self.alive[e as usize])
+                .count();
+            self.fac[v] = if c == 0 { 0.0 } else { 1.0 / c as f64 };
+            self.trivial_x[v] = !self.dx.nontrivial(v);
+            self.trivial_y[v] = !self.dy.nontrivial(v);
+        }
+        let mut best: Option<(f64, usize)> = None;
+        for (p, c) in pr.candidates.iter().enumerate() {
+            let open = self.state[p] == CandState::Free
+                && !self.edge_used[c.edges[0]]
+                && !self.edge_used[c.edges[1]];
+            if !open {
+                self.gain[p] = 0.0;
+                continue;
+            }
+            let s = standalone(
+                pr,
+                &c.matches,
+                |v| {
+                    if self.trivial_x[v] {
+                        self.fac[v] * pr.w[v]
+                    } else {
+                        0.0
+                    }
+                },
+                |v| {
+                    if self.trivial_y[v] {
+                        self.fac[v] * pr.w[v]
+                    } else {
+                        0.0
+                    }
+                },
+            );
+            let g = (lambda - s).max(0.0);
+            self.gain[p] = g;
+            if g > 0.0 && best.is_none_or(|(bg, _)| g > bg) {
+                best = Some((g, p));
+            }
+        }
+        // Dual of the matching: y_i + y_j ≥ g_p.
+        for e in 0..pr.edge_count() {
+            let mut m: f64 = 0.0;
+            if self.alive[e] {
+                for &p in &self.edge_cands[e] {
+                    m = m.max(self.gain[p]);
+                }
+            }
+            self.dual[e] = 0.5 * m;
+        }
+        for _sweep in 0..2 {
+            for e in 0..pr.edge_count() {
+                if !self.alive[e] {
+                    continue;
+                }
+                let mut need: f64 = 0.0;
+                for &p in &self.edge_cands[e] {
+                    let g = self.gain[p];
+                    if g > 0.0 {
+                        let c = pr.candidates[p];
+                        let other = if c.edges[0] == e { c.edges[1] } else { c.edges[0] };
+                        need = need.max(g - self.dual[other]);
+                    }
+                }
+                self.dual[e] = need;
+            }
+        }
+        let relief: f64 = self.dual.iter().sum();
+        NodeBound {
+            bound: self.value() - relief,
+            branch: best.map(|(_, p)| p),
+        }
+    }
+}
+
+/// Least energy of one pair's two matches alone, with per-vertex weights `wx`, `wy`.
+fn standalone(
+    pr: &Problem,
+    matches: &[(usize, usize); 2],
+    wx: impl Fn(usize) -> f64,
+    wy: impl Fn(usize) -> f64,
+) -> f64 {
+    // Local vertex list (≤ 4) and union-find with parity.
+    let mut ids = [usize::MAX; 4];
+    let mut n = 0;
+    let mut idx = |v: usize| -> usize {
+        for (i, &u) in ids.iter().enumerate().take(n) {
+            if u == v {
+                return i;
+            }
+        }
+        ids[n] = v;
+        n += 1;
+        n - 1
+    };
+    let m = [
+        (idx(matches[0].0), idx(matches[0].1)),
+        (idx(matches[1].0), idx(matches[1].1)),
+    ];
+    let find = |par: &[usize; 4], odd: &[bool; 4], mut v: usize| {
+        let mut p = false;
+        while par[v] != v {
+            p ^= odd[v];
+            v = par[v];
+        }
+        (v, p)
+    };
+    let mut total = 0.0;
+    for (coord, parity_odd) in [(0, true), (1, false)] {
+        let mut par = [0, 1, 2, 3];
+        let mut odd = [false; 4];
+        let mut conflict = [false; 4];
+        for &(a, b) in &m {
+            let (ra, pa) = find(&par, &odd, a);
+            let (rb, pb) = find(&par, &odd, b);
+            if ra == rb {
+                if (pa ^ pb) != parity_odd {
+                    conflict[ra] = true;
+                }
+            } else {
+                par[rb] = ra;
+                odd[rb] = pa ^ pb ^ parity_odd;
+                conflict[ra] |= conflict[rb];
+            }
+        }
+        let mut agg = [(0.0f64, 0.0f64, 0.0f64); 4];
+        for (i, &v) in ids.iter().enumerate().take(n) {
+            let (r, p) = find(&par, &odd, i);
+            let (wv, c0) = if coord == 0 {
+                (wx(v), pr.x0[v])
+            } else {
+                (wy(v), pr.y0[v])
+            };
+            let s = if p { -1.0 } else { 1.0 };
+            agg[r].0 += wv;
+            agg[r].1 += wv * s * c0;
+            agg[r].2 += wv * c0 * c0;
+        }
+        for r in 0..n {
+            if par[r] != r {
+                continue;
+            }
+            let (w, s, ss) = agg[r];
+            total += if conflict[r] {
+                ss
+            } else if w > 0.0 {
+                (ss - s * s / w).max(0.0)
+            } else {
+                0.0
+            };
+        }
+    }
+    total
+}
