@@ -120,6 +120,15 @@ impl Dsu {
         self.agg.get(r).is_some_and(|a| a.size > 1 || a.conflict)
     }
 
+    /// `(Σw, mean position t = Σ w s c0 / Σ w, conflict)` of the component rooted at `r`.
+    pub fn root_info(&self, r: usize) -> (f64, f64, bool) {
+        match self.agg.get(r) {
+            Some(a) if a.w > 0.0 => (a.w, a.s / a.w, a.conflict),
+            Some(a) => (0.0, 0.0, a.conflict),
+            None => (0.0, 0.0, false),
+        }
+    }
+
     /// Total energy `Σ` of the component costs.
     pub fn energy(&self) -> f64 {
         self.energy
@@ -246,11 +255,12 @@ pub struct Oracle<'a> {
     vertex_edges: Vec<[u32; 2]>,
     // scratch
     alive: Vec<bool>,
-    fac: Vec<f64>,
     gain: Vec<f64>,
     dual: Vec<f64>,
-    trivial_x: Vec<bool>,
-    trivial_y: Vec<bool>,
+    rx: Vec<(usize, bool)>,
+    ry: Vec<usize>,
+    cx: Vec<u32>,
+    cy: Vec<u32>,
 }
 
 /// What a bound evaluation found.
@@ -300,11 +310,12 @@ impl<'a> Oracle<'a> {
             edge_cands: problem.edge_candidates(),
             vertex_edges,
             alive: vec![false; m],
-            fac: vec![0.0; n],
             gain: vec![0.0; k],
             dual: vec![0.0; m],
-            trivial_x: vec![true; n],
-            trivial_y: vec![true; n],
+            rx: vec![(0, false); n],
+            ry: vec![0; n],
+            cx: vec![0; n],
+            cy: vec![0; n],
         }
     }
 
@@ -384,6 +395,7 @@ impl<'a> Oracle<'a> {
     pub fn bound(&mut self) -> NodeBound {
         let pr = self.problem;
         let lambda = pr.lambda;
+        let n = pr.vertex_count();
         // Alive edges: unused and with an open candidate.
         self.alive.iter_mut().for_each(|a| *a = false);
         for (p, c) in pr.candidates.iter().enumerate() {
@@ -395,14 +407,27 @@ impl<'a> Oracle<'a> {
                 self.alive[c.edges[1]] = true;
             }
         }
-        for v in 0..pr.vertex_count() {
-            let c = self.vertex_edges[v]
-                .iter()
-                .filter(|&&e| e != NONE && self.alive[e as usize])
-                .count();
-            self.fac[v] = if c == 0 { 0.0 } else { 1.0 / c as f64 };
-            self.trivial_x[v] = !self.dx.nontrivial(v);
-            self.trivial_y[v] = !self.dy.nontrivial(v);
+        // Super-vertices: the current components, per coordinate.
+        for v in 0..n {
+            self.rx[v] = self.dx.find(v);
+            self.ry[v] = self.dy.find(v).0;
+        }
+        self.cx.iter_mut().for_each(|c| *c = 0);
+        self.cy.iter_mut().for_each(|c| *c = 0);
+        for (e, &(s, t)) in pr.edge_vertices.iter().enumerate() {
+            if !self.alive[e] {
+                continue;
+            }
+            let (a, b) = (self.rx[s].0, self.rx[t].0);
+            self.cx[a] += 1;
+            if b != a {
+                self.cx[b] += 1;
+            }
+            let (a, b) = (self.ry[s], self.ry[t]);
+            self.cy[a] += 1;
+            if b != a {
+                self.cy[b] += 1;
+            }
         }
         let mut best: Option<(f64, usize)> = None;
         for (p, c) in pr.candidates.iter().enumerate() {
@@ -413,24 +438,7 @@ impl<'a> Oracle<'a> {
                 self.gain[p] = 0.0;
                 continue;
             }
-            let s = standalone(
-                pr,
-                &c.matches,
-                |v| {
-                    if self.trivial_x[v] {
-                        self.fac[v] * pr.w[v]
-                    } else {
-                        0.0
-                    }
-                },
-                |v| {
-                    if self.trivial_y[v] {
-                        self.fac[v] * pr.w[v]
-                    } else {
-                        0.0
-                    }
-                },
-            );
+            let s = self.quotient_cost(&c.matches);
             let g = (lambda - s).max(0.0);
             self.gain[p] = g;
             if g > 0.0 && best.is_none_or(|(bg, _)| g > bg) {
@@ -470,84 +478,95 @@ impl<'a> Oracle<'a> {
             branch: best.map(|(_, p)| p),
         }
     }
-}
 
-/// Least energy of one pair's two matches alone, with per-vertex weights `wx`, `wy`.
-fn standalone(
-    pr: &Problem,
-    matches: &[(usize, usize); 2],
-    wx: impl Fn(usize) -> f64,
-    wy: impl Fn(usize) -> f64,
-) -> f64 {
-    // Local vertex list (≤ 4) and union-find with parity.
-    let mut ids = [usize::MAX; 4];
-    let mut n = 0;
-    let mut idx = |v: usize| -> usize {
-        for (i, &u) in ids.iter().enumerate().take(n) {
-            if u == v {
-                return i;
+    /// `s''_p`: least energy increase of one pair's matches on the quotient problem whose
+    /// points are the current components (weight `W / c`, position = the component's mean,
+    /// pinned at 0 on a parity conflict), using `rx/ry/cx/cy` of the current node.
+    fn quotient_cost(&self, matches: &[(usize, usize); 2]) -> f64 {
+        let mut total = 0.0;
+        for coord in 0..2 {
+            // Local union-find over ≤ 4 super-vertices.
+            let mut ids = [usize::MAX; 4];
+            let mut n = 0usize;
+            let mut local = [(0usize, 0usize, false); 2];
+            for (k, &(a, b)) in matches.iter().enumerate() {
+                let (ra, rb, odd) = if coord == 0 {
+                    let ((ra, pa), (rb, pb)) = (self.rx[a], self.rx[b]);
+                    (ra, rb, !(pa ^ pb))
+                } else {
+                    (self.ry[a], self.ry[b], false)
+                };
+                let mut idx = |r: usize| {
+                    for (i, &u) in ids.iter().enumerate().take(n) {
+                        if u == r {
+                            return i;
+                        }
+                    }
+                    ids[n] = r;
+                    n += 1;
+                    n - 1
+                };
+                local[k] = (idx(ra), idx(rb), odd);
             }
-        }
-        ids[n] = v;
-        n += 1;
-        n - 1
-    };
-    let m = [
-        (idx(matches[0].0), idx(matches[0].1)),
-        (idx(matches[1].0), idx(matches[1].1)),
-    ];
-    let find = |par: &[usize; 4], odd: &[bool; 4], mut v: usize| {
-        let mut p = false;
-        while par[v] != v {
-            p ^= odd[v];
-            v = par[v];
-        }
-        (v, p)
-    };
-    let mut total = 0.0;
-    for (coord, parity_odd) in [(0, true), (1, false)] {
-        let mut par = [0, 1, 2, 3];
-        let mut odd = [false; 4];
-        let mut conflict = [false; 4];
-        for &(a, b) in &m {
-            let (ra, pa) = find(&par, &odd, a);
-            let (rb, pb) = find(&par, &odd, b);
-            if ra == rb {
-                if (pa ^ pb) != parity_odd {
-                    conflict[ra] = true;
+            let mut par = [0usize, 1, 2, 3];
+            let mut podd = [false; 4];
+            let mut conflict = [false; 4];
+            let find = |par: &[usize; 4], podd: &[bool; 4], mut v: usize| {
+                let mut p = false;
+                while par[v] != v {
+                    p ^= podd[v];
+                    v = par[v];
                 }
-            } else {
-                par[rb] = ra;
-                odd[rb] = pa ^ pb ^ parity_odd;
-                conflict[ra] |= conflict[rb];
+                (v, p)
+            };
+            for &(a, b, odd) in &local {
+                let (ra, pa) = find(&par, &podd, a);
+                let (rb, pb) = find(&par, &podd, b);
+                if ra == rb {
+                    if (pa ^ pb) != odd {
+                        conflict[ra] = true;
+                    }
+                } else {
+                    par[rb] = ra;
+                    podd[rb] = pa ^ pb ^ odd;
+                    conflict[ra] |= conflict[rb];
+                }
+            }
+            // (Σω, Σ ω s μ, Σ ω μ²) per local root; pinned super-vertices force 0.
+            let mut agg = [(0.0f64, 0.0f64, 0.0f64); 4];
+            for (i, &r) in ids.iter().enumerate().take(n) {
+                let (lr, s) = find(&par, &podd, i);
+                let (w, mu, pinned, cnt) = if coord == 0 {
+                    let (w, mu, c) = self.dx.root_info(r);
+                    (w, mu, c, self.cx[r])
+                } else {
+                    let (w, mu, c) = self.dy.root_info(r);
+                    (w, mu, c, self.cy[r])
+                };
+                if pinned {
+                    conflict[lr] = true;
+                    continue;
+                }
+                let om = if cnt == 0 { 0.0 } else { w / cnt as f64 };
+                let sm = if s { -mu } else { mu };
+                agg[lr].0 += om;
+                agg[lr].1 += om * sm;
+                agg[lr].2 += om * mu * mu;
+            }
+            for r in 0..n {
+                if par[r] != r {
+                    continue;
+                }
+                let (w, s, ss) = agg[r];
+                total += if conflict[r] {
+                    ss
+                } else if w > 0.0 {
+                    (ss - s * s / w).max(0.0)
+                } else {
+                    0.0
+                };
             }
         }
-        let mut agg = [(0.0f64, 0.0f64, 0.0f64); 4];
-        for (i, &v) in ids.iter().enumerate().take(n) {
-            let (r, p) = find(&par, &odd, i);
-            let (wv, c0) = if coord == 0 {
-                (wx(v), pr.x0[v])
-            } else {
-                (wy(v), pr.y0[v])
-            };
-            let s = if p { -1.0 } else { 1.0 };
-            agg[r].0 += wv;
-            agg[r].1 += wv * s * c0;
-            agg[r].2 += wv * c0 * c0;
-        }
-        for r in 0..n {
-            if par[r] != r {
-                continue;
-            }
-            let (w, s, ss) = agg[r];
-            total += if conflict[r] {
-                ss
-            } else if w > 0.0 {
-                (ss - s * s / w).max(0.0)
-            } else {
-                0.0
-            };
-        }
+        total
     }
-    total
 }
