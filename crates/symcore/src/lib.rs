@@ -30,6 +30,7 @@ pub mod geometry;
 pub mod miqp;
 pub mod report;
 pub mod shape;
+pub mod symmetrize;
 pub mod validate;
 
 pub use error::{Error, Result};
