@@ -56,6 +56,11 @@ pub enum Command {
         after_help = "Examples:\n  sym detect assets/star5.obj --json\n  sym detect points.txt --approx\n  sym detect pts.xyz --exact --axis 0,0,0,0,0,1"
     )]
     Detect(commands::detect::DetectArgs),
+    /// Draw a shape to PNG or SVG (by the output's extension).
+    #[command(
+        after_help = "Examples:\n  sym render assets/star5.obj -o star.png --size 1024\n  sym render shape.obj -o shape.svg --size 800x600 --vertices --labels"
+    )]
+    Render(commands::render::RenderArgs),
 }
 
 /// Where diagnostics go, honouring `-q`/`-v`.
@@ -93,6 +98,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Info(a) => commands::info::run(a, diag, out),
         Command::Convert(a) => commands::convert::run(a, diag, out),
         Command::Detect(a) => commands::detect::run(a, diag, out),
+        Command::Render(a) => commands::render::run(a, diag, out),
     }
 }
 

@@ -10,6 +10,7 @@
 //! | [`formats`] | readers and writers: OBJ, plain text, GeoJSON, WKT, SVG |
 //! | [`report`] | the JSON report envelope shared by the CLI and the wasm API |
 //! | [`clock`] | wasm-safe time limits |
+//! | [`render`] | PNG (feature `render`) and SVG pictures of shapes, symmetrizations, detections |
 //! | [`error`] | typed errors |
 //!
 //! The engines (exact detection, approximate detection, the MIQP solver, symmetrization,
@@ -23,6 +24,7 @@ pub mod clock;
 pub mod error;
 pub mod formats;
 pub mod geometry;
+pub mod render;
 pub mod report;
 pub mod shape;
 pub mod validate;

@@ -5,3 +5,4 @@ pub mod detect;
 pub mod detect_approx;
 pub mod detect_exact;
 pub mod info;
+pub mod render;

@@ -1,0 +1,101 @@
+//! Plain-data scenes: what a picture shows, independent of any engine's result type.
+//!
+//! Any result (a symmetrization, an exact or approximate detection) is turned into one of
+//! these by filling in fields; the renderers never look at engine types. All coordinates are
+//! in the shape's own units with y up; edges are named by the *global* edge ids of
+//! [`crate::shape`].
+
+use crate::shape::Shape;
+use glam::DVec2;
+
+/// A single shape: filled rings (even-odd) with outlines, open polylines as strokes.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ShapeScene {
+    /// The shape to draw.
+    pub shape: Shape,
+    /// Draw a dot on every vertex.
+    pub show_vertices: bool,
+    /// Write the global edge id next to every edge.
+    pub show_labels: bool,
+}
+
+impl ShapeScene {
+    /// A scene showing `shape` with no dots and no labels.
+    pub fn new(shape: Shape) -> Self {
+        Self {
+            shape,
+            show_vertices: false,
+            show_labels: false,
+        }
+    }
+}
+
+/// The numbers written in the legend band of a symmetrization picture.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Legend {
+    /// Axis angle in degrees, measured counter-clockwise from +x.
+    pub angle_deg: f64,
+    /// The trade-off weight λ of the objective.
+    pub lambda: f64,
+    /// Number of selected edge pairs.
+    pub pairs: usize,
+    /// Number of edges of the shape.
+    pub edges: usize,
+    /// The deformation term of the objective (sum of squared vertex moves).
+    pub deformation: f64,
+}
+
+/// A symmetrization: the input, the symmetrized output, the selected edge pairs and the axis.
+///
+/// `input` and `output` must have the same rings and vertex counts (a symmetrization moves
+/// vertices; it does not change the topology), so a global edge id names the same edge in
+/// both.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SymmetrizationScene {
+    /// The shape before symmetrization.
+    pub input: Shape,
+    /// The shape after symmetrization.
+    pub output: Shape,
+    /// Selected edge pairs, as global edge ids `[e, f]` (`e == f` for an edge mapped onto
+    /// itself, i.e. one the axis crosses).
+    pub pairs: Vec<[usize; 2]>,
+    /// A point on the symmetry axis.
+    pub axis_point: DVec2,
+    /// The axis direction (need not be unit length, must not be zero).
+    pub axis_direction: DVec2,
+    /// Global ids of edges contracted to (near) zero length in the output.
+    pub contracted_edges: Vec<usize>,
+    /// The numbers for the legend band.
+    pub legend: Legend,
+}
+
+/// Side by side (before | after) or one overlay panel.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Layout {
+    /// Two panels at the same scale: the input on the left, the output on the right.
+    #[default]
+    SideBySide,
+    /// One panel: the output over the ghosted input.
+    Overlay,
+}
+
+/// A detection result: the shape or point set, the centre, the axes and the rotation order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DetectionScene {
+    /// The shape that was analysed, if it was a shape.
+    pub shape: Option<Shape>,
+    /// The points that were analysed (may be empty when `shape` is given).
+    pub points: Vec<DVec2>,
+    /// The centre of symmetry, if one was found.
+    pub center: Option<DVec2>,
+    /// Reflection axes as `(point on the axis, direction)`.
+    pub reflection_axes: Vec<(DVec2, DVec2)>,
+    /// Order of the rotational symmetry (1 = none).
+    pub rotation_order: usize,
+    /// Approximate detection: the points grouped into orbits, one colour per group.
+    pub grouped_points: Vec<Vec<DVec2>>,
+    /// Approximate detection: the points moved to the exactly symmetric positions.
+    pub rectified_points: Vec<DVec2>,
+    /// An extra line for the legend band (e.g. the tolerance); empty for none.
+    pub caption: String,
+}
