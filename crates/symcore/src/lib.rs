@@ -12,6 +12,7 @@
 //! | [`report`] | the JSON report envelope shared by the CLI and the wasm API |
 //! | [`miqp`] | exact MIQP solver: dense active-set QP + branch-and-bound with indicators |
 //! | [`clock`] | wasm-safe time limits |
+//! | [`render`] | PNG (feature `render`) and SVG pictures of shapes, symmetrizations, detections |
 //! | [`error`] | typed errors |
 //!
 //! The engines (exact detection, approximate detection, the MIQP solver, symmetrization,
@@ -28,6 +29,7 @@ pub mod exact;
 pub mod formats;
 pub mod geometry;
 pub mod miqp;
+pub mod render;
 pub mod report;
 pub mod shape;
 pub mod symmetrize;
