@@ -1,0 +1,107 @@
+//! # symwasm — symcore in the browser
+//!
+//! A thin wasm-bindgen adapter: each export parses its arguments, calls one function of
+//! [`api`] (which calls symcore exactly as the `sym` CLI does) and converts the result.
+//! No logic lives here.
+//!
+//! | JS export | returns | CLI equivalent |
+//! |---|---|---|
+//! | `version()` | string | `sym --version` |
+//! | `convert(text, from, to)` | string | `sym convert` |
+//! | `info(text, format)` | report object | `sym info --json` |
+//! | `parseShape(text, format)` | `{rings: [{points, closed}]}` | — (for drawing) |
+//! | `parsePoints(text, format)` | `{dim, points}` | — (for drawing) |
+//! | `writeShape(shape, to)` | string | — (downloads of a result shape) |
+//!
+//! Results are built with serde_json and handed to JS through `JSON.parse`, so every number
+//! is bit-identical to the CLI's JSON output.
+//!
+//! # Errors
+//! Every failure is a thrown JS `Error` whose `message` is the typed symcore error's message,
+//! whose `name` is `FormatError`, `GeometryError`, `OptionError` or `ProblemError`, and whose
+//! `kind` property says more (e.g. `badnumber`, `toofewvertices`, or the option's name).
+//! symcore never panics on user data; should a bug panic anyway, the hook installed at start
+//! logs the message to the console before the module aborts.
+
+pub mod api;
+
+use serde::Serialize;
+use symcore::Error;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen]
+extern "C" {
+    /// `console.error`, for the panic hook.
+    #[wasm_bindgen(js_namespace = console, js_name = error)]
+    fn console_error(message: &str);
+}
+
+/// Runs when the module is instantiated: routes panics to the console.
+#[wasm_bindgen(start)]
+pub fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        console_error(&format!("symwasm panicked (a bug, please report): {info}"));
+    }));
+}
+
+/// Converts a typed error into a thrown JS `Error` (see the crate docs).
+fn throw(e: Error) -> JsValue {
+    let (name, kind) = api::error_kind(&e);
+    let err = js_sys::Error::new(&e.to_string());
+    err.set_name(name);
+    // Reflect::set only fails on frozen objects; a fresh Error is not.
+    let _ = js_sys::Reflect::set(&err, &"kind".into(), &kind.into());
+    err.into()
+}
+
+/// Serialises a result and parses it into a JS value.
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    let json = api::to_json(value).map_err(throw)?;
+    js_sys::JSON::parse(&json)
+}
+
+/// `JSON.stringify` of a JS argument (`""` for `undefined`).
+fn stringify(value: &JsValue) -> Result<String, JsValue> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(String::new());
+    }
+    Ok(js_sys::JSON::stringify(value)?
+        .as_string()
+        .unwrap_or_default())
+}
+
+/// The library version.
+#[wasm_bindgen]
+pub fn version() -> String {
+    api::version().to_string()
+}
+
+/// Reads `text` as format `from` and writes it as format `to` (`obj`, `txt`, ...).
+#[wasm_bindgen]
+pub fn convert(text: &str, from: &str, to: &str) -> Result<String, JsValue> {
+    api::convert(text, from, to).map_err(throw)
+}
+
+/// The `sym info --json` report of a shape.
+#[wasm_bindgen]
+pub fn info(text: &str, format: &str) -> Result<JsValue, JsValue> {
+    to_js(&api::info(text, format).map_err(throw)?)
+}
+
+/// The validated shape as `{rings: [{points: [[x, y], ...], closed}]}`.
+#[wasm_bindgen(js_name = parseShape)]
+pub fn parse_shape(text: &str, format: &str) -> Result<JsValue, JsValue> {
+    to_js(&api::parse_shape(text, format).map_err(throw)?)
+}
+
+/// A point set as `{dim: "Two" | "Three", points: [[x, y, z], ...]}`.
+#[wasm_bindgen(js_name = parsePoints)]
+pub fn parse_points(text: &str, format: &str) -> Result<JsValue, JsValue> {
+    to_js(&api::parse_points(text, format).map_err(throw)?)
+}
+
+/// Writes a shape object (as `parseShape` returns it) in format `to`.
+#[wasm_bindgen(js_name = writeShape)]
+pub fn write_shape(shape: &JsValue, to: &str) -> Result<String, JsValue> {
+    api::write_shape(&stringify(shape)?, to).map_err(throw)
+}
