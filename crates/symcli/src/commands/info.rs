@@ -8,9 +8,9 @@ use symcore::report::{InputSummary, Report, ShapeInfo};
 /// Arguments of `sym info`.
 #[derive(Debug, Args)]
 pub struct InfoArgs {
-    /// Input file (`-` = stdin, needs --from).
+    /// Input file (`-` = stdin; the format is guessed from the content without --from).
     pub input: String,
-    /// Input format (obj, txt, geojson, wkt, svg); default: from the extension.
+    /// Input format (obj, txt, geojson, wkt, svg, json); default: from the extension.
     #[arg(long)]
     pub from: Option<String>,
     /// Print one JSON object instead of text.
@@ -24,11 +24,19 @@ pub fn run(args: InfoArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliErr
     let warnings: Vec<String> = loaded.warnings.iter().map(|w| w.to_string()).collect();
     let info = ShapeInfo::of(&loaded.shape, warnings);
     let input = InputSummary::of_shape(&loaded.path, loaded.format.name(), &loaded.shape);
-    if args.json {
-        return io::print_json(&Report::new("info", input, info), out);
-    }
+    // Diagnostics go to stderr in both modes; the JSON report carries them as well.
     for w in &info.warnings {
         diag.warn(w);
+    }
+    if !info.self_intersections.is_empty() {
+        // Crossing edges are allowed (the engines handle them) but usually unintended.
+        diag.warn(format!(
+            "{} pairs of edges cross (see `self_intersections`)",
+            info.self_intersections.len()
+        ));
+    }
+    if args.json {
+        return io::print_json(&Report::new("info", input, info), out);
     }
     let w = |r: std::io::Result<()>| r.map_err(|e| CliError::Io(format!("stdout: {e}")));
     w(writeln!(

@@ -1,0 +1,89 @@
+//! Runs every case of `tests/bad_inputs/manifest.json` through its reader (and validation)
+//! and checks the error kind and line; then feeds every bad file to every reader in every
+//! mode to check that none panics.
+
+use serde_json::Value;
+use symcore::formats::{self, Format};
+use symcore::validate::validate;
+
+const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/bad_inputs");
+
+fn manifest() -> Vec<Value> {
+    let text = std::fs::read_to_string(format!("{DIR}/manifest.json")).unwrap();
+    let v: Value = serde_json::from_str(&text).unwrap();
+    v["cases"].as_array().unwrap().clone()
+}
+
+#[test]
+fn every_case_fails_with_its_kind() {
+    let cases = manifest();
+    assert!(cases.len() >= 30, "{} cases", cases.len());
+    let mut failures = Vec::new();
+    for c in &cases {
+        let file = c["file"].as_str().unwrap();
+        let text = std::fs::read_to_string(format!("{DIR}/{file}")).unwrap();
+        let format = Format::from_name(c["format"].as_str().unwrap()).unwrap();
+        let expect = c["expect"].as_str().unwrap();
+        let points = c["read_as"] == "points";
+        let got = match c["stage"].as_str().unwrap() {
+            "read" => {
+                let r = if points {
+                    formats::read_points(&text, format).map(|_| ())
+                } else {
+                    formats::read_shape(&text, format).map(|_| ())
+                };
+                match r {
+                    Ok(()) => "read succeeded".to_string(),
+                    Err(e) => {
+                        if let Some(line) = c.get("line").and_then(Value::as_u64)
+                            && e.position.line as u64 != line
+                        {
+                            failures
+                                .push(format!("{file}: line {} != {line}: {e}", e.position.line));
+                        }
+                        e.kind.name().to_string()
+                    }
+                }
+            }
+            "validate" => match formats::read_shape(&text, format) {
+                Err(e) => format!("read failed: {e}"),
+                Ok(s) => match validate(&s) {
+                    Ok(_) => "validation passed".to_string(),
+                    Err(e) => e.kind_name().to_string(),
+                },
+            },
+            other => panic!("{file}: unknown stage {other}"),
+        };
+        if got != expect {
+            failures.push(format!("{file}: expected {expect}, got {got}"));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn no_reader_panics_on_any_bad_file() {
+    for c in manifest() {
+        let file = c["file"].as_str().unwrap();
+        let text = std::fs::read_to_string(format!("{DIR}/{file}")).unwrap();
+        for f in Format::ALL {
+            // Results do not matter here, only that each call returns; truncations
+            // at every char boundary probe unterminated constructs.
+            let mut cuts: Vec<usize> = (0..=text.len())
+                .filter(|&i| text.is_char_boundary(i))
+                .collect();
+            if cuts.len() > 64 {
+                let step = cuts.len() / 64;
+                cuts = cuts.into_iter().step_by(step).collect();
+            }
+            for cut in cuts {
+                let t = &text[..cut];
+                if let Ok(s) = formats::read_shape(t, f) {
+                    let _ = validate(&s);
+                }
+                let _ = formats::read_points(t, f);
+                let _ = formats::read_document(t, f);
+            }
+        }
+    }
+}

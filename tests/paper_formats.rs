@@ -1,0 +1,105 @@
+//! The paper's 12 OBJ files: ring and vertex counts, exact round trips through every
+//! format, and `sym info --json` on the self-intersecting one.
+
+use serde_json::Value;
+use symcore::formats::{self, Format};
+use symcore::validate::validate;
+
+const PAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/paper");
+
+/// (file, rings, vertices), counted from the files' `f` lines and `v` lines.
+const FILES: [(&str, usize, usize); 12] = [
+    ("Great_bell.obj", 11, 69),
+    ("bird.obj", 1, 24),
+    ("building.obj", 5, 71),
+    ("building_2_windows.obj", 3, 49),
+    ("butterfly.obj", 1, 24),
+    ("church.obj", 1, 37),
+    ("design1.obj", 1, 58),
+    ("leaves.obj", 1, 44),
+    ("self_intersection.obj", 1, 14),
+    ("sofa.obj", 1, 47),
+    ("tower.obj", 1, 38),
+    ("tree.obj", 1, 51),
+];
+
+fn bits(s: &symcore::Shape) -> Vec<Vec<(u64, u64)>> {
+    s.rings
+        .iter()
+        .map(|r| {
+            r.points
+                .iter()
+                .map(|p| (p.x.to_bits(), p.y.to_bits()))
+                .collect()
+        })
+        .collect()
+}
+
+#[test]
+fn counts_and_round_trips() {
+    for (file, rings, vertices) in FILES {
+        let text = std::fs::read_to_string(format!("{PAPER}/{file}")).unwrap();
+        let raw = formats::read_shape(&text, Format::Obj).unwrap();
+        let (shape, warnings) = validate(&raw).unwrap();
+        assert_eq!(
+            (shape.rings.len(), shape.vertex_count()),
+            (rings, vertices),
+            "{file}"
+        );
+        assert!(warnings.is_empty(), "{file}: {warnings:?}");
+        assert!(shape.rings.iter().all(|r| r.closed));
+        for f in Format::ALL {
+            let out = formats::write_shape(&shape, f);
+            let back = formats::read_shape(&out, f).unwrap_or_else(|e| panic!("{file} {f}: {e}"));
+            assert_eq!(bits(&back), bits(&shape), "{file} via {f}");
+            assert!(back.rings.iter().all(|r| r.closed), "{file} via {f}");
+            // And the vertices as a point set.
+            let cloud = symcore::PointCloud::from_shape(&shape);
+            let out = formats::write_points(&cloud, f).unwrap();
+            assert_eq!(
+                formats::read_points(&out, f).unwrap(),
+                cloud,
+                "{file} points via {f}"
+            );
+        }
+    }
+}
+
+#[test]
+fn info_json_reports_the_three_crossings() {
+    use clap::Parser;
+    let path = format!("{PAPER}/self_intersection.obj");
+    let cli = symcli::Cli::try_parse_from(["sym", "info", path.as_str(), "--json"]).unwrap();
+    let mut out = Vec::new();
+    symcli::run(cli, &mut out).unwrap();
+    let v: Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(v["schema_version"], 1);
+    assert_eq!(v["tool"], "sym");
+    assert_eq!(v["command"], "info");
+    assert_eq!(v["input"]["vertices"], 14);
+    let pairs: Vec<[u64; 2]> = v["self_intersections"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| [p[0].as_u64().unwrap(), p[1].as_u64().unwrap()])
+        .collect();
+    assert_eq!(pairs.len(), 3, "{pairs:?}");
+    // Oracle: brute force over all pairs of non-adjacent edges, proper crossings only.
+    let text = std::fs::read_to_string(&path).unwrap();
+    let shape = formats::read_shape(&text, Format::Obj).unwrap();
+    let edges: Vec<_> = shape.edges().collect();
+    let orient = |a: glam::DVec2, b: glam::DVec2, c: glam::DVec2| (b - a).perp_dot(c - a).signum();
+    let mut brute = Vec::new();
+    for (i, e) in edges.iter().enumerate() {
+        for f in &edges[i + 1..] {
+            let adjacent = e.end == f.start || f.end == e.start;
+            if !adjacent
+                && orient(e.a, e.b, f.a) * orient(e.a, e.b, f.b) < 0.0
+                && orient(f.a, f.b, e.a) * orient(f.a, f.b, e.b) < 0.0
+            {
+                brute.push([e.id as u64, f.id as u64]);
+            }
+        }
+    }
+    assert_eq!(pairs, brute);
+}
