@@ -97,6 +97,8 @@ pub fn self_intersections(shape: &Shape) -> Vec<Crossing> {
 mod tests {
     use super::*;
     use crate::shape::{Ring, Shape};
+    use rand::rngs::SmallRng;
+    use rand::{Rng, SeedableRng};
 
     fn brute(shape: &Shape) -> usize {
         let edges: Vec<_> = shape.edges().collect();
@@ -112,6 +114,98 @@ mod tests {
             }
         }
         n
+    }
+
+    /// The documented rule, pair by pair over all O(n²) pairs: edges that share no
+    /// vertex are reported when they touch; edges sharing one vertex only when they
+    /// overlap along a segment of positive length; the two edges of a 2-vertex ring never.
+    fn brute_pairs(shape: &Shape) -> Vec<Crossing> {
+        let edges: Vec<_> = shape.edges().collect();
+        let mut out = Vec::new();
+        for i in 0..edges.len() {
+            for j in i + 1..edges.len() {
+                let (e, f) = (&edges[i], &edges[j]);
+                let shared = [e.start, e.end]
+                    .iter()
+                    .filter(|v| **v == f.start || **v == f.end)
+                    .count();
+                let hit = match shared {
+                    0 => segments_intersect(e.a, e.b, f.a, f.b),
+                    1 => {
+                        let d = e.b - e.a;
+                        let collinear =
+                            orient(e.a, e.b, f.a) == 0.0 && orient(e.a, e.b, f.b) == 0.0;
+                        // Overlap of the projections onto e's direction.
+                        let t = |p: DVec2| (p - e.a).dot(d);
+                        let (f0, f1) = (t(f.a).min(t(f.b)), t(f.a).max(t(f.b)));
+                        let lo = f0.max(0.0);
+                        let hi = f1.min(d.dot(d));
+                        collinear && d != DVec2::ZERO && hi > lo
+                    }
+                    _ => false,
+                };
+                if hit {
+                    out.push(Crossing { a: i, b: j });
+                }
+            }
+        }
+        out
+    }
+
+    fn random_shape(rng: &mut SmallRng, grid: bool) -> Shape {
+        let rings = rng.random_range(1..4);
+        let mut out = Vec::new();
+        for _ in 0..rings {
+            let n = rng.random_range(2..14);
+            let points = (0..n)
+                .map(|_| {
+                    if grid {
+                        // A 5x5 grid: many collinear, touching and repeated points.
+                        DVec2::new(rng.random_range(0..5) as f64, rng.random_range(0..5) as f64)
+                    } else {
+                        DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0))
+                    }
+                })
+                .collect();
+            out.push(if rng.random_bool(0.8) {
+                Ring::closed(points)
+            } else {
+                Ring::open(points)
+            });
+        }
+        Shape::new(out)
+    }
+
+    #[test]
+    fn sweep_matches_brute_force_on_random_polygons() {
+        let mut rng = SmallRng::seed_from_u64(7);
+        for case in 0..3000 {
+            let s = random_shape(&mut rng, case % 2 == 0);
+            assert_eq!(
+                self_intersections(&s),
+                brute_pairs(&s),
+                "case {case}: {s:?}"
+            );
+        }
+        // Large inputs: a noisy star-shaped polygon (simple) and a random walk over 400
+        // points in a square (thousands of crossings).
+        let big: Vec<DVec2> = (0..1500)
+            .map(|k| {
+                let t = k as f64 * std::f64::consts::TAU / 1500.0;
+                let r = rng.random_range(0.5..1.0);
+                DVec2::new(r * t.cos(), r * t.sin())
+            })
+            .collect();
+        let s = Shape::polygon(big);
+        assert!(self_intersections(&s).is_empty());
+        assert!(brute_pairs(&s).is_empty());
+        let walk: Vec<DVec2> = (0..400)
+            .map(|_| DVec2::new(rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)))
+            .collect();
+        let s = Shape::polygon(walk);
+        let sweep = self_intersections(&s);
+        assert!(sweep.len() > 1000, "{}", sweep.len());
+        assert_eq!(sweep, brute_pairs(&s));
     }
 
     #[test]
