@@ -1,0 +1,98 @@
+//! `assets/`: the generator (`examples/make_assets.rs`) reproduces every file byte for
+//! byte, and every asset reads by its extension, validates without warnings and has the
+//! rings, vertices and structure `assets/README.md` describes.
+
+#[path = "../examples/make_assets.rs"]
+mod make_assets;
+
+use symcore::formats::{self, Format};
+use symcore::geometry::self_intersections;
+use symcore::shape::Dim;
+use symcore::validate::validate;
+
+const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets");
+
+/// (file, rings, vertices) of the shape assets.
+const SHAPES: [(&str, usize, usize); 8] = [
+    ("house_facade.geojson", 7, 39),
+    ("chair.svg", 2, 19),
+    ("gear24.obj", 2, 120),
+    ("star5.wkt", 1, 10),
+    ("leaf.txt", 1, 32),
+    ("arch_window.svg", 4, 40),
+    ("letter_a.obj", 2, 11),
+    ("butterfly.obj", 1, 32),
+];
+
+/// (file, points, dimension) of the point-set assets.
+const POINTS: [(&str, usize, Dim); 2] = [
+    ("hex_points.geojson", 19, Dim::Two),
+    ("cube_points.xyz", 8, Dim::Three),
+];
+
+#[test]
+fn regenerating_gives_identical_files() {
+    let generated = make_assets::assets();
+    assert_eq!(generated.len(), SHAPES.len() + POINTS.len());
+    for (name, text) in generated {
+        let on_disk = std::fs::read_to_string(format!("{DIR}/{name}"))
+            .unwrap_or_else(|e| panic!("assets/{name}: {e}"));
+        assert!(
+            on_disk == text,
+            "assets/{name} is stale: run `cargo run --example make_assets`"
+        );
+    }
+}
+
+#[test]
+fn every_shape_asset_reads_and_validates() {
+    for (name, rings, vertices) in SHAPES {
+        let text = std::fs::read_to_string(format!("{DIR}/{name}")).unwrap();
+        let format = Format::from_path(name).unwrap();
+        let raw = formats::read_shape(&text, format).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (shape, warnings) = validate(&raw).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(warnings.is_empty(), "{name}: {warnings:?}");
+        assert_eq!(shape, raw, "{name}: validation changed nothing");
+        assert_eq!(
+            (shape.rings.len(), shape.vertex_count()),
+            (rings, vertices),
+            "{name}"
+        );
+        assert!(shape.rings.iter().all(|r| r.closed), "{name}");
+        assert!(
+            self_intersections(&shape).is_empty(),
+            "{name} crosses itself"
+        );
+        // Exterior counter-clockwise, holes clockwise (how the generator builds them).
+        assert!(shape.rings[0].signed_area() > 0.0, "{name}");
+        assert!(
+            shape.rings[1..].iter().all(|r| r.signed_area() < 0.0),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn every_point_asset_reads() {
+    for (name, n, dim) in POINTS {
+        let text = std::fs::read_to_string(format!("{DIR}/{name}")).unwrap();
+        let format = Format::from_path(name).unwrap();
+        let cloud = formats::read_points(&text, format).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!((cloud.points.len(), cloud.dim), (n, dim), "{name}");
+        assert!(cloud.points.iter().all(|p| p.is_finite()), "{name}");
+    }
+}
+
+#[test]
+fn sym_info_runs_on_every_shape_asset() {
+    use clap::Parser;
+    for (name, rings, _) in SHAPES {
+        let path = format!("{DIR}/{name}");
+        let cli =
+            symcli::Cli::try_parse_from(["sym", "-q", "info", path.as_str(), "--json"]).unwrap();
+        let mut out = Vec::new();
+        symcli::run(cli, &mut out).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        assert_eq!(v["input"]["rings"], rings, "{name}");
+    }
+}
