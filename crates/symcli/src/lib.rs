@@ -43,7 +43,7 @@ pub struct Cli {
 pub enum Command {
     /// Describe a shape: rings, vertices, edges, bbox, area, enclosing circle, crossings.
     #[command(
-        after_help = "Examples:\n  sym info assets/star5.obj\n  sym info shape.geojson --json"
+        after_help = "Examples:\n  sym info assets/star5.wkt\n  sym info shape.geojson --json"
     )]
     Info(commands::info::InfoArgs),
     /// Convert between formats (chosen by extension or --from/--to; `-` = stdin/stdout).
