@@ -16,7 +16,7 @@
 //! A hole is attached to the polygon before it when that polygon's exterior contains it;
 //! otherwise it starts a polygon of its own, so the ring order always survives.
 
-use super::{Document, FeatureMeta, MAX_NESTING, error_at, json_error, strip_bom};
+use super::{Document, FeatureMeta, MAX_NESTING, error_at, json_error, line_col, strip_bom};
 use crate::error::{FormatError, FormatErrorKind};
 use crate::geometry::point_in_ring;
 use crate::shape::{Dim, PointCloud, Ring, Shape};
@@ -46,7 +46,208 @@ fn parse(text: &str) -> Result<GeoJson, FormatError> {
     if text.trim().is_empty() {
         return Err(err(FormatErrorKind::Empty, "empty input"));
     }
-    serde_json::from_str::<GeoJson>(text).map_err(|e| json_error(NAME, &e))
+    serde_json::from_str::<GeoJson>(text).map_err(|e| {
+        let fe = json_error(NAME, &e);
+        if fe.kind != FormatErrorKind::Structure {
+            return fe;
+        }
+        // The geojson crate checks structure after parsing an object, so its errors point
+        // at the object's end, or nowhere for the document itself: find the innermost
+        // Feature/Geometry that fails, and name and place its start.
+        let Ok(v) = serde_json::from_str::<Value>(text) else {
+            return fe;
+        };
+        let mut path = Vec::new();
+        blame(&v, &mut path);
+        if path.is_empty() && fe.position.line != 0 {
+            return fe; // serde_json's own position is the better one
+        }
+        let offset = locate(text, &path).unwrap_or(0);
+        let (line, column) = line_col(text, offset);
+        let name = if path.is_empty() {
+            "document".to_string()
+        } else {
+            path_string(&path)
+        };
+        error_at(
+            NAME,
+            line,
+            column,
+            fe.kind,
+            format!("{name}: {}", fe.message),
+        )
+    })
+}
+
+/// One step of a JSON path.
+#[derive(Clone, Debug, PartialEq)]
+enum Seg {
+    Key(String),
+    Index(usize),
+}
+
+fn path_string(path: &[Seg]) -> String {
+    let mut s = String::new();
+    for seg in path {
+        match seg {
+            Seg::Key(k) if s.is_empty() => s.push_str(k),
+            Seg::Key(k) => {
+                s.push('.');
+                s.push_str(k);
+            }
+            Seg::Index(i) => s.push_str(&format!("[{i}]")),
+        }
+    }
+    s
+}
+
+/// Appends to `path` the way to the innermost member Feature/Geometry of `v` that the
+/// geojson crate rejects (`v` itself when no member does).
+fn blame(v: &Value, path: &mut Vec<Seg>) {
+    let Some(obj) = v.as_object() else { return };
+    let fails_as = |kind: &str, v: &Value| match kind {
+        "feature" => serde_json::from_value::<geojson::Feature>(v.clone()).is_err(),
+        _ => serde_json::from_value::<Geometry>(v.clone()).is_err(),
+    };
+    let (member, kind) = match obj.get("type").and_then(Value::as_str) {
+        Some("FeatureCollection") => ("features", "feature"),
+        Some("GeometryCollection") => ("geometries", "geometry"),
+        Some("Feature") => {
+            if let Some(g) = obj.get("geometry").filter(|g| !g.is_null())
+                && fails_as("geometry", g)
+            {
+                path.push(Seg::Key("geometry".into()));
+                blame(g, path);
+            }
+            return;
+        }
+        _ => return,
+    };
+    if let Some(items) = obj.get(member).and_then(Value::as_array) {
+        for (i, item) in items.iter().enumerate() {
+            if fails_as(kind, item) {
+                path.push(Seg::Key(member.into()));
+                path.push(Seg::Index(i));
+                blame(item, path);
+                return;
+            }
+        }
+    }
+}
+
+/// Parses a path as our messages spell it (`features[2].geometry.coordinates[0][3]`); a
+/// leading `geometry`/`feature` names the document itself. `None` if it is not a path.
+fn parse_path(s: &str) -> Option<Vec<Seg>> {
+    let mut out = Vec::new();
+    for (n, part) in s.split('.').enumerate() {
+        let (name, mut rest) = part.split_at(part.find('[').unwrap_or(part.len()));
+        if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+            return None;
+        }
+        if !(n == 0 && rest.is_empty() && (name == "geometry" || name == "feature")) {
+            out.push(Seg::Key(name.to_string()));
+        }
+        while !rest.is_empty() {
+            let close = rest.find(']')?;
+            out.push(Seg::Index(rest.get(1..close)?.parse().ok()?));
+            rest = &rest[close + 1..];
+            if !rest.is_empty() && !rest.starts_with('[') {
+                return None;
+            }
+        }
+    }
+    Some(out)
+}
+
+/// Byte offset where the value at `target` starts in the JSON `text` (a small scanner that
+/// tracks the path of every value; it assumes `text` is valid JSON).
+fn locate(text: &str, target: &[Seg]) -> Option<usize> {
+    // Frames: an object with the key whose value comes next (None: expecting a key), or an
+    // array with the index of the next value.
+    enum Frame {
+        Obj(Option<String>),
+        Arr(usize),
+    }
+    let at_target = |stack: &[Frame]| {
+        stack.len() == target.len()
+            && stack.iter().zip(target).all(|(f, t)| match (f, t) {
+                (Frame::Obj(Some(k)), Seg::Key(want)) => k == want,
+                (Frame::Arr(i), Seg::Index(want)) => i == want,
+                _ => false,
+            })
+    };
+    let b = text.as_bytes();
+    let mut stack: Vec<Frame> = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        let c = b[i];
+        match c {
+            b' ' | b'\t' | b'\n' | b'\r' | b':' => i += 1,
+            b',' => {
+                match stack.last_mut() {
+                    Some(Frame::Arr(n)) => *n += 1,
+                    Some(Frame::Obj(k)) => *k = None,
+                    None => {}
+                }
+                i += 1;
+            }
+            b'}' | b']' => {
+                stack.pop();
+                i += 1;
+            }
+            _ => {
+                let is_key = matches!(stack.last(), Some(Frame::Obj(None)));
+                if !is_key && at_target(&stack) {
+                    return Some(i);
+                }
+                match c {
+                    b'{' => {
+                        stack.push(Frame::Obj(None));
+                        i += 1;
+                    }
+                    b'[' => {
+                        stack.push(Frame::Arr(0));
+                        i += 1;
+                    }
+                    b'"' => {
+                        let start = i + 1;
+                        i += 1;
+                        while i < b.len() && b[i] != b'"' {
+                            i += if b[i] == b'\\' { 2 } else { 1 };
+                        }
+                        if is_key && let Some(Frame::Obj(k)) = stack.last_mut() {
+                            *k = Some(text.get(start..i.min(b.len()))?.to_string());
+                        }
+                        i += 1;
+                    }
+                    _ => {
+                        while i < b.len() && !b",}] \t\n\r".contains(&b[i]) {
+                            i += 1;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    None
+}
+
+/// Gives an error found while walking the parsed document (its message starts with the
+/// JSON path) the line and column of that value.
+fn place(text: &str, mut e: FormatError) -> FormatError {
+    if e.position.line != 0 {
+        return e;
+    }
+    let text = strip_bom(text);
+    let Some(path) = e.message.split_once(": ").and_then(|(p, _)| parse_path(p)) else {
+        return e;
+    };
+    if let Some(offset) = locate(text, &path) {
+        let (line, column) = line_col(text, offset);
+        e.position.line = line;
+        e.position.column = column;
+    }
+    e
 }
 
 /// Converts one position; `planar` demands z = 0.
@@ -238,7 +439,7 @@ fn traverse(gj: &GeoJson, shapes: bool) -> Result<(Collected, Vec<FeatureMeta>),
 /// ```
 pub fn read(text: &str) -> Result<Document, FormatError> {
     let gj = parse(text)?;
-    let (c, features) = traverse(&gj, true)?;
+    let (c, features) = traverse(&gj, true).map_err(|e| place(text, e))?;
     if c.rings.is_empty() {
         return Err(err(FormatErrorKind::Empty, "no polygon or line geometry"));
     }
@@ -252,7 +453,7 @@ pub fn read(text: &str) -> Result<Document, FormatError> {
 /// none, the vertices of the polygons and lines. 3D when any position has a z.
 pub fn read_points(text: &str) -> Result<PointCloud, FormatError> {
     let gj = parse(text)?;
-    let (c, _) = traverse(&gj, false)?;
+    let (c, _) = traverse(&gj, false).map_err(|e| place(text, e))?;
     if !c.points.is_empty() {
         return Ok(if c.spatial {
             PointCloud::spatial(c.points)
@@ -575,6 +776,45 @@ mod tests {
         assert_eq!(read(&deep).unwrap_err().kind, FormatErrorKind::TooDeep);
         let e = read(r#"{"type": "FeatureCollection", "features": []}"#).unwrap_err();
         assert_eq!(e.kind, FormatErrorKind::Empty);
+    }
+
+    #[test]
+    fn structural_errors_name_path_line_and_column() {
+        let text = r#"{"type": "FeatureCollection", "features": [
+  {"type": "Feature", "properties": null,
+   "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 1], [0, 0]]]}},
+  {"type": "Feature", "properties": {"a": "x\"]"},
+   "geometry": {"type": "Polygon", "coordinates": [[0, 0], [1, 0], [0, 1]]}}]}"#;
+        let e = read(text).unwrap_err();
+        assert_eq!(e.kind, FormatErrorKind::Structure);
+        assert_eq!((e.position.line, e.position.column), (5, 16), "{e}");
+        assert!(e.message.starts_with("features[1].geometry: "), "{e}");
+        // Errors found after parsing: the offending position.
+        let text = "{\"type\": \"LineString\",\n \"coordinates\": [[0, 0],\n  [1, 0, 2]]}";
+        let e = read(text).unwrap_err();
+        assert_eq!(e.kind, FormatErrorKind::Unsupported);
+        assert_eq!((e.position.line, e.position.column), (3, 3), "{e}");
+        let e = read(r#"{"type": "Feature", "geometry": {"type": "Point", "coordinates": [1]}}"#)
+            .unwrap_err();
+        assert_eq!((e.position.line, e.position.column), (1, 33), "{e}");
+    }
+
+    #[test]
+    fn paths_parse() {
+        assert_eq!(
+            parse_path("features[2].geometry.coordinates[0][3]").unwrap(),
+            vec![
+                Seg::Key("features".into()),
+                Seg::Index(2),
+                Seg::Key("geometry".into()),
+                Seg::Key("coordinates".into()),
+                Seg::Index(0),
+                Seg::Index(3)
+            ]
+        );
+        assert_eq!(parse_path("geometry").unwrap(), vec![]);
+        assert!(parse_path("ring 0, vertex 1").is_none());
+        assert!(parse_path("a[1]b").is_none());
     }
 
     #[test]
