@@ -602,5 +602,40 @@ pub fn detect_axial_3d(
     ))
 }
 
+
+/// An axis `px, py, pz, dx, dy, dz` (as `--axis` spells it) as a point and a direction.
+///
+/// # Errors
+/// [`Error::Option`] naming `axis` unless there are exactly six finite numbers with a
+/// non-zero direction.
+///
+/// # Examples
+/// ```
+/// use glam::DVec3;
+/// let (p, d) = symcore::exact::axis_from_slice(&[1.0, 2.0, 3.0, 0.0, 0.0, 2.0]).unwrap();
+/// assert_eq!((p, d), (DVec3::new(1.0, 2.0, 3.0), DVec3::new(0.0, 0.0, 2.0)));
+/// assert!(symcore::exact::axis_from_slice(&[0.0; 6]).is_err());
+/// ```
+pub fn axis_from_slice(values: &[f64]) -> Result<(DVec3, DVec3), Error> {
+    let bad = |why: &str| {
+        Error::from(OptionError::new(
+            "axis",
+            format!("{values:?}"),
+            why.to_string(),
+        ))
+    };
+    let [px, py, pz, dx, dy, dz] = values[..] else {
+        return Err(bad("needs six numbers px,py,pz,dx,dy,dz"));
+    };
+    if values.iter().any(|v| !v.is_finite()) {
+        return Err(bad("all six numbers must be finite"));
+    }
+    let d = DVec3::new(dx, dy, dz);
+    if d.length_squared() == 0.0 {
+        return Err(bad("the direction must be non-zero"));
+    }
+    Ok((DVec3::new(px, py, pz), d))
+}
+
 #[cfg(test)]
 mod tests;

@@ -292,10 +292,16 @@ fn tolerance_finds_six_digits_and_rejects_one_percent() {
     let mut bent = pts.clone();
     bent[3] += DVec2::new(0.1, 0.0); // 1 % of the radius
     assert_eq!(detect_shape(&Shape::polygon(bent.clone()), &opts).unwrap().group.name, "C1");
-    // With a looser tolerance the bent heptagon is a D1 (the mirror through vertex 3).
+    // A 5 % tolerance swallows the 1 % bend.
     let loose = ExactOptions::with_eps(0.05);
-    let r = detect_shape(&Shape::polygon(bent), &loose).unwrap();
+    assert_eq!(detect_shape(&Shape::polygon(bent), &loose).unwrap().group.name, "D7");
+    // Moved radially, vertex 3 keeps its own mirror: D1, with the axis through vertex 3.
+    let c = DVec2::new(300.0, -200.0);
+    let mut radial = pts.clone();
+    radial[3] = c + (pts[3] - c) * 1.01;
+    let r = detect_shape(&Shape::polygon(radial), &opts).unwrap();
     assert_eq!(r.group.name, "D1");
+    assert_eq!(r.operations[0].permutation[3], 3);
 }
 
 #[test]
@@ -366,7 +372,8 @@ fn planted_points(rng: &mut Rng, k: usize, mirror: bool, centre: bool) -> Vec<DV
     let mut pts = Vec::new();
     for (o, &r) in radii.iter().enumerate() {
         // Orbit 0 of a C_k set is chiral (two points per sector); the others random.
-        let a = rng.range(0.1, 0.4) * sector;
+        // (a = sector/4 would make a mirrored orbit a regular 2k-gon)
+        let a = rng.range(0.06, 0.2) * sector;
         for j in 0..k {
             let base = sector * j as f64;
             if mirror {
@@ -522,7 +529,7 @@ fn planted_axial_3d_groups() {
         let radii = separated(&mut rng, layers, 0.3, 1.0, 0.05);
         for (l, &r) in radii.iter().enumerate() {
             let z = rng.range(-1.0, 1.0);
-            let a = rng.range(0.1, 0.4) * sector;
+            let a = rng.range(0.06, 0.2) * sector;
             for j in 0..k {
                 let base = sector * j as f64;
                 local.push(DVec3::new(r * (base + a).cos(), r * (base + a).sin(), z));
