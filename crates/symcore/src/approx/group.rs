@@ -66,10 +66,16 @@ enum Op {
     Rotoreflection(DVec3),
 }
 
-fn rotation_axis(q: DMat3) -> Option<DVec3> {
-    let cos = ((q.x_axis.x + q.y_axis.y + q.z_axis.z - 1.0) / 2.0).clamp(-1.0, 1.0);
-    let angle = cos.acos();
-    if angle < AXIS_TOL_RAD {
+/// Rotation angle in `[0, π]` of a rotation matrix.
+fn angle(q: DMat3) -> f64 {
+    ((q.x_axis.x + q.y_axis.y + q.z_axis.z - 1.0) / 2.0)
+        .clamp(-1.0, 1.0)
+        .acos()
+}
+
+fn rotation_axis(q: DMat3, tol: f64) -> Option<DVec3> {
+    let cos = angle(q).cos();
+    if angle(q) < tol {
         return None;
     }
     // The symmetric part minus cos·I is (1 − cos) a aᵀ: its largest column is along a.
@@ -83,19 +89,18 @@ fn rotation_axis(q: DMat3) -> Option<DVec3> {
     Some(best.normalize_or_zero())
 }
 
-fn classify(q: DMat3) -> Op {
+fn classify(q: DMat3, tol: f64) -> Op {
     if q.determinant() > 0.0 {
-        match rotation_axis(q) {
+        match rotation_axis(q, tol) {
             None => Op::Identity,
             Some(a) => Op::Rotation(a),
         }
     } else {
         let r = -q;
-        match rotation_axis(r) {
+        match rotation_axis(r, tol) {
             None => Op::Inversion,
             Some(a) => {
-                let cos = ((r.x_axis.x + r.y_axis.y + r.z_axis.z - 1.0) / 2.0).clamp(-1.0, 1.0);
-                if cos.acos() > std::f64::consts::PI - AXIS_TOL_RAD {
+                if angle(r) > std::f64::consts::PI - tol {
                     Op::Mirror(a)
                 } else {
                     Op::Rotoreflection(a)
@@ -105,22 +110,47 @@ fn classify(q: DMat3) -> Op {
     }
 }
 
-fn parallel(a: DVec3, b: DVec3) -> bool {
-    a.dot(b).abs() > AXIS_TOL_RAD.cos()
+/// The angle within which two axes count as one. Distinct axes of a group whose smallest
+/// rotation is by `2π/n` are at least `π/n` apart (the C2 axes of Dn), so the tolerance is a
+/// quarter of the smallest rotation angle, capped by [`AXIS_TOL_RAD`] for noisy maps.
+fn axis_tolerance(ops: &[DMat3]) -> f64 {
+    // The identity is the proper map nearest I; the smallest angle among the others.
+    let proper: Vec<f64> = ops
+        .iter()
+        .filter(|q| q.determinant() > 0.0)
+        .map(|&q| angle(q))
+        .collect();
+    let id = proper
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .map(|e| e.0);
+    let smallest = proper
+        .iter()
+        .enumerate()
+        .filter(|e| Some(e.0) != id)
+        .map(|e| *e.1)
+        .fold(std::f64::consts::PI, f64::min);
+    AXIS_TOL_RAD.min(0.25 * smallest)
 }
 
-fn perpendicular(a: DVec3, b: DVec3) -> bool {
-    a.dot(b).abs() < AXIS_TOL_RAD.sin()
+fn parallel(a: DVec3, b: DVec3, tol: f64) -> bool {
+    a.dot(b).abs() > tol.cos()
+}
+
+fn perpendicular(a: DVec3, b: DVec3, tol: f64) -> bool {
+    a.dot(b).abs() < tol.sin()
 }
 
 /// Schoenflies symbol of a set of 3D orthogonal maps (assumed to be a point group).
 pub fn schoenflies(ops: &[DMat3]) -> String {
-    let ops: Vec<Op> = ops.iter().map(|&q| classify(q)).collect();
+    let tol = axis_tolerance(ops);
+    let ops: Vec<Op> = ops.iter().map(|&q| classify(q, tol)).collect();
     // Rotation axes with their orders (number of rotations about them + 1).
     let mut axes: Vec<(DVec3, usize)> = Vec::new();
     for op in &ops {
         if let Op::Rotation(a) = op {
-            match axes.iter_mut().find(|(b, _)| parallel(*a, *b)) {
+            match axes.iter_mut().find(|(b, _)| parallel(*a, *b, tol)) {
                 Some(e) => e.1 += 1,
                 None => axes.push((*a, 2)),
             }
@@ -166,9 +196,11 @@ pub fn schoenflies(ops: &[DMat3]) -> String {
     let n = axes.iter().map(|a| a.1).max().unwrap_or(1);
     let mut best: Option<(u8, String)> = None;
     for &(a, order) in axes.iter().filter(|x| x.1 == n) {
-        let perp_c2 = axes.iter().any(|&(b, o)| o % 2 == 0 && perpendicular(a, b));
-        let sigma_h = mirrors.iter().any(|&m| parallel(m, a));
-        let sigma_v = mirrors.iter().any(|&m| perpendicular(m, a));
+        let perp_c2 = axes
+            .iter()
+            .any(|&(b, o)| o % 2 == 0 && perpendicular(a, b, tol));
+        let sigma_h = mirrors.iter().any(|&m| parallel(m, a, tol));
+        let sigma_v = mirrors.iter().any(|&m| perpendicular(m, a, tol));
         let (rank, name) = if perp_c2 {
             if sigma_h {
                 (3, format!("D{order}h"))
@@ -255,6 +287,8 @@ mod tests {
             (vec![rz(4.0), sz], "C4h", 8),
             (vec![rz(4.0) * sz], "S4", 4),
             (vec![rz(6.0), rx], "D6", 12),
+            (vec![rz(60.0), rx, sz], "D60h", 240),
+            (vec![rz(30.0), rx], "D30", 60),
             (vec![rz(5.0), rx, sz], "D5h", 20),
             (vec![rz(4.0) * sz, rx], "D2d", 8),
             (vec![rz(3.0), rx, inv], "D3d", 12),

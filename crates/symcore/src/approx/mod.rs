@@ -63,7 +63,8 @@ pub const AUTO_TOP_SPACING: f64 = 0.5;
 
 /// A 3D set whose thickness (smallest principal axis) is below this fraction of its size
 /// is planar: its symmetries are searched as planar maps and it gains its plane's mirror.
-pub const PLANAR_REL: f64 = 1e-9;
+/// (Round-off in the covariance of an exactly planar set leaves a thickness near 1e-8.)
+pub const PLANAR_REL: f64 = 1e-6;
 
 /// Options of [`detect`]. `Default` gives the documented defaults.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -20,7 +20,7 @@ use super::linalg::{best_orthogonal, best_orthogonal_2d, outer};
 use crate::clock::Deadline;
 use glam::{DMat3, DVec3};
 use spade::{DelaunayTriangulation, HasPosition, Point2};
-use std::collections::HashMap;
+use std::collections::HashSet;
 
 /// The image of a point must lie within this many tolerances of its match: the frame fit
 /// from three or four reference points can be off by a few τ at the far side of the set.
@@ -155,21 +155,64 @@ impl HasPosition for Vtx {
     }
 }
 
-/// Nearest-neighbour and radius queries.
+/// Nearest-neighbour and radius queries: a dense uniform grid in compressed-row form (cells
+/// about one point spacing, at most [`GRID_CELLS_PER_POINT`] cells per point), plus spade's
+/// Delaunay nearest neighbour for planar sets.
 struct Index {
     cell: f64,
-    planar: bool,
-    grid: HashMap<(i64, i64, i64), Vec<u32>>,
+    lo: DVec3,
+    dims: [i64; 3],
+    /// `start[c]..start[c + 1]` indexes `items` for cell `c`.
+    start: Vec<u32>,
+    items: Vec<u32>,
     delaunay: Option<DelaunayTriangulation<Vtx>>,
 }
 
+/// Upper bound on grid cells per point: sparse sets (points on a sphere) get coarser cells
+/// instead of a mostly empty grid.
+const GRID_CELLS_PER_POINT: f64 = 8.0;
+
 impl Index {
     fn new(pts: &[DVec3], planar: bool, spacing: f64) -> Self {
-        // Cells about one typical point spacing: O(1) points per cell, O(1) cells per query.
-        let cell = spacing.max(f64::MIN_POSITIVE);
-        let mut grid: HashMap<(i64, i64, i64), Vec<u32>> = HashMap::new();
-        for (i, p) in pts.iter().enumerate() {
-            grid.entry(key(*p, cell)).or_default().push(i as u32);
+        let lo = pts.iter().copied().fold(DVec3::INFINITY, DVec3::min);
+        let hi = pts.iter().copied().fold(DVec3::NEG_INFINITY, DVec3::max);
+        let ext = (hi - lo).max(DVec3::ZERO);
+        let mut cell = spacing
+            .max(1e-12 * ext.max_element())
+            .max(f64::MIN_POSITIVE);
+        let budget = GRID_CELLS_PER_POINT * pts.len() as f64 + 64.0;
+        let count = |c: f64| {
+            let d = |e: f64| (e / c).floor() + 1.0;
+            d(ext.x) * d(ext.y) * if planar { 1.0 } else { d(ext.z) }
+        };
+        while count(cell) > budget {
+            cell *= 1.25;
+        }
+        let d = |e: f64| (e / cell).floor() as i64 + 1;
+        let dims = [d(ext.x), d(ext.y), if planar { 1 } else { d(ext.z) }];
+        let ncells = (dims[0] * dims[1] * dims[2]) as usize;
+        let cell_of = |p: DVec3| -> usize {
+            let k = |v: f64, l: f64, n: i64| (((v - l) / cell).floor() as i64).clamp(0, n - 1);
+            let (x, y, z) = (
+                k(p.x, lo.x, dims[0]),
+                k(p.y, lo.y, dims[1]),
+                if planar { 0 } else { k(p.z, lo.z, dims[2]) },
+            );
+            ((z * dims[1] + y) * dims[0] + x) as usize
+        };
+        let mut start = vec![0u32; ncells + 1];
+        let cells: Vec<usize> = pts.iter().map(|&p| cell_of(p)).collect();
+        for &c in &cells {
+            start[c + 1] += 1;
+        }
+        for c in 0..ncells {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
+        let mut items = vec![0u32; pts.len()];
+        for (i, &c) in cells.iter().enumerate() {
+            items[fill[c] as usize] = i as u32;
+            fill[c] += 1;
         }
         let delaunay = if planar {
             let v: Vec<Vtx> = pts
@@ -186,44 +229,54 @@ impl Index {
         };
         Self {
             cell,
-            planar,
-            grid,
+            lo,
+            dims,
+            start,
+            items,
             delaunay,
         }
     }
 
-    /// Visits the cells at Chebyshev distance exactly `s` from cell `k`.
-    fn shell(&self, k: (i64, i64, i64), s: i64, mut f: impl FnMut(&[u32])) {
-        let zr = if self.planar { 0 } else { s };
-        for dx in -s..=s {
-            for dy in -s..=s {
-                for dz in -zr..=zr {
-                    if dx.abs().max(dy.abs()).max(dz.abs()) != s {
+    /// Grid coordinates of `y` (may lie outside the grid).
+    fn key(&self, y: DVec3) -> [i64; 3] {
+        let f = |v: f64, l: f64| ((v - l) / self.cell).floor().clamp(-1e15, 1e15) as i64;
+        [f(y.x, self.lo.x), f(y.y, self.lo.y), f(y.z, self.lo.z)]
+    }
+
+    /// Visits the points of the cells at Chebyshev distance exactly `s` from cell `k`
+    /// (`s = None`: every cell within `reach`).
+    fn visit(&self, k: [i64; 3], s: i64, shell_only: bool, mut f: impl FnMut(u32)) {
+        let rng = |a: usize| (k[a] - s).max(0)..=(k[a] + s).min(self.dims[a] - 1);
+        for z in rng(2) {
+            for y in rng(1) {
+                let row = (z * self.dims[1] + y) * self.dims[0];
+                let on_face = (z - k[2]).abs() == s || (y - k[1]).abs() == s;
+                for x in rng(0) {
+                    if shell_only && !on_face && (x - k[0]).abs() != s {
                         continue;
                     }
-                    if let Some(v) = self.grid.get(&(k.0 + dx, k.1 + dy, k.2 + dz)) {
-                        f(v);
+                    let c = (row + x) as usize;
+                    for &j in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
+                        f(j);
                     }
                 }
             }
         }
     }
 
+    fn reach(&self, r: f64) -> i64 {
+        ((r / self.cell).ceil() as i64).clamp(1, 1 << 20)
+    }
+
     /// Indices within `r` of `y`, sorted by distance then index.
     fn within(&self, pts: &[DVec3], y: DVec3, r: f64, out: &mut Vec<(f64, u32)>) {
         out.clear();
-        let k = key(y, self.cell);
-        let reach = ((r / self.cell).ceil() as i64).clamp(1, 1 << 20);
-        for s in 0..=reach {
-            self.shell(k, s, |v| {
-                for &j in v {
-                    let d = pts[j as usize].distance(y);
-                    if d <= r {
-                        out.push((d, j));
-                    }
-                }
-            });
-        }
+        self.visit(self.key(y), self.reach(r), false, |j| {
+            let d = pts[j as usize].distance(y);
+            if d <= r {
+                out.push((d, j));
+            }
+        });
         out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     }
 
@@ -233,16 +286,13 @@ impl Index {
             let j = h.data().idx;
             return (pts[j as usize].distance(y) <= r).then_some(j);
         }
-        let k = key(y, self.cell);
-        let reach = ((r / self.cell).ceil() as i64).clamp(1, 1 << 20);
+        let k = self.key(y);
         let mut best: Option<(f64, u32)> = None;
-        for s in 0..=reach {
-            self.shell(k, s, |v| {
-                for &j in v {
-                    let d = pts[j as usize].distance(y);
-                    if d <= r && best.is_none_or(|b| (d, j) < b) {
-                        best = Some((d, j));
-                    }
+        for s in 0..=self.reach(r) {
+            self.visit(k, s, true, |j| {
+                let d = pts[j as usize].distance(y);
+                if d <= r && best.is_none_or(|b| (d, j) < b) {
+                    best = Some((d, j));
                 }
             });
             // Cells further out are at least s·cell away.
@@ -252,11 +302,6 @@ impl Index {
         }
         best.map(|b| b.1)
     }
-}
-
-fn key(p: DVec3, cell: f64) -> (i64, i64, i64) {
-    let f = |v: f64| (v / cell).floor().clamp(-1e15, 1e15) as i64;
-    (f(p.x), f(p.y), f(p.z))
 }
 
 /// Limits for one search.
@@ -280,7 +325,7 @@ struct Searcher<'a> {
     nodes: u64,
     limits: Limits<'a>,
     status: SearchStatus,
-    seen: HashMap<Vec<u32>, ()>,
+    seen: HashSet<Vec<u32>>,
     found: Vec<Found>,
     buf: Vec<(f64, u32)>,
 }
@@ -316,7 +361,7 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         nodes: 0,
         limits,
         status: SearchStatus::Complete,
-        seen: HashMap::new(),
+        seen: HashSet::new(),
         found: Vec::new(),
         buf: Vec::new(),
     };
@@ -485,7 +530,7 @@ impl Searcher<'_> {
         let Some(perm) = perm else {
             return;
         };
-        if self.seen.contains_key(&perm) {
+        if self.seen.contains(&perm) {
             return;
         }
         let m = self.f.pts.len() as u64;
@@ -493,7 +538,7 @@ impl Searcher<'_> {
             return;
         }
         let dev = self.f.pair_deviation(&perm, self.tau);
-        self.seen.insert(perm.clone(), ());
+        self.seen.insert(perm.clone());
         if dev > self.tau {
             return;
         }
