@@ -622,6 +622,55 @@ pub fn solve_with<R: Relaxation>(
     })
 }
 
+impl super::problem::Problem {
+    /// Solves the MIQP with the reference dense-QP relaxation.
+    ///
+    /// # Examples
+    /// Two binaries, each switching on a constraint that pulls x away from its target 1;
+    /// at most one may be on.
+    /// ```
+    /// use symcore::miqp::{MiqpStatus, Problem, Sense, Settings};
+    /// // minimize (x − 1)² − 0.6 z₀ − 0.9 z₁ = x² − 2x + 1 − …,
+    /// // z₀ = 1 ⇒ x = 0.5, z₁ = 1 ⇒ x = 0, z₀ + z₁ ≤ 1.
+    /// let p = Problem::new(1, 2)
+    ///     .h(vec![2.0])
+    ///     .g(vec![-2.0])
+    ///     .constant(1.0)
+    ///     .c(vec![-0.6, -0.9])
+    ///     .indicator(0, vec![1.0], Sense::Eq, 0.5)
+    ///     .indicator(1, vec![1.0], Sense::Eq, 0.0)
+    ///     .at_most_one(vec![0, 1]);
+    /// let r = p.solve(&Settings::default()).unwrap();
+    /// assert_eq!(r.status, MiqpStatus::Optimal);
+    /// // z₀ = 1: 0.25 − 0.6 = −0.35 beats z₁ = 1: 1 − 0.9 = 0.1 and nothing: 0.
+    /// assert_eq!(r.z, vec![true, false]);
+    /// assert!((r.objective + 0.35).abs() < 1e-12);
+    /// assert!((r.x[0] - 0.5).abs() < 1e-12);
+    /// assert!(r.gap <= 1e-9);
+    /// ```
+    ///
+    /// # Errors
+    /// Invalid problem data or settings ([`MiqpError`]); infeasibility and limits are statuses.
+    pub fn solve(&self, settings: &Settings) -> Result<MiqpResult, MiqpError> {
+        self.solve_from(settings, None)
+    }
+
+    /// Like [`Problem::solve`], trying the binaries `start` first as an incumbent.
+    ///
+    /// # Errors
+    /// As [`Problem::solve`], plus a `start` of the wrong length.
+    pub fn solve_from(
+        &self,
+        settings: &Settings,
+        start: Option<&[bool]>,
+    ) -> Result<MiqpResult, MiqpError> {
+        settings.validate()?;
+        let mut relax = super::relaxation::DenseRelaxation::new(self, &settings.qp)?;
+        let model = self.binary_model();
+        solve_with(&model, &mut relax, settings, start)
+    }
+}
+
 /// The branching variable and whether to explore `z = 1` first; `None` if all are fixed.
 fn pick_branch(
     rule: BranchRule,
@@ -669,6 +718,18 @@ fn pick_branch(
             promising()
         }
         BranchRule::MostPromising => promising(),
+        BranchRule::MostFractional => {
+            if scores.len() == fix.len()
+                && let Some(k) = argmax(&|k| {
+                    let s = scores[k];
+                    if s.is_nan() { f64::NEG_INFINITY } else { s }
+                })
+                && scores[k] > 0.0
+            {
+                return Some((k, c(k) < 0.0));
+            }
+            promising()
+        }
         BranchRule::Pseudocost => argmax(&|k| pseudo.score(k, c(k))).map(|k| (k, c(k) < 0.0)),
         BranchRule::FirstFree => free().next().map(|k| (k, c(k) < 0.0)),
     }

@@ -70,6 +70,9 @@ pub enum MiqpError {
         /// Upper bound.
         upper: f64,
     },
+    /// The problem text is not well-formed (JSON syntax, wrong types, unknown fields).
+    #[error("malformed problem: {0}")]
+    Parse(String),
     /// A setting has an absurd value.
     #[error(transparent)]
     Option(#[from] crate::error::OptionError),

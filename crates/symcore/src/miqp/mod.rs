@@ -13,13 +13,14 @@
 //! | [`bnb`] | the branch-and-bound search |
 //! | [`settings`] | settings with documented defaults and `validate()` |
 //! | [`result`] | status, solution, bound, gap, statistics |
-//! | `json` | the problem JSON format of `sym miqp` |
+//! | [`json`] | the problem JSON format of `sym miqp` |
 //!
 //! Statuses (optimal, infeasible, limits) live in results; errors ([`MiqpError`]) are for
 //! bad data and settings only.
 
 pub mod bnb;
 pub mod error;
+pub mod json;
 mod linalg;
 pub mod problem;
 pub mod qp;
@@ -33,7 +34,8 @@ pub use bnb::solve_with;
 pub use error::MiqpError;
 pub use problem::{BinaryLinear, Indicator, LinearConstraint, MixedConstraint, Problem, Sense};
 pub use relaxation::{
-    BinaryModel, BranchHint, Candidate, Fixing, NodeBound, NodeOutcome, NodeView, Relaxation,
+    BinaryModel, BranchHint, Candidate, DenseRelaxation, Fixing, NodeBound, NodeOutcome, NodeView,
+    Relaxation, RowTag,
 };
 pub use result::{MiqpResult, MiqpStatus, NodeStat, relative_gap};
 pub use settings::{BranchRule, NodeSelection, QpSettings, Settings};

@@ -198,3 +198,383 @@ impl BinaryModel {
         Ok(())
     }
 }
+
+use super::error::MiqpError;
+use super::problem::{Problem, Sense};
+use super::qp::{ConstraintId, QpSolver, QpStatus, Row, WarmStart};
+use super::settings::QpSettings;
+
+/// A stable name of a QP row across nodes (the row order changes with the fixings).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum RowTag {
+    /// `problem.linear[i]`.
+    Linear(usize),
+    /// `problem.indicators[i]` (present when its binary is fixed to 1).
+    Indicator(usize),
+    /// The `≤` side of `problem.mixed[i]`.
+    MixedLe(usize),
+    /// The `≥` side of an equality `problem.mixed[i]` (written as `≤` with negated data).
+    MixedGe(usize),
+    /// `problem.mixed[i]` as an equality (all of its free binaries have d = 0).
+    MixedEq(usize),
+    /// Lower bound of x[i].
+    Lower(usize),
+    /// Upper bound of x[i].
+    Upper(usize),
+}
+
+/// Tolerance for accepting a completed solution as feasible (max violation).
+const COMPLETION_TOL: f64 = 1e-7;
+
+/// The reference relaxation: the dense QP with the indicators of binaries fixed to 1
+/// enforced (those of free and zero binaries dropped), plus a bound on the free binaries'
+/// linear term.
+///
+/// # Why the bound is valid
+/// Every completion of the node has an x that satisfies the problem's linear constraints,
+/// the indicators of the binaries fixed to 1 and the mixed constraints, whose z-part is
+/// replaced by its range over the free binaries (so the constraint is only relaxed). Hence
+/// its x-part is at least the QP optimum. Its z-part is Σ_{fixed 1} c_k plus the free
+/// binaries' Σ c_k z_k, which is ≥ Σ over the free binaries with c_k < 0 of c_k z_k. Those are
+/// split into disjoint groups: each one joins at most one packing constraint
+/// Σ a_i z_i ≤ b (`le`, or the ≤ half of an `eq`) in which its coefficient is positive, with
+/// the residual capacity r = b − Σ_{fixed 1} a_i − Σ_{free, a_i < 0} a_i. Any feasible
+/// completion satisfies Σ_{group} a_i z_i ≤ r, so the group's sum is at least the
+/// minimum of the fractional knapsack LP min Σ c_i z_i, Σ a_i z_i ≤ r, z ∈ [0, 1] (greedy by
+/// c_i/a_i; with unit coefficients the r most negative costs). Binaries in no such
+/// constraint count with c_k. Summing the valid group bounds gives a valid bound.
+///
+/// The QP is warm-started from the parent's active set ([`Relaxation::State`] = the active
+/// rows by stable [`RowTag`]) and reuses one factorization of H for every node.
+#[derive(Clone, Debug)]
+pub struct DenseRelaxation<'p> {
+    problem: &'p Problem,
+    solver: QpSolver,
+    /// For each binary with c < 0, the packing constraints where its coefficient is > 0.
+    packing_of: Vec<Vec<usize>>,
+    /// QP solves done (statistics).
+    pub qp_solves: u64,
+    /// Active-set iterations spent (statistics).
+    pub qp_iterations: u64,
+}
+
+impl<'p> DenseRelaxation<'p> {
+    /// Validates the problem and factors H once.
+    ///
+    /// # Errors
+    /// Any [`Problem::validate`] error, or bad QP settings.
+    pub fn new(problem: &'p Problem, qp: &QpSettings) -> Result<Self, MiqpError> {
+        problem.validate()?;
+        let solver = QpSolver::new(problem.n, &problem.h, &problem.g, qp)?;
+        let mut packing_of = vec![Vec::new(); problem.m];
+        for (ci, c) in problem.binary_linear.iter().enumerate() {
+            for (i, &k) in c.z.iter().enumerate() {
+                if c.coef_at(i) > 0.0 && problem.c[k] < 0.0 && packing_of[k].last() != Some(&ci) {
+                    packing_of[k].push(ci);
+                }
+            }
+        }
+        Ok(Self {
+            problem,
+            solver,
+            packing_of,
+            qp_solves: 0,
+            qp_iterations: 0,
+        })
+    }
+
+    /// The binaries' part of the problem, for [`solve_with`](super::solve_with).
+    pub fn binary_model(&self) -> BinaryModel {
+        self.problem.binary_model()
+    }
+
+    /// The node's QP rows with their stable tags.
+    fn rows(&self, fix: &[Fixing]) -> (Vec<Row<'p>>, Vec<RowTag>) {
+        let p = self.problem;
+        let mut rows = Vec::new();
+        let mut tags = Vec::new();
+        for (i, c) in p.linear.iter().enumerate() {
+            rows.push(Row {
+                a: &c.a,
+                sense: c.sense,
+                b: c.b,
+            });
+            tags.push(RowTag::Linear(i));
+        }
+        for (i, ind) in p.indicators.iter().enumerate() {
+            if fix.get(ind.z) == Some(&Fixing::One) {
+                rows.push(Row {
+                    a: &ind.a,
+                    sense: ind.sense,
+                    b: ind.b,
+                });
+                tags.push(RowTag::Indicator(i));
+            }
+        }
+        (rows, tags)
+    }
+
+    /// Mixed constraints at a node as owned rows (data are shifted, so they cannot borrow).
+    fn mixed_rows(&self, fix: &[Fixing]) -> Vec<(Vec<f64>, Sense, f64, RowTag)> {
+        let mut out = Vec::new();
+        for (i, c) in self.problem.mixed.iter().enumerate() {
+            let (mut fixed, mut lo, mut hi) = (0.0, 0.0, 0.0);
+            for (k, &d) in c.d.iter().enumerate() {
+                match fix.get(k).copied().unwrap_or(Fixing::Zero) {
+                    Fixing::One => fixed += d,
+                    Fixing::Zero => {}
+                    Fixing::Free => {
+                        lo += d.min(0.0);
+                        hi += d.max(0.0);
+                    }
+                }
+            }
+            let b = c.b - fixed;
+            match c.sense {
+                Sense::Le => out.push((c.a.clone(), Sense::Le, b - lo, RowTag::MixedLe(i))),
+                Sense::Eq if lo == hi => out.push((c.a.clone(), Sense::Eq, b, RowTag::MixedEq(i))),
+                Sense::Eq => {
+                    out.push((c.a.clone(), Sense::Le, b - lo, RowTag::MixedLe(i)));
+                    let neg: Vec<f64> = c.a.iter().map(|v| -v).collect();
+                    out.push((neg, Sense::Le, -(b - hi), RowTag::MixedGe(i)));
+                }
+            }
+        }
+        out
+    }
+
+    /// Lower bound on Σ_{free} c_k z_k over the binary constraints (see the type docs).
+    fn free_cost_bound(&self, fix: &[Fixing]) -> f64 {
+        let p = self.problem;
+        let mut total = 0.0;
+        // Residual capacities of the packing constraints, computed lazily.
+        let mut cap: Vec<Option<f64>> = vec![None; p.binary_linear.len()];
+        let mut capacity = |ci: usize| -> f64 {
+            if let Some(v) = cap[ci] {
+                return v;
+            }
+            let c = &p.binary_linear[ci];
+            let mut r = c.b;
+            for (i, &k) in c.z.iter().enumerate() {
+                let a = c.coef_at(i);
+                match fix.get(k).copied().unwrap_or(Fixing::Zero) {
+                    Fixing::One => r -= a,
+                    Fixing::Free if a < 0.0 => r -= a,
+                    _ => {}
+                }
+            }
+            cap[ci] = Some(r);
+            r
+        };
+        // group[ci] = members (k, a_k) assigned to packing constraint ci.
+        let mut groups: Vec<(usize, Vec<(usize, f64)>)> = Vec::new();
+        let mut group_of: Vec<Option<usize>> = vec![None; p.binary_linear.len()];
+        for (k, f) in fix.iter().enumerate() {
+            let ck = p.c[k];
+            if *f != Fixing::Free || ck >= 0.0 {
+                continue;
+            }
+            // The packing constraint that limits k the most: least capacity per unit of a_k.
+            let mut best: Option<(usize, f64, f64)> = None;
+            for &ci in &self.packing_of[k] {
+                let c = &p.binary_linear[ci];
+                let Some(pos) = c.z.iter().position(|&q| q == k) else {
+                    continue;
+                };
+                let a = c.coef_at(pos);
+                let ratio = capacity(ci) / a;
+                if best.is_none_or(|(_, r, _)| ratio < r) {
+                    best = Some((ci, ratio, a));
+                }
+            }
+            match best {
+                Some((ci, _, a)) => {
+                    let gi = *group_of[ci].get_or_insert_with(|| {
+                        groups.push((ci, Vec::new()));
+                        groups.len() - 1
+                    });
+                    groups[gi].1.push((k, a));
+                }
+                None => total += ck,
+            }
+        }
+        for (ci, mut members) in groups {
+            let r = capacity(ci);
+            if r <= 0.0 {
+                continue; // nothing of this group fits: its sum is ≥ 0 ... and ≤ 0, i.e. 0
+            }
+            let unit = members.iter().all(|&(_, a)| a == 1.0);
+            if unit {
+                let take = (r + 1e-9).floor() as usize;
+                members.sort_by(|x, y| p.c[x.0].total_cmp(&p.c[y.0]).then(x.0.cmp(&y.0)));
+                total += members.iter().take(take).map(|&(k, _)| p.c[k]).sum::<f64>();
+            } else {
+                members.sort_by(|x, y| {
+                    (p.c[x.0] / x.1)
+                        .total_cmp(&(p.c[y.0] / y.1))
+                        .then(x.0.cmp(&y.0))
+                });
+                let mut left = r;
+                for (k, a) in members {
+                    if left <= 0.0 {
+                        break;
+                    }
+                    let frac = (left / a).min(1.0);
+                    total += frac * p.c[k];
+                    left -= frac * a;
+                }
+            }
+        }
+        total
+    }
+
+    /// Per binary: the largest violation, at x, of its indicators (rows scaled to unit norm),
+    /// for free binaries; 0 for fixed ones. Used as the "most fractional" branching score.
+    fn indicator_violations(&self, fix: &[Fixing], x: &[f64]) -> Vec<f64> {
+        let mut v = vec![0.0f64; self.problem.m];
+        for ind in &self.problem.indicators {
+            if fix.get(ind.z) != Some(&Fixing::Free) {
+                continue;
+            }
+            let norm = ind.a.iter().map(|a| a * a).sum::<f64>().sqrt().max(1e-300);
+            let lhs: f64 = ind.a.iter().zip(x).map(|(a, b)| a * b).sum();
+            let viol = match ind.sense {
+                Sense::Eq => (lhs - ind.b).abs(),
+                Sense::Le => (lhs - ind.b).max(0.0),
+            } / norm;
+            v[ind.z] = v[ind.z].max(viol);
+        }
+        v
+    }
+
+    /// Completes (fixed ones, free → 0, then free binaries with c < 0 whose constraints
+    /// hold at x, most negative first) and returns it if feasible.
+    fn complete_at(&self, fix: &[Fixing], x: &[f64], qp_obj: f64) -> Option<Candidate> {
+        let p = self.problem;
+        let mut z: Vec<bool> = fix.iter().map(|&f| f == Fixing::One).collect();
+        if p.max_violation(x, &z) > COMPLETION_TOL {
+            return None;
+        }
+        let mut free: Vec<usize> = (0..p.m)
+            .filter(|&k| fix[k] == Fixing::Free && p.c[k] < 0.0)
+            .collect();
+        free.sort_by(|&a, &b| p.c[a].total_cmp(&p.c[b]).then(a.cmp(&b)));
+        for k in free {
+            z[k] = true;
+            if p.max_violation(x, &z) > COMPLETION_TOL {
+                z[k] = false;
+            }
+        }
+        let zc: f64 = (0..p.m).filter(|&k| z[k]).map(|k| p.c[k]).sum();
+        Some(Candidate {
+            objective: qp_obj + zc + p.constant,
+            z,
+            x: x.to_vec(),
+        })
+    }
+}
+
+impl Relaxation for DenseRelaxation<'_> {
+    type State = Vec<RowTag>;
+
+    fn solve_node(
+        &mut self,
+        node: &NodeView<'_>,
+        parent: Option<&Self::State>,
+    ) -> NodeOutcome<Self::State> {
+        let p = self.problem;
+        if node.fixings.len() != p.m {
+            return NodeOutcome::Unresolved;
+        }
+        let (mut rows, mut tags) = self.rows(node.fixings);
+        let mixed = self.mixed_rows(node.fixings);
+        for (a, sense, b, tag) in &mixed {
+            rows.push(Row {
+                a,
+                sense: *sense,
+                b: *b,
+            });
+            tags.push(*tag);
+        }
+        let warm = parent.map(|active| {
+            let mut order: Vec<(RowTag, usize)> =
+                tags.iter().enumerate().map(|(i, t)| (*t, i)).collect();
+            order.sort_unstable();
+            WarmStart {
+                active: active
+                    .iter()
+                    .filter_map(|t| match t {
+                        RowTag::Lower(i) => Some(ConstraintId::Lower(*i)),
+                        RowTag::Upper(i) => Some(ConstraintId::Upper(*i)),
+                        t => order
+                            .binary_search_by(|(q, _)| q.cmp(t))
+                            .ok()
+                            .map(|pos| ConstraintId::Row(order[pos].1)),
+                    })
+                    .collect(),
+                x: None,
+            }
+        });
+        let Ok(sol) = self.solver.solve(&rows, &p.lower, &p.upper, warm.as_ref()) else {
+            return NodeOutcome::Unresolved;
+        };
+        self.qp_solves += 1;
+        self.qp_iterations += sol.iterations as u64;
+        match sol.status {
+            QpStatus::Optimal => {}
+            QpStatus::Infeasible => return NodeOutcome::Infeasible,
+            // An unbounded relaxation gives no bound; iteration limits and round-off give
+            // none we can trust. The search keeps the parent's bound.
+            _ => return NodeOutcome::Unresolved,
+        }
+        let fixed_cost: f64 = (0..p.m)
+            .filter(|&k| node.fixings[k] == Fixing::One)
+            .map(|k| p.c[k])
+            .sum();
+        let bound = sol.objective + p.constant + fixed_cost + self.free_cost_bound(node.fixings);
+        let mut out = NodeBound::new(bound);
+        out.solution = self.complete_at(node.fixings, &sol.x, sol.objective);
+        // Branch on the most valuable free binary (c < 0) the completion could not take
+        // (its indicators fail at x): that is where the relaxation and the completion disagree.
+        let mut hint: Option<(usize, f64)> = None;
+        for k in 0..p.m {
+            if node.fixings[k] != Fixing::Free || p.c[k] >= 0.0 {
+                continue;
+            }
+            let taken = out.solution.as_ref().is_some_and(|s| s.z[k]);
+            if taken {
+                continue;
+            }
+            if hint.is_none_or(|(_, c)| p.c[k] < c) {
+                hint = Some((k, p.c[k]));
+            }
+        }
+        out.branch = hint.map(|(var, _)| BranchHint {
+            var,
+            one_first: true,
+        });
+        out.scores = self.indicator_violations(node.fixings, &sol.x);
+        out.state = Some(
+            sol.active
+                .iter()
+                .filter_map(|id| match id {
+                    ConstraintId::Row(i) => tags.get(*i).copied(),
+                    ConstraintId::Lower(i) => Some(RowTag::Lower(*i)),
+                    ConstraintId::Upper(i) => Some(RowTag::Upper(*i)),
+                })
+                .collect(),
+        );
+        NodeOutcome::Bounded(out)
+    }
+}
+
+impl Problem {
+    /// The binaries' costs and constraints as the search sees them.
+    pub fn binary_model(&self) -> BinaryModel {
+        BinaryModel {
+            m: self.m,
+            c: self.c.clone(),
+            constraints: self.binary_linear.clone(),
+        }
+    }
+}

@@ -15,6 +15,11 @@ pub enum BranchRule {
     /// The free binary with the most negative cost c (ties: largest |c|, then lowest index):
     /// fixing it to 1 or 0 moves the bound the most.
     MostPromising,
+    /// The analogue of "most fractional" for relaxations that have no z values: the free
+    /// binary with the highest relaxation score ([`NodeBound::scores`](super::NodeBound);
+    /// for [`DenseRelaxation`](super::DenseRelaxation) how far the relaxed x is from
+    /// satisfying the binary's indicators), else [`BranchRule::MostPromising`].
+    MostFractional,
     /// Pseudocosts: the free binary whose branching has raised the child bounds most on
     /// average so far (initialised from |c|), product rule over the two children.
     Pseudocost,

@@ -1,0 +1,275 @@
+//! Oracle test of the MIQP branch-and-bound: thousands of seeded random MIQPs with at most
+//! 12 binaries, each solved by enumerating every binary assignment with the dense QP
+//! (indicators of the ones enforced, mixed constraints with z plugged in). The B&B optimum
+//! must equal the enumeration's to 1e-9 relative on every seed.
+
+use symcore::miqp::qp::{Qp, QpStatus};
+use symcore::miqp::{
+    BinaryLinear, BranchRule, LinearConstraint, MiqpStatus, NodeSelection, Problem, QpSettings,
+    Sense, Settings,
+};
+
+/// SplitMix64.
+struct Rng(u64);
+impl Rng {
+    fn u(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    fn f(&mut self) -> f64 {
+        (self.u() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn r(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.f()
+    }
+    fn below(&mut self, k: usize) -> usize {
+        (self.u() % k.max(1) as u64) as usize
+    }
+    fn vec(&mut self, n: usize, a: f64, b: f64) -> Vec<f64> {
+        (0..n).map(|_| self.r(a, b)).collect()
+    }
+}
+
+fn random_problem(seed: u64) -> Problem {
+    let mut rng = Rng(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0xABCD);
+    let n = 1 + rng.below(5);
+    // Mostly small, a few up to 12 binaries.
+    let m = if seed % 50 == 0 {
+        10 + rng.below(3)
+    } else {
+        1 + rng.below(8)
+    };
+    let semidefinite = seed % 7 == 3;
+    let rank = if semidefinite { n.saturating_sub(1).max(1) } else { n };
+    let mm = rng.vec(rank * n, -1.0, 1.0);
+    let shift = if semidefinite { 0.0 } else { 0.05 };
+    let mut h = vec![0.0; n * n];
+    for i in 0..n {
+        for j in 0..n {
+            let s: f64 = (0..rank).map(|k| mm[k * n + i] * mm[k * n + j]).sum();
+            h[i * n + j] = s + if i == j { shift } else { 0.0 };
+        }
+    }
+    // Keep symmetric bit for bit.
+    for i in 0..n {
+        for j in 0..i {
+            h[i * n + j] = h[j * n + i];
+        }
+    }
+    let mut p = Problem::new(n, m)
+        .h(h)
+        .g(rng.vec(n, -2.0, 2.0))
+        .c(rng.vec(m, -2.0, 0.5))
+        .constant(rng.r(-1.0, 1.0));
+    // A box (always for semidefinite H, so the QPs stay bounded).
+    for i in 0..n {
+        if semidefinite || rng.f() < 0.4 {
+            p.lower[i] = rng.r(-3.0, -0.5);
+            p.upper[i] = rng.r(0.5, 3.0);
+        }
+    }
+    for _ in 0..rng.below(3) {
+        p = p.linear(rng.vec(n, -1.0, 1.0), Sense::Le, rng.r(0.0, 1.5));
+    }
+    for k in 0..m {
+        for _ in 0..1 + rng.below(2) {
+            let mut a = vec![0.0; n];
+            for v in a.iter_mut() {
+                if rng.f() < 0.6 {
+                    *v = rng.r(-1.0, 1.0);
+                }
+            }
+            let sense = if rng.f() < 0.6 { Sense::Eq } else { Sense::Le };
+            p = p.indicator(k, a, sense, rng.r(-1.0, 1.0));
+        }
+    }
+    for _ in 0..rng.below(4) {
+        let members: Vec<usize> = (0..m).filter(|_| rng.f() < 0.4).collect();
+        if members.is_empty() {
+            continue;
+        }
+        let kind = rng.below(6);
+        p.binary_linear.push(match kind {
+            0 => BinaryLinear {
+                z: members,
+                coef: Vec::new(),
+                sense: Sense::Eq,
+                b: 1.0,
+            },
+            1 => {
+                let coef = rng.vec(members.len(), 0.2, 1.0);
+                BinaryLinear {
+                    z: members,
+                    coef,
+                    sense: Sense::Le,
+                    b: rng.r(0.5, 1.5),
+                }
+            }
+            2 => BinaryLinear {
+                z: members,
+                coef: Vec::new(),
+                sense: Sense::Le,
+                b: 2.0,
+            },
+            _ => BinaryLinear::at_most_one(members),
+        });
+    }
+    if rng.f() < 0.15 {
+        let a = rng.vec(n, -1.0, 1.0);
+        let d = rng.vec(m, -1.0, 1.0);
+        p = p.mixed(a, d, Sense::Le, rng.r(0.0, 1.0));
+    }
+    p
+}
+
+/// The exact optimum by enumeration: min over feasible z of the QP with z's constraints.
+fn enumerate(p: &Problem) -> Option<f64> {
+    let mut best: Option<f64> = None;
+    for mask in 0u32..(1 << p.m) {
+        let z: Vec<bool> = (0..p.m).map(|k| mask >> k & 1 == 1).collect();
+        let zf: Vec<f64> = z.iter().map(|&b| f64::from(u8::from(b))).collect();
+        let ok = p.binary_linear.iter().all(|c| {
+            let lhs: f64 = c
+                .z
+                .iter()
+                .enumerate()
+                .map(|(i, &k)| c.coef_at(i) * zf[k])
+                .sum();
+            match c.sense {
+                Sense::Le => lhs <= c.b + 1e-9,
+                Sense::Eq => (lhs - c.b).abs() <= 1e-9,
+            }
+        });
+        if !ok {
+            continue;
+        }
+        let mut cons: Vec<LinearConstraint> = p.linear.clone();
+        for ind in &p.indicators {
+            if z[ind.z] {
+                cons.push(LinearConstraint {
+                    a: ind.a.clone(),
+                    sense: ind.sense,
+                    b: ind.b,
+                });
+            }
+        }
+        for mc in &p.mixed {
+            let dz: f64 = mc.d.iter().zip(&zf).map(|(a, b)| a * b).sum();
+            cons.push(LinearConstraint {
+                a: mc.a.clone(),
+                sense: mc.sense,
+                b: mc.b - dz,
+            });
+        }
+        let qp = Qp {
+            n: p.n,
+            h: p.h.clone(),
+            g: p.g.clone(),
+            constraints: cons,
+            lower: p.lower.clone(),
+            upper: p.upper.clone(),
+        };
+        let s = qp.solve(&QpSettings::default(), None).expect("valid QP");
+        match s.status {
+            QpStatus::Optimal => {
+                let zc: f64 = (0..p.m).filter(|&k| z[k]).map(|k| p.c[k]).sum();
+                let v = s.objective + zc + p.constant;
+                best = Some(best.map_or(v, |b: f64| b.min(v)));
+            }
+            QpStatus::Infeasible => {}
+            other => panic!("enumeration QP ended {other:?}"),
+        }
+    }
+    best
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+#[test]
+fn branch_and_bound_matches_enumeration() {
+    let seeds = 2500u64;
+    let mut feasible = 0;
+    for seed in 0..seeds {
+        let p = random_problem(seed);
+        p.validate().expect("generator makes valid problems");
+        let truth = enumerate(&p);
+        let mut st = Settings::default();
+        // Exercise every branching rule and node selection across seeds.
+        st.branching = match seed % 5 {
+            0 => BranchRule::Oracle,
+            1 => BranchRule::MostPromising,
+            2 => BranchRule::Pseudocost,
+            3 => BranchRule::MostFractional,
+            _ => BranchRule::FirstFree,
+        };
+        st.node_selection = match seed % 3 {
+            0 => NodeSelection::BestBoundDive,
+            1 => NodeSelection::BestBound,
+            _ => NodeSelection::DepthFirst,
+        };
+        st.greedy_start = seed % 7 != 0;
+        let r = p.solve(&st).expect("solves");
+        match truth {
+            Some(v) => {
+                feasible += 1;
+                assert_eq!(r.status, MiqpStatus::Optimal, "seed {seed}: {r:?}");
+                assert!(close(r.objective, v), "seed {seed}: B&B {} vs enumeration {v}", r.objective);
+                assert!(p.max_violation(&r.x, &r.z) <= 1e-7, "seed {seed}: infeasible answer");
+                assert!(close(p.objective(&r.x, &r.z), r.objective), "seed {seed}");
+                assert!(r.bound <= r.objective + 1e-12 && r.gap <= 1e-9, "seed {seed}");
+            }
+            None => assert_eq!(r.status, MiqpStatus::Infeasible, "seed {seed}: {r:?}"),
+        }
+    }
+    assert!(feasible > seeds as usize / 2, "generator too often infeasible");
+}
+
+#[test]
+fn node_limit_is_deterministic() {
+    for seed in [50u64, 100, 150, 200] {
+        let p = random_problem(seed);
+        let mut st = Settings::default();
+        st.node_limit = Some(5);
+        let a = p.solve(&st).unwrap();
+        for _ in 0..3 {
+            let b = p.solve(&st).unwrap();
+            assert_eq!(a.status, b.status);
+            assert_eq!(a.nodes, b.nodes);
+            assert_eq!(a.z, b.z);
+            assert_eq!(a.x, b.x);
+            assert_eq!(a.objective.to_bits(), b.objective.to_bits());
+            assert_eq!(a.bound.to_bits(), b.bound.to_bits());
+        }
+        assert!(a.nodes <= 5);
+        if let Some(v) = enumerate(&p) {
+            assert!(a.bound <= v + 1e-9, "seed {seed}: bound {} above optimum {v}", a.bound);
+        }
+    }
+}
+
+#[test]
+fn tiny_time_limit_returns_incumbent_and_honest_bound() {
+    let mut checked = 0;
+    for seed in 0..400u64 {
+        let mut p = random_problem(seed);
+        // z = 0 must be feasible for the greedy start: drop equality sets.
+        p.binary_linear.retain(|c| c.sense == Sense::Le);
+        p.mixed.clear();
+        let Some(v) = enumerate(&p) else { continue };
+        let mut st = Settings::default();
+        st.time_limit_s = Some(0.0);
+        let r = p.solve(&st).unwrap();
+        assert_eq!(r.status, MiqpStatus::TimeLimit, "seed {seed}");
+        assert!(r.has_solution(), "seed {seed}: no incumbent");
+        assert!(p.max_violation(&r.x, &r.z) <= 1e-7);
+        assert!(r.objective >= v - 1e-9 * v.abs().max(1.0));
+        assert!(r.bound <= v + 1e-9, "seed {seed}: bound {} above optimum {v}", r.bound);
+        checked += 1;
+    }
+    assert!(checked > 100);
+}
