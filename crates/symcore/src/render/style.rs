@@ -66,7 +66,7 @@ pub const POINT: Rgba = Rgba::rgb(31, 80, 160);
 /// Rectified points (open circles).
 pub const RECTIFIED: Rgba = Rgba::rgb(0, 0, 0);
 /// The centre marker.
-pub const CENTER: Rgba = Rgba::rgb(220, 20, 60);
+pub const CENTER: Rgba = Rgba::rgb(100, 20, 140);
 /// Legend band background.
 pub const LEGEND_BG: Rgba = Rgba::rgb(244, 244, 244);
 /// Legend text and panel titles.
