@@ -130,6 +130,252 @@ pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
     serde_json::to_string(value).map_err(|e| OptionError::new("output", "", e.to_string()).into())
 }
 
+/// Detection mode, as the CLI's `--exact` / `--approx`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DetectMode {
+    /// Exact detection (Wolter et al.), the default.
+    #[default]
+    Exact,
+    /// Approximate detection (Mills et al.).
+    Approx,
+}
+
+/// Options of [`detect`]: the flags of `sym detect`, in camelCase, with its defaults.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields, rename_all = "camelCase")]
+pub struct DetectOptions {
+    /// `exact` (default) or `approx`.
+    pub mode: DetectMode,
+    /// Tolerance: exact, relative to the enclosing-circle radius (default 1e-3); approx, an
+    /// absolute length fixing the stage-2 tolerance (default: automatic).
+    pub eps: Option<f64>,
+    /// Exact mode on 3D points: the axis `[px, py, pz, dx, dy, dz]`.
+    pub axis: Option<[f64; 6]>,
+    /// Approx mode: analyse at most this many consistent groupings (default 32).
+    pub max_groupings: Option<usize>,
+    /// Treat a polygon file as a point set.
+    pub points: bool,
+    /// Approx mode: wall-clock limit in seconds (default none).
+    pub time_limit: Option<f64>,
+}
+
+/// The results of [`detect`]: the mode and the engine's result, flattened.
+#[derive(Clone, Debug, Serialize)]
+pub struct DetectResults {
+    /// Which detector ran.
+    pub mode: DetectMode,
+    /// The engine's result.
+    #[serde(flatten)]
+    pub result: DetectResult,
+}
+
+/// The result of either detector.
+#[derive(Clone, Debug, Serialize)]
+#[serde(untagged)]
+pub enum DetectResult {
+    /// From [`symcore::exact`].
+    Exact(symcore::exact::ExactResult),
+    /// From [`symcore::approx`].
+    Approx(symcore::approx::ApproxResult),
+}
+
+fn option_error(name: &'static str, value: impl std::fmt::Display, why: &str) -> Error {
+    OptionError::new(name, value.to_string(), why.to_string()).into()
+}
+
+/// `sym detect --json`: exact or approximate symmetry of a shape or a point set.
+///
+/// A text that reads as a shape is analysed as a shape (exact) unless `points` is set; any
+/// other text is read as a 2D or 3D point set. Approximate detection always works on the
+/// points (a shape's vertices).
+///
+/// # Errors
+/// Format and geometry errors of the input, an [`OptionError`] for a bad option (e.g. 3D
+/// points in exact mode without `axis`), the engines' typed errors.
+///
+/// # Examples
+/// ```
+/// let o = symwasm::api::DetectOptions::default();
+/// let r = symwasm::api::detect("0 0\n2 0\n2 1\n0 1\n", "txt", &o).unwrap();
+/// let json = serde_json::to_value(&r).unwrap();
+/// assert_eq!(json["group"]["name"], "D2");
+/// ```
+pub fn detect(
+    text: &str,
+    format_name: &str,
+    opts: &DetectOptions,
+) -> Result<Report<DetectResults>, Error> {
+    use symcore::approx::{self, ApproxOptions};
+    use symcore::exact::{self, ExactOptions};
+    use symcore::shape::Dim;
+    let fmt = format(format_name)?;
+    if opts.axis.is_some() && opts.mode == DetectMode::Approx {
+        return Err(option_error(
+            "axis",
+            "…",
+            "only exact detection takes an axis",
+        ));
+    }
+    let shape = if opts.points || opts.mode == DetectMode::Approx {
+        None
+    } else {
+        formats::read_shape(text, fmt).ok()
+    };
+    if let Some(raw) = shape {
+        let (shape, _) = validate(&raw)?;
+        let mut eo = ExactOptions::default();
+        if let Some(eps) = opts.eps {
+            eo.eps = eps;
+        }
+        let result = exact::detect_shape(&shape, &eo)?;
+        let input = InputSummary::of_shape(NO_PATH, fmt.name(), &shape);
+        let results = DetectResults {
+            mode: DetectMode::Exact,
+            result: DetectResult::Exact(result),
+        };
+        return Ok(Report::new("detect", input, results));
+    }
+    let cloud = formats::read_points(text, fmt)?;
+    let input = InputSummary {
+        path: NO_PATH.to_string(),
+        format: fmt.name().to_string(),
+        rings: 0,
+        vertices: cloud.points.len(),
+        edges: 0,
+    };
+    let result = match opts.mode {
+        DetectMode::Exact => {
+            let mut eo = ExactOptions::default();
+            if let Some(eps) = opts.eps {
+                eo.eps = eps;
+            }
+            let found = match (cloud.dim, opts.axis) {
+                (_, Some(a)) => {
+                    let p = glam::DVec3::new(a[0], a[1], a[2]);
+                    let d = glam::DVec3::new(a[3], a[4], a[5]);
+                    exact::detect_axial_3d(&cloud.points, p, d, &eo)?
+                }
+                (Dim::Two, None) => {
+                    let pts: Vec<glam::DVec2> = cloud.points.iter().map(|p| p.truncate()).collect();
+                    exact::detect_points_2d(&pts, &eo)?
+                }
+                (Dim::Three, None) => {
+                    return Err(option_error(
+                        "axis",
+                        "none",
+                        "exact detection of 3D points needs an axis [px, py, pz, dx, dy, dz] (or use mode approx)",
+                    ));
+                }
+            };
+            DetectResult::Exact(found)
+        }
+        DetectMode::Approx => {
+            let mut ao = ApproxOptions::default().time_limit_s(opts.time_limit);
+            if let Some(eps) = opts.eps {
+                ao = ao.eps(eps);
+            }
+            if let Some(n) = opts.max_groupings {
+                ao = ao.max_groupings(n);
+            }
+            DetectResult::Approx(approx::detect(&cloud, &ao)?)
+        }
+    };
+    let results = DetectResults {
+        mode: opts.mode,
+        result,
+    };
+    Ok(Report::new("detect", input, results))
+}
+
+/// Options of [`render_svg`] / [`render_png`]: the flags of `sym render`, with its defaults.
+#[derive(Clone, Debug, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields, rename_all = "camelCase")]
+pub struct RenderOpts {
+    /// Image width in pixels (default 800).
+    pub width: u32,
+    /// Image height in pixels (default 600).
+    pub height: u32,
+    /// Empty border in pixels (default 24).
+    pub margin: u32,
+    /// Background: `#rrggbb`, `white`, `black`, or `none` for transparent (default white).
+    pub background: String,
+    /// Draw a dot on every vertex.
+    pub vertices: bool,
+    /// Write the global edge id next to every edge.
+    pub labels: bool,
+}
+
+impl Default for RenderOpts {
+    fn default() -> Self {
+        let d = symcore::render::RenderOptions::default();
+        Self {
+            width: d.width,
+            height: d.height,
+            margin: d.margin,
+            background: "white".into(),
+            vertices: false,
+            labels: false,
+        }
+    }
+}
+
+fn render_setup(
+    text: &str,
+    format_name: &str,
+    opts: &RenderOpts,
+) -> Result<(symcore::render::ShapeScene, symcore::render::RenderOptions), Error> {
+    use symcore::render::{RenderOptions, Rgba, ShapeScene};
+    let b = opts.background.trim();
+    let background =
+        if b.eq_ignore_ascii_case("none") || b.eq_ignore_ascii_case("transparent") {
+            None
+        } else {
+            Some(Rgba::parse(b).ok_or_else(|| {
+                option_error("background", b, "use #rrggbb, white, black or none")
+            })?)
+        };
+    let options = RenderOptions {
+        margin: opts.margin,
+        background,
+        ..RenderOptions::new(opts.width, opts.height)
+    };
+    options.validate()?;
+    let (shape, _) = load_shape(text, format_name)?;
+    let scene = ShapeScene {
+        shape,
+        show_vertices: opts.vertices,
+        show_labels: opts.labels,
+    };
+    Ok((scene, options))
+}
+
+/// `sym render -o out.svg`: the shape as SVG text.
+///
+/// # Errors
+/// As [`load_shape`], plus an [`OptionError`] for a bad size, margin or background.
+///
+/// # Examples
+/// ```
+/// let o = symwasm::api::RenderOpts::default();
+/// let svg = symwasm::api::render_svg("0 0\n1 0\n0 1\n", "txt", &o).unwrap();
+/// assert!(svg.contains("<svg"));
+/// ```
+pub fn render_svg(text: &str, format_name: &str, opts: &RenderOpts) -> Result<String, Error> {
+    let (scene, options) = render_setup(text, format_name, opts)?;
+    Ok(symcore::render::shape_svg(&scene, &options)?)
+}
+
+/// `sym render -o out.png`: the shape as PNG bytes.
+///
+/// # Errors
+/// As [`render_svg`], plus a [`symcore::error::Error::Problem`] if the raster cannot be
+/// allocated.
+pub fn render_png(text: &str, format_name: &str, opts: &RenderOpts) -> Result<Vec<u8>, Error> {
+    let (scene, options) = render_setup(text, format_name, opts)?;
+    Ok(symcore::render::shape_png(&scene, &options)?)
+}
+
 /// First 60 characters of a value, for error messages.
 fn abbreviate(s: &str) -> String {
     let mut out: String = s.chars().take(60).collect();

@@ -12,6 +12,13 @@
 //! | `parseShape(text, format)` | `{rings: [{points, closed}]}` | — (for drawing) |
 //! | `parsePoints(text, format)` | `{dim, points}` | — (for drawing) |
 //! | `writeShape(shape, to)` | string | — (downloads of a result shape) |
+//! | `detect(text, format, options)` | report object | `sym detect --json` |
+//! | `renderSvg(text, format, options)` | string | `sym render -o out.svg` |
+//! | `renderPng(text, format, options)` | `Uint8Array` | `sym render -o out.png` |
+//!
+//! Options are plain JS objects whose keys are the CLI's flags in camelCase; a missing key
+//! takes the CLI's default, an unknown key is an `OptionError` (see [`api::DetectOptions`],
+//! [`api::RenderOpts`]).
 //!
 //! Results are built with serde_json and handed to JS through `JSON.parse`, so every number
 //! is bit-identical to the CLI's JSON output.
@@ -104,4 +111,26 @@ pub fn parse_points(text: &str, format: &str) -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = writeShape)]
 pub fn write_shape(shape: &JsValue, to: &str) -> Result<String, JsValue> {
     api::write_shape(&stringify(shape)?, to).map_err(throw)
+}
+
+/// `sym detect --json`: options `{mode: "exact" | "approx", eps, axis, maxGroupings, points,
+/// timeLimit}` (all optional).
+#[wasm_bindgen]
+pub fn detect(text: &str, format: &str, options: &JsValue) -> Result<JsValue, JsValue> {
+    let opts: api::DetectOptions = api::parse_options(&stringify(options)?).map_err(throw)?;
+    to_js(&api::detect(text, format, &opts).map_err(throw)?)
+}
+
+/// `sym render` to SVG text: options `{width, height, margin, background, vertices, labels}`.
+#[wasm_bindgen(js_name = renderSvg)]
+pub fn render_svg(text: &str, format: &str, options: &JsValue) -> Result<String, JsValue> {
+    let opts: api::RenderOpts = api::parse_options(&stringify(options)?).map_err(throw)?;
+    api::render_svg(text, format, &opts).map_err(throw)
+}
+
+/// `sym render` to PNG bytes (a `Uint8Array`); options as [`render_svg`].
+#[wasm_bindgen(js_name = renderPng)]
+pub fn render_png(text: &str, format: &str, options: &JsValue) -> Result<Vec<u8>, JsValue> {
+    let opts: api::RenderOpts = api::parse_options(&stringify(options)?).map_err(throw)?;
+    api::render_png(text, format, &opts).map_err(throw)
 }

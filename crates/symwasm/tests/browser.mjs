@@ -1,0 +1,151 @@
+// Drives the demo page in headless Chromium (playwright-core) and checks it against the CLI.
+//
+//   node browser.mjs URL FILE_URL LOG_DIR
+// Environment: PLAYWRIGHT_CORE (path of the playwright-core package), SYM_BIN (native `sym`),
+// SYM_ROOT (repo root), SYM_SHARED (shared data folder), CHROMIUM (default /usr/bin/chromium).
+//
+// Checks: the page loads with no console error; a sample runs and its stats equal the native
+// CLI's (axis angle and pair count once symmetrization is in the build, the shape summary
+// otherwise); the SVG download parses and has one line per edge; the OBJ download equals
+// `sym convert`; a polygon drawn with clicks loads; pasted text loads; the page also works from
+// file://. Prints the page's own timer for the butterfly sweep and saves screenshots.
+import { createRequire } from 'node:module';
+import { spawnSync } from 'node:child_process';
+import { readFileSync, existsSync, mkdtempSync } from 'node:fs';
+import { join } from 'node:path';
+import { tmpdir } from 'node:os';
+import assert from 'node:assert/strict';
+
+const [url, fileUrl, logDir] = process.argv.slice(2);
+const require = createRequire(import.meta.url);
+const { chromium } = require(process.env.PLAYWRIGHT_CORE || 'playwright-core');
+const root = process.env.SYM_ROOT;
+const symBin = process.env.SYM_BIN;
+const shared = process.env.SYM_SHARED || join(root, '../shared/data');
+
+// The butterfly-like asset: ours if it has landed, else the paper's.
+const butterfly = [
+  { label: 'butterfly.obj', path: join(root, 'assets/butterfly.obj') },
+  { label: 'paper/butterfly.obj', path: join(shared, 'paper/butterfly.obj') },
+].find((b) => existsSync(b.path));
+assert.ok(butterfly, 'no butterfly sample (assets/butterfly.obj or the paper data)');
+
+function cli(args) {
+  const r = spawnSync(symBin, args, { encoding: 'utf8' });
+  assert.equal(r.status, 0, `sym ${args.join(' ')}: ${r.stderr}`);
+  return r.stdout;
+}
+
+// A fresh profile folder per run (playwright passes it as --user-data-dir).
+const context = await chromium.launchPersistentContext(mkdtempSync(join(tmpdir(), 'symwasm-chromium-')), {
+  executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  headless: true,
+  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+    '--disable-component-update', '--disable-sync'],
+  acceptDownloads: true,
+  viewport: { width: 1280, height: 800 },
+});
+const problems = [];
+try {
+  const page = await context.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="1"]', { timeout: 15000 });
+  const hasSym = await page.evaluate(() => typeof wasm_bindgen.symmetrize === 'function');
+  console.log(`page loaded: ${await page.textContent('#version')}; symmetrize in build: ${hasSym}`);
+
+  // Load the butterfly through the sample menu and run.
+  const runs = async () => Number(await page.getAttribute('body', 'data-runs') || 0);
+  const value = await page.$eval('#sample', (s, label) => [...s.options].find((o) => o.textContent === label)?.value, butterfly.label);
+  assert.ok(value, `sample ${butterfly.label} is not in the menu`);
+  let before = await runs();
+  await page.selectOption('#sample', value);
+  await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+  before = await runs();
+  await page.click('#run');
+  await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+
+  const info = JSON.parse(cli(['info', butterfly.path, '--json']));
+  const shapeText = await page.textContent('#stat-shape');
+  assert.equal(shapeText, `${info.input.rings} rings, ${info.input.vertices} vertices, ${info.input.edges} edges`);
+  if (hasSym) {
+    const report = JSON.parse(cli(['symmetrize', butterfly.path, '--report', '-']));
+    const angle = Number(await page.getAttribute('#stat-axis', 'data-angle'));
+    const pairs = Number(await page.getAttribute('#stat-pairs', 'data-count'));
+    assert.ok(Math.abs(angle - report.axis.angle_deg) <= 1e-9 * Math.max(1, Math.abs(report.axis.angle_deg)),
+      `axis ${angle} vs native ${report.axis.angle_deg}`);
+    assert.equal(pairs, report.pairs.length, 'pair count');
+    assert.equal(await page.locator('#view line.axis').count() >= 1, true, 'axis drawn');
+    // The page's own timer over a few full sweeps.
+    const times = [];
+    for (let i = 0; i < 5; i++) {
+      before = await runs();
+      await page.click('#run');
+      await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+      times.push(Number(await page.getAttribute('#stat-page-time', 'data-ms')));
+    }
+    times.sort((a, b) => a - b);
+    console.log(`butterfly sweep in the page: median ${times[2].toFixed(1)} ms (min ${times[0].toFixed(1)}, max ${times[4].toFixed(1)}; goal < 200 ms)`);
+  } else {
+    console.log('symmetrize is not in this build: checked the shape summary only');
+  }
+  await page.screenshot({ path: join(logDir, 'symwasm-page.png') });
+
+  // SVG download: parses as SVG and draws each edge once (per panel).
+  const [svgDl] = await Promise.all([page.waitForEvent('download'), page.click('[data-download="svg"]')]);
+  const svgText = readFileSync(await svgDl.path(), 'utf8');
+  const parsed = await page.evaluate((t) => {
+    const doc = new DOMParser().parseFromString(t, 'image/svg+xml');
+    return { error: doc.getElementsByTagName('parsererror').length, root: doc.documentElement.localName, lines: doc.querySelectorAll('line[data-edge]').length };
+  }, svgText);
+  assert.equal(parsed.error, 0, 'SVG download parses');
+  assert.equal(parsed.root, 'svg');
+  assert.ok(parsed.lines >= info.input.edges && parsed.lines % info.input.edges === 0, `SVG has ${parsed.lines} edge lines for ${info.input.edges} edges`);
+  console.log(`SVG download: ${svgText.length} bytes, ${parsed.lines} edge lines`);
+
+  // OBJ download equals the CLI's conversion (of the result when symmetrized: then check it reads back).
+  const [objDl] = await Promise.all([page.waitForEvent('download'), page.click('[data-download="obj"]')]);
+  const objText = readFileSync(await objDl.path(), 'utf8');
+  if (!hasSym) assert.equal(objText, cli(['convert', butterfly.path, '-', '--to', 'obj']));
+  assert.match(objText, /^f /m);
+
+  // Pasted `x y` text.
+  await page.fill('#paste', '0 0\n3 0\n3 1\n0 1\n');
+  before = await runs();
+  await page.click('#paste-load');
+  await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+  assert.equal(await page.textContent('#stat-shape'), '1 rings, 4 vertices, 4 edges');
+
+  // A polygon drawn with clicks, closed by a double-click.
+  await page.click('#draw');
+  const box = await page.locator('#view').boundingBox();
+  const at = (fx, fy) => ({ x: box.x + box.width * fx, y: box.y + box.height * fy });
+  for (const [fx, fy] of [[0.3, 0.3], [0.6, 0.3], [0.6, 0.6], [0.45, 0.75]]) {
+    const p = at(fx, fy);
+    await page.mouse.click(p.x, p.y);
+  }
+  before = await runs();
+  const last = at(0.3, 0.6);
+  await page.mouse.dblclick(last.x, last.y);
+  await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+  assert.equal(await page.textContent('#source'), 'drawn polygon (txt)');
+  assert.equal(await page.textContent('#stat-shape'), '1 rings, 5 vertices, 5 edges');
+  await page.screenshot({ path: join(logDir, 'symwasm-drawn.png') });
+
+  // From file:// too (no server).
+  const filePage = await context.newPage();
+  filePage.on('pageerror', (e) => problems.push(`file:// page error: ${e.message}`));
+  await filePage.goto(fileUrl);
+  await filePage.waitForSelector('body[data-ready="1"]', { timeout: 15000 });
+  await filePage.waitForFunction(() => Number(document.body.dataset.runs || 0) >= 1);
+  assert.notEqual(await filePage.textContent('#stat-shape'), '—');
+  console.log('file:// page works');
+
+  assert.deepEqual(problems, [], 'no console errors');
+  console.log('browser test passed');
+} finally {
+  await context.close();
+}

@@ -1,0 +1,289 @@
+// The wasm API against the native `sym` CLI, in Node (`node --test`).
+//
+// Environment (ci.sh sets it):
+//   SYMWASM_NODE  the wasm-bindgen `--target nodejs` output folder (symwasm.js)
+//   SYM_BIN       the native `sym` binary
+//   SYM_ROOT      the repository root (assets/, tests/bad_inputs/)
+//   SYM_SHARED    optional: the shared data folder (its paper/*.obj join the samples)
+//
+// Oracle: for every sample, each wasm export gives the same report as the CLI on the same
+// file (numbers equal to 1e-9 relative, the rest exactly; timings ignored); where the CLI
+// fails, the wasm throws an Error whose message the CLI's error line ends with.
+// Bad inputs: every case throws a JS Error (never a WebAssembly.RuntimeError, i.e. an abort).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { createRequire } from 'node:module';
+import { spawnSync } from 'node:child_process';
+import { readFileSync, readdirSync, existsSync } from 'node:fs';
+import { join, dirname, basename } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = process.env.SYM_ROOT || join(here, '../../..');
+const pkg = process.env.SYMWASM_NODE || join(root, 'target/symwasm/node');
+const symBin = process.env.SYM_BIN || join(root, 'target/debug/sym');
+const shared = process.env.SYM_SHARED || join(root, '../shared/data');
+const require = createRequire(import.meta.url);
+const sym = require(join(pkg, 'symwasm.js'));
+
+const FORMAT_OF_EXT = { obj: 'obj', txt: 'txt', xyz: 'txt', geojson: 'geojson', json: 'geojson', wkt: 'wkt', svg: 'svg' };
+
+/** The bundled assets plus the paper's shapes when the shared folder is there. */
+function samples() {
+  const out = [];
+  const add = (dir, filter) => {
+    if (!existsSync(dir)) return;
+    for (const f of readdirSync(dir).filter(filter).sort()) {
+      const format = FORMAT_OF_EXT[f.split('.').pop()];
+      if (format) out.push({ name: `${basename(dir)}/${f}`, path: join(dir, f), format });
+    }
+  };
+  add(join(root, 'assets'), (f) => !f.endsWith('.md'));
+  add(join(shared, 'paper'), (f) => f.endsWith('.obj'));
+  return out;
+}
+
+function cli(args) {
+  const r = spawnSync(symBin, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
+  if (r.error) throw r.error;
+  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+/** Keys whose values measure time, not results. */
+const isTimeKey = (k) => /(^|_)time(_|$)|_ms$|_s$/.test(k) && k !== 'time_limit_s';
+
+/** Deep comparison: numbers to 1e-9 relative, timings skipped, `input.path` skipped. */
+function compare(got, want, path = '$', diffs = []) {
+  if (typeof want === 'number' && typeof got === 'number') {
+    const scale = Math.max(Math.abs(want), Math.abs(got), 1e-300);
+    if (!(got === want || Math.abs(got - want) <= 1e-9 * scale)) diffs.push(`${path}: ${got} vs native ${want}`);
+  } else if (Array.isArray(want)) {
+    if (!Array.isArray(got) || got.length !== want.length) {
+      diffs.push(`${path}: length ${got && got.length} vs native ${want.length}`);
+    } else want.forEach((w, i) => compare(got[i], w, `${path}[${i}]`, diffs));
+  } else if (want && typeof want === 'object') {
+    if (!got || typeof got !== 'object') diffs.push(`${path}: ${JSON.stringify(got)} vs native object`);
+    else {
+      for (const k of Object.keys(want)) {
+        if (isTimeKey(k) || (path === '$.input' && k === 'path')) continue;
+        compare(got[k], want[k], `${path}.${k}`, diffs);
+      }
+      for (const k of Object.keys(got)) {
+        if (!(k in want) && !(path === '$' && k === 'output')) diffs.push(`${path}.${k}: only in wasm`);
+      }
+    }
+  } else if (got !== want) diffs.push(`${path}: ${JSON.stringify(got)} vs native ${JSON.stringify(want)}`);
+  return diffs;
+}
+
+/** Runs `fn`, requires a JS Error (not an abort), returns it. */
+function mustThrow(fn, what) {
+  try {
+    fn();
+  } catch (e) {
+    assert.ok(e instanceof Error, `${what}: threw a non-Error ${e}`);
+    assert.ok(!(e instanceof WebAssembly.RuntimeError), `${what}: the module aborted (${e.message})`);
+    return e;
+  }
+  assert.fail(`${what}: accepted`);
+}
+
+/** Checks a wasm call against a CLI run on the same file. */
+function againstCli(name, wasmCall, cliArgs, parse = JSON.parse) {
+  const native = cli(cliArgs);
+  if (native.code === 0) {
+    let got;
+    try {
+      got = wasmCall();
+    } catch (e) {
+      assert.fail(`${name}: native succeeded, wasm threw ${e.name}: ${e.message}`);
+    }
+    return { got, want: parse(native.stdout) };
+  }
+  const e = mustThrow(wasmCall, name);
+  const line = native.stderr.trim().split('\n').pop();
+  assert.ok(line.endsWith(e.message), `${name}: wasm message «${e.message}» vs native «${line}»`);
+  return null;
+}
+
+const all = samples();
+
+test('there are samples to compare', () => {
+  assert.ok(all.length >= 8, `only ${all.length} samples`);
+});
+
+test('version matches the CLI', () => {
+  assert.equal(cli(['--version']).stdout.trim(), `sym ${sym.version()}`);
+});
+
+for (const s of all) {
+  const text = readFileSync(s.path, 'utf8');
+
+  test(`info(${s.name}) equals sym info --json`, () => {
+    const r = againstCli(s.name, () => sym.info(text, s.format), ['info', s.path, '--from', s.format, '--json']);
+    if (r) assert.deepEqual(compare(r.got, r.want), []);
+  });
+
+  test(`convert(${s.name}) equals sym convert`, () => {
+    for (const to of ['obj', 'txt']) {
+      const r = againstCli(s.name, () => sym.convert(text, s.format, to),
+        ['convert', s.path, '-', '--from', s.format, '--to', to], (x) => x);
+      if (r) assert.equal(r.got, r.want, `${s.name} → ${to}`);
+    }
+  });
+
+  test(`parseShape + writeShape(${s.name}) round-trips`, () => {
+    let shape;
+    try {
+      shape = sym.parseShape(text, s.format);
+    } catch (e) {
+      mustThrow(() => sym.info(text, s.format), s.name);
+      return;
+    }
+    assert.equal(sym.writeShape(shape, 'txt'), sym.convert(text, s.format, 'txt'));
+  });
+
+  if (typeof sym.symmetrize === 'function') {
+    test(`symmetrize(${s.name}) equals sym symmetrize --report -`, () => {
+      const r = againstCli(s.name, () => sym.symmetrize(text, s.format, {}),
+        ['symmetrize', s.path, '--from', s.format, '--report', '-']);
+      if (!r) return;
+      assert.deepEqual(compare(r.got, r.want), []);
+      assert.ok(r.got.output && Array.isArray(r.got.output.rings), 'the result shape comes along');
+    });
+  }
+
+  test(`detect(${s.name}) equals sym detect --json`, (t) => {
+    for (const mode of ['exact', 'approx']) {
+      const args = ['detect', s.path, '--from', s.format, '--json', ...(mode === 'approx' ? ['--approx'] : [])];
+      const native = cli(args);
+      if (native.code !== 0 && /being built/.test(native.stderr)) {
+        // The CLI's detect is not wired yet: the wasm must still answer or throw a typed Error.
+        try {
+          const r = sym.detect(text, s.format, { mode });
+          assert.equal(r.command, 'detect');
+          assert.equal(r.mode, mode);
+        } catch (e) {
+          assert.ok(e instanceof Error && !(e instanceof WebAssembly.RuntimeError), `${s.name}: ${e}`);
+        }
+        t.diagnostic(`${mode}: sym detect not built yet, compared nothing`);
+        continue;
+      }
+      const r = againstCli(`${s.name} ${mode}`, () => sym.detect(text, s.format, { mode }), args);
+      if (r) assert.deepEqual(compare(r.got, r.want), []);
+    }
+  });
+
+  test(`renderSvg(${s.name}) equals sym render -o x.svg`, () => {
+    const r = againstCli(s.name, () => sym.renderSvg(text, s.format, {}),
+      ['render', s.path, '--from', s.format, '-o', '-', '--to', 'svg'], (x) => x);
+    if (r) assert.equal(r.got, r.want);
+  });
+}
+
+test('renderPng equals sym render -o x.png, byte for byte', () => {
+  const s = all.find((x) => /butterfly/.test(x.name)) || all[0];
+  const opts = { width: 320, height: 200, margin: 10, background: 'none', vertices: true };
+  const got = sym.renderPng(readFileSync(s.path, 'utf8'), s.format, opts);
+  assert.ok(got instanceof Uint8Array);
+  const r = spawnSync(symBin, ['render', s.path, '--from', s.format, '-o', '-', '--to', 'png', '--size', '320x200',
+    '--margin', '10', '--background', 'none', '--vertices']);
+  assert.equal(r.status, 0, String(r.stderr));
+  assert.ok(Buffer.from(got).equals(r.stdout), `PNG differs: ${got.length} vs native ${r.stdout.length} bytes`);
+});
+
+test('detect: shapes, 2D and 3D points, options', () => {
+  const rect = '0 0\n2 0\n2 1\n0 1\n';
+  const r = sym.detect(rect, 'txt', {});
+  assert.equal(r.command, 'detect');
+  assert.equal(r.mode, 'exact');
+  assert.equal(r.group.name, 'D2');
+  assert.equal(r.input.edges, 4);
+  const pts = sym.detect(rect, 'txt', { points: true });
+  assert.equal(pts.algorithm, 'points2d');
+  assert.equal(pts.input.edges, 0);
+  const a = sym.detect(rect, 'txt', { mode: 'approx' });
+  assert.equal(a.mode, 'approx');
+  assert.equal(a.dim, 2);
+  assert.ok(a.groupings.some((g) => g.group && g.symmetries === 4), JSON.stringify(a.groupings.map((g) => g.symmetries)));
+  const cube = '0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n';
+  const e = mustThrow(() => sym.detect(cube, 'txt', {}), '3D without axis');
+  assert.equal(e.name, 'OptionError');
+  assert.equal(e.kind, 'axis');
+  const ax = sym.detect(cube, 'txt', { axis: [0.5, 0.5, 0, 0, 0, 1] });
+  assert.equal(ax.group.name, 'C4v');
+  for (const bad of [{ mode: 'fuzzy' }, { eps: -1 }, { eps: 2 }, { axis: [0, 0, 0, 0, 0, 0] }, { axis: [1, 2] }, { modes: 'exact' }]) {
+    const err = mustThrow(() => sym.detect(cube, 'txt', bad), JSON.stringify(bad));
+    assert.equal(err.name, 'OptionError', `${JSON.stringify(bad)}: ${err.message}`);
+  }
+});
+
+test('render options are checked', () => {
+  const tri = '0 0\n1 0\n0 1\n';
+  for (const bad of [{ width: 0 }, { width: 100000 }, { background: 'mauve-ish' }, { size: 3 }, { width: -4 }]) {
+    const err = mustThrow(() => sym.renderSvg(tri, 'txt', bad), JSON.stringify(bad));
+    assert.equal(err.name, 'OptionError', `${JSON.stringify(bad)}: ${err.message}`);
+  }
+});
+
+/** Our table, plus the formats' catalogue `tests/bad_inputs/manifest.json` when present. */
+function badCases() {
+  const own = JSON.parse(readFileSync(join(here, 'bad_inputs.json'), 'utf8')).cases;
+  const manifest = join(root, 'tests/bad_inputs/manifest.json');
+  if (!existsSync(manifest)) return own;
+  const doc = JSON.parse(readFileSync(manifest, 'utf8'));
+  const entries = Array.isArray(doc) ? doc : doc.cases || doc.inputs || [];
+  const extra = entries.map((c) => {
+    const file = c.file || c.path;
+    const text = c.text ?? readFileSync(join(dirname(manifest), file), 'utf8');
+    const format = c.format || FORMAT_OF_EXT[String(file).split('.').pop()];
+    return { name: `manifest: ${file || c.name}`, format, text };
+  });
+  return own.concat(extra);
+}
+
+test('every bad input throws a typed JS Error from every export, never aborts', () => {
+  const cases = badCases();
+  assert.ok(cases.length >= 25);
+  const names = new Set(['FormatError', 'GeometryError', 'OptionError', 'ProblemError']);
+  for (const c of cases) {
+    const calls = {
+      info: () => sym.info(c.text, c.format),
+      convert: () => sym.convert(c.text, c.format, 'obj'),
+      parseShape: () => sym.parseShape(c.text, c.format),
+    };
+    if (typeof sym.symmetrize === 'function') calls.symmetrize = () => sym.symmetrize(c.text, c.format, {});
+    calls.renderSvg = () => sym.renderSvg(c.text, c.format, {});
+    // Detection reads what is no valid shape as points: it may answer, but never abort.
+    for (const mode of ['exact', 'approx']) {
+      try {
+        sym.detect(c.text, c.format, { mode });
+      } catch (e) {
+        assert.ok(e instanceof Error && !(e instanceof WebAssembly.RuntimeError), `${c.name} via detect ${mode}: ${e}`);
+        assert.ok(names.has(e.name), `${c.name} via detect ${mode}: name ${e.name}`);
+      }
+    }
+    for (const [entry, call] of Object.entries(calls)) {
+      const e = mustThrow(call, `${c.name} via ${entry}`);
+      assert.ok(names.has(e.name), `${c.name} via ${entry}: name ${e.name}`);
+      if (c.error) assert.equal(e.name, c.error, `${c.name} via ${entry}: ${e.message}`);
+      if (c.kind) assert.equal(e.kind, c.kind, `${c.name} via ${entry}: ${e.message}`);
+      assert.ok(e.message.length > 0);
+    }
+  }
+  // The module is still alive and correct after all of them.
+  assert.equal(sym.info('0 0\n2 0\n2 2\n0 2\n', 'txt').area, 4);
+});
+
+test('bad options and shapes are OptionErrors', () => {
+  const e = mustThrow(() => sym.writeShape({ rings: 3 }, 'obj'), 'writeShape');
+  assert.equal(e.name, 'OptionError');
+  assert.equal(e.kind, 'shape');
+  if (typeof sym.symmetrize === 'function') {
+    const sq = '0 0\n2 0\n2 2\n0 2\n';
+    for (const opts of [{ lamda: 3 }, { lambda: -1 }, { lambda: 'big' }, { step: 0 }, { timeLimit: -2 }]) {
+      const err = mustThrow(() => sym.symmetrize(sq, 'txt', opts), JSON.stringify(opts));
+      assert.equal(err.name, 'OptionError', `${JSON.stringify(opts)}: ${err.message}`);
+    }
+  }
+});
