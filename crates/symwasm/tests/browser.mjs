@@ -55,6 +55,8 @@ try {
   await page.goto(url);
   await page.waitForSelector('body[data-ready="1"]', { timeout: 15000 });
   const hasSym = await page.evaluate(() => typeof wasm_bindgen.symmetrize === 'function');
+  // The options the page sends with its default controls.
+  const pageOptions = await page.evaluate(() => symmetrizeOptions());
   console.log(`page loaded: ${await page.textContent('#version')}; symmetrize in build: ${hasSym}`);
 
   // Load the butterfly through the sample menu and run.
@@ -72,7 +74,16 @@ try {
   const shapeText = await page.textContent('#stat-shape');
   assert.equal(shapeText, `${info.input.rings} rings, ${info.input.vertices} vertices, ${info.input.edges} edges`);
   if (hasSym) {
-    const report = JSON.parse(cli(['symmetrize', butterfly.path, '--report', '-']));
+    // The reference: the native CLI; while `sym symmetrize` is not in it, the Node build of the
+    // same wasm (which the Node test checks against the reference optima).
+    let report;
+    const native = spawnSync(symBin, ['symmetrize', butterfly.path, '--report', '-'], { encoding: 'utf8' });
+    if (native.status === 0) report = JSON.parse(native.stdout);
+    else {
+      const node = require(join(process.env.SYMWASM_NODE || join(root, 'target/symwasm/node'), 'symwasm.js'));
+      console.log('sym symmetrize is not in the CLI: comparing with the Node build');
+      report = node.symmetrize(readFileSync(butterfly.path, 'utf8'), 'obj', pageOptions);
+    }
     const angle = Number(await page.getAttribute('#stat-axis', 'data-angle'));
     const pairs = Number(await page.getAttribute('#stat-pairs', 'data-count'));
     assert.ok(Math.abs(angle - report.axis.angle_deg) <= 1e-9 * Math.max(1, Math.abs(report.axis.angle_deg)),
@@ -111,6 +122,21 @@ try {
   const objText = readFileSync(await objDl.path(), 'utf8');
   if (!hasSym) assert.equal(objText, cli(['convert', butterfly.path, '-', '--to', 'obj']));
   assert.match(objText, /^f /m);
+
+  // The file button, then drag-and-drop of a file onto the page.
+  before = await runs();
+  await page.setInputFiles('#file', butterfly.path);
+  await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+  assert.equal(await page.textContent('#source'), 'butterfly.obj (obj)');
+  before = await runs();
+  await page.evaluate(() => {
+    const dt = new DataTransfer();
+    dt.items.add(new File(['POLYGON ((0 0, 4 0, 4 1, 2 3, 0 1, 0 0))'], 'dropped.wkt'));
+    window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+  });
+  await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+  assert.equal(await page.textContent('#source'), 'dropped.wkt (wkt)');
+  assert.equal(await page.textContent('#stat-shape'), '1 rings, 5 vertices, 5 edges');
 
   // Pasted `x y` text.
   await page.fill('#paste', '0 0\n3 0\n3 1\n0 1\n');

@@ -143,15 +143,18 @@ for (const s of all) {
     assert.equal(sym.writeShape(shape, 'txt'), sym.convert(text, s.format, 'txt'));
   });
 
-  if (typeof sym.symmetrize === 'function') {
-    test(`symmetrize(${s.name}) equals sym symmetrize --report -`, () => {
-      const r = againstCli(s.name, () => sym.symmetrize(text, s.format, {}),
-        ['symmetrize', s.path, '--from', s.format, '--report', '-']);
-      if (!r) return;
-      assert.deepEqual(compare(r.got, r.want), []);
-      assert.ok(r.got.output && Array.isArray(r.got.output.rings), 'the result shape comes along');
-    });
-  }
+  test(`symmetrize(${s.name}) equals sym symmetrize --report -`, (t) => {
+    const args = ['symmetrize', s.path, '--from', s.format, '--report', '-'];
+    const native = cli(args);
+    if (native.code !== 0 && /unrecognized subcommand|being built/.test(native.stderr)) {
+      t.diagnostic('sym symmetrize is not in the CLI yet: compared nothing');
+      return;
+    }
+    const r = againstCli(s.name, () => sym.symmetrize(text, s.format, {}), args);
+    if (!r) return;
+    assert.deepEqual(compare(r.got, r.want), []);
+    assert.ok(r.got.output && Array.isArray(r.got.output.rings), 'the result shape comes along');
+  });
 
   test(`detect(${s.name}) equals sym detect --json`, (t) => {
     for (const mode of ['exact', 'approx']) {
@@ -226,6 +229,45 @@ test('render options are checked', () => {
   }
 });
 
+test('symmetrize in paper mode reaches the proven optima of the reference (butterfly, bird)', () => {
+  const ref = join(shared, '../anchors/miqp/reference.jsonl');
+  if (!existsSync(ref)) return;
+  const rows = readFileSync(ref, 'utf8').trim().split('\n').map((l) => JSON.parse(l))
+    .filter((r) => r.solver === 'gurobi-ind' && r.status === 'optimal' && ['butterfly', 'bird'].includes(r.shape));
+  assert.ok(rows.length >= 30, `${rows.length} reference rows`);
+  for (const r of rows) {
+    const text = readFileSync(join(shared, `paper/${r.shape}.obj`), 'utf8');
+    const got = sym.symmetrize(text, 'obj', { paper: true, axis: r.theta_deg });
+    const rel = Math.abs(got.objective - r.obj_polished) / Math.abs(r.obj_polished);
+    assert.ok(rel <= 1e-7, `${r.shape} at ${r.theta_deg}°: ${got.objective} vs reference ${r.obj_polished}`);
+    assert.equal(got.pairs.length, r.n_selected, `${r.shape} at ${r.theta_deg}°: pairs`);
+    assert.equal(got.status, 'optimal');
+  }
+});
+
+test('symmetrize options: defaults, axis modes, errors', () => {
+  const kite = '0 -2\n1.05 0\n0 1\n-1 0.02\n';
+  const r = sym.symmetrize(kite, 'txt', undefined);
+  assert.equal(r.command, 'symmetrize');
+  assert.deepEqual(r.pairs, [[0, 3], [1, 2]]);
+  assert.equal(r.parameters.lambda, 300);
+  assert.equal(r.parameters.step_deg, 10);
+  assert.ok(r.symmetry_error < 1e-9);
+  assert.equal(r.output.rings[0].points.length, 4);
+  assert.equal(sym.symmetrize(kite, 'txt', { axis: 'y' }).axis.angle_deg, 0);
+  assert.equal(sym.symmetrize(kite, 'txt', { axis: 30, refine: false }).axis.angle_deg, 30);
+  const line = sym.symmetrize(kite, 'txt', { axis: { point: [0, 0], direction: [0, 1] } });
+  assert.deepEqual(line.axis.point, [0, 0]);
+  assert.equal(sym.symmetrize(kite, 'txt', { hv: true }).parameters.hv_deg, 10);
+  assert.equal(sym.symmetrize(kite, 'txt', { hv: 5, step: 15, lambda: 50 }).parameters.hv_deg, 5);
+  const bad = [{ lamda: 3 }, { lambda: -1 }, { lambda: 'big' }, { step: 0 }, { timeLimit: -2 }, { axis: 'x' },
+    { axis: { point: [0, 0] } }, { axis: { point: [0, 0], direction: [0, 0] } }, { hv: 'yes' }, { hv: 60 }, { nodeLimit: 0 }];
+  for (const opts of bad) {
+    const err = mustThrow(() => sym.symmetrize(kite, 'txt', opts), JSON.stringify(opts));
+    assert.equal(err.name, 'OptionError', `${JSON.stringify(opts)}: ${err.message}`);
+  }
+});
+
 /** Our table, plus the formats' catalogue `tests/bad_inputs/manifest.json` when present. */
 function badCases() {
   const own = JSON.parse(readFileSync(join(here, 'bad_inputs.json'), 'utf8')).cases;
@@ -252,7 +294,7 @@ test('every bad input throws a typed JS Error from every export, never aborts', 
       convert: () => sym.convert(c.text, c.format, 'obj'),
       parseShape: () => sym.parseShape(c.text, c.format),
     };
-    if (typeof sym.symmetrize === 'function') calls.symmetrize = () => sym.symmetrize(c.text, c.format, {});
+    calls.symmetrize = () => sym.symmetrize(c.text, c.format, {});
     calls.renderSvg = () => sym.renderSvg(c.text, c.format, {});
     // Detection reads what is no valid shape as points: it may answer, but never abort.
     for (const mode of ['exact', 'approx']) {
@@ -279,11 +321,4 @@ test('bad options and shapes are OptionErrors', () => {
   const e = mustThrow(() => sym.writeShape({ rings: 3 }, 'obj'), 'writeShape');
   assert.equal(e.name, 'OptionError');
   assert.equal(e.kind, 'shape');
-  if (typeof sym.symmetrize === 'function') {
-    const sq = '0 0\n2 0\n2 2\n0 2\n';
-    for (const opts of [{ lamda: 3 }, { lambda: -1 }, { lambda: 'big' }, { step: 0 }, { timeLimit: -2 }]) {
-      const err = mustThrow(() => sym.symmetrize(sq, 'txt', opts), JSON.stringify(opts));
-      assert.equal(err.name, 'OptionError', `${JSON.stringify(opts)}: ${err.message}`);
-    }
-  }
 });

@@ -206,7 +206,8 @@ function updateStats() {
   set('stat-objective', fmt(r && r.objective));
   set('stat-deformation', fmt(r && r.deformation));
   const edges = info ? info.input.edges : 0;
-  set('stat-pairs', r && r.pairs ? `${r.pairs.length} of ${edges} edges paired ×2` : '—');
+  const paired = r && r.pairs ? new Set(r.pairs.flat()).size : 0;
+  set('stat-pairs', r && r.pairs ? `${r.pairs.length} pairs (${paired} of ${edges} edges)` : '—');
   set('stat-status', (r && r.status) || (r ? 'done' : '—'));
   set('stat-time', r && typeof r.time_ms === 'number' ? `${fmt(r.time_ms, 4)} ms` : '—');
   set('stat-page-time', state.pageMs != null && r ? `${fmt(state.pageMs, 4)} ms` : '—');
