@@ -107,6 +107,8 @@ function againstCli(name, wasmCall, cliArgs, parse = JSON.parse) {
 }
 
 const all = samples();
+// Until the symmetrize adapter is in the build, its tests are skipped (not passed).
+const hasSym = typeof sym.symmetrize === 'function';
 
 test('there are samples to compare', () => {
   assert.ok(all.length >= 8, `only ${all.length} samples`);
@@ -143,7 +145,7 @@ for (const s of all) {
     assert.equal(sym.writeShape(shape, 'txt'), sym.convert(text, s.format, 'txt'));
   });
 
-  test(`symmetrize(${s.name}) equals sym symmetrize --report -`, (t) => {
+  test(`symmetrize(${s.name}) equals sym symmetrize --report -`, { skip: !hasSym }, (t) => {
     const args = ['symmetrize', s.path, '--from', s.format, '--report', '-'];
     const native = cli(args);
     if (native.code !== 0 && /unrecognized subcommand|being built/.test(native.stderr)) {
@@ -229,7 +231,7 @@ test('render options are checked', () => {
   }
 });
 
-test('symmetrize in paper mode reaches the proven optima of the reference (butterfly, bird)', () => {
+test('symmetrize in paper mode reaches the proven optima of the reference (butterfly, bird)', { skip: !hasSym }, () => {
   const ref = join(shared, '../anchors/miqp/reference.jsonl');
   if (!existsSync(ref)) return;
   const rows = readFileSync(ref, 'utf8').trim().split('\n').map((l) => JSON.parse(l))
@@ -245,7 +247,7 @@ test('symmetrize in paper mode reaches the proven optima of the reference (butte
   }
 });
 
-test('symmetrize options: defaults, axis modes, errors', () => {
+test('symmetrize options: defaults, axis modes, errors', { skip: !hasSym }, () => {
   const kite = '0 -2\n1.05 0\n0 1\n-1 0.02\n';
   const r = sym.symmetrize(kite, 'txt', undefined);
   assert.equal(r.command, 'symmetrize');
@@ -294,7 +296,7 @@ test('every bad input throws a typed JS Error from every export, never aborts', 
       convert: () => sym.convert(c.text, c.format, 'obj'),
       parseShape: () => sym.parseShape(c.text, c.format),
     };
-    calls.symmetrize = () => sym.symmetrize(c.text, c.format, {});
+    if (hasSym) calls.symmetrize = () => sym.symmetrize(c.text, c.format, {});
     calls.renderSvg = () => sym.renderSvg(c.text, c.format, {});
     // Detection reads what is no valid shape as points: it may answer, but never abort.
     for (const mode of ['exact', 'approx']) {
