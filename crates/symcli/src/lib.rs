@@ -53,12 +53,12 @@ pub enum Command {
     Convert(commands::convert::ConvertArgs),
     /// Detect symmetry: exact (default) or approximate (--approx).
     #[command(
-        after_help = "Examples:\n  sym detect assets/star5.obj --json\n  sym detect points.txt --approx\n  sym detect pts.xyz --exact --axis 0,0,0,0,0,1"
+        after_help = "Examples:\n  sym detect assets/star5.wkt --json\n  sym detect points.txt --approx\n  sym detect pts.xyz --exact --axis 0,0,0,0,0,1"
     )]
     Detect(commands::detect::DetectArgs),
     /// Draw shapes to PNG or SVG (by the output's extension); several inputs side by side.
     #[command(
-        after_help = "Examples:\n  sym render assets/star5.obj -o star.png --size 1024\n  sym render shape.obj -o shape.svg --size 800x600 --vertices --labels\n  sym render before.obj after.obj -o compare.png --size 1200x500"
+        after_help = "Examples:\n  sym render assets/star5.wkt -o star.png --size 1024\n  sym render shape.obj -o shape.svg --size 800x600 --vertices --labels\n  sym render before.obj after.obj -o compare.png --size 1200x500"
     )]
     Render(commands::render::RenderArgs),
 }
