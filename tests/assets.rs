@@ -96,3 +96,35 @@ fn sym_info_runs_on_every_shape_asset() {
         assert_eq!(v["input"]["rings"], rings, "{name}");
     }
 }
+
+/// The planted symmetries are there: exact assets have their group, noisy ones none exactly.
+#[test]
+fn planted_symmetries_are_detected() {
+    let groups = [
+        ("gear24.obj", "D24"),
+        ("star5.wkt", "D5"),
+        ("chair.svg", "D1"),
+        ("arch_window.svg", "D1"),
+        ("letter_a.obj", "D1"),
+        ("house_facade.geojson", "C1"),
+        ("butterfly.obj", "C1"),
+        ("leaf.txt", "C1"),
+    ];
+    for (name, group) in groups {
+        let text = std::fs::read_to_string(format!("{DIR}/{name}")).unwrap();
+        let shape = formats::read_shape(&text, Format::from_path(name).unwrap()).unwrap();
+        let r = symcore::exact::detect_shape(&shape, &symcore::exact::ExactOptions::default())
+            .unwrap();
+        assert_eq!(r.group.name, group, "{name}");
+    }
+}
+
+/// The symmetrization demo: the butterfly's mirror axis comes back at the planted 12°.
+#[test]
+fn butterfly_symmetrizes_about_the_planted_axis() {
+    let text = std::fs::read_to_string(format!("{DIR}/butterfly.obj")).unwrap();
+    let shape = formats::read_shape(&text, Format::Obj).unwrap();
+    let r = symcore::symmetrize::symmetrize(&shape, &Default::default()).unwrap();
+    let angle = r.report.axis.angle_deg.rem_euclid(180.0);
+    assert!((angle - 12.0).abs() < 1.0, "axis at {angle}°");
+}
