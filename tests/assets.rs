@@ -113,8 +113,8 @@ fn planted_symmetries_are_detected() {
     for (name, group) in groups {
         let text = std::fs::read_to_string(format!("{DIR}/{name}")).unwrap();
         let shape = formats::read_shape(&text, Format::from_path(name).unwrap()).unwrap();
-        let r = symcore::exact::detect_shape(&shape, &symcore::exact::ExactOptions::default())
-            .unwrap();
+        let r =
+            symcore::exact::detect_shape(&shape, &symcore::exact::ExactOptions::default()).unwrap();
         assert_eq!(r.group.name, group, "{name}");
     }
 }

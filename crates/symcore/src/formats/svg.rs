@@ -369,7 +369,7 @@ fn points_attr(text: &str, a: &Attr) -> Result<Vec<DVec2>, FormatError> {
 /// M/(8n²), and M ≤ `factor`·max|d|.
 fn chords(d: &[DVec2], factor: f64, tol: f64) -> usize {
     let m = factor * d.iter().map(|v| v.length()).fold(0.0, f64::max);
-    if !(m > 0.0) || !(tol > 0.0) {
+    if m.is_nan() || m <= 0.0 || tol.is_nan() || tol <= 0.0 {
         return 1;
     }
     let n = (m / (8.0 * tol)).sqrt().ceil();
