@@ -165,18 +165,26 @@ pub fn search(
         .collect();
     let big_k = orders.iter().fold(0, |g, &k| group::gcd(g, k)).max(1);
 
-    // Mirror lines common to all rings, from the ring with the fewest.
+    // Mirror lines common to all rings, from the ring with the fewest (and, among those,
+    // the best-defined axis: a ring of one point near the centre has a poor angle).
     let mut axes: Vec<f64> = Vec::new();
     if syms.iter().all(|s| s.mirror.is_some())
-        && let Some(reference) = (0..syms.len()).min_by_key(|&i| (orders[i], i))
+        && let Some(reference) = (0..syms.len()).min_by(|&i, &j| {
+            (orders[i], syms[i].angle_slack, i)
+                .partial_cmp(&(orders[j], syms[j].angle_slack, j))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        })
         && let Some((_, psi_ref)) = syms[reference].mirror
     {
         let k_ref = orders[reference];
+        let ref_slack = syms[reference].angle_slack;
         for m in 0..k_ref {
             let psi = psi_ref + PI * m as f64 / k_ref as f64;
+            // Both axes are estimates: allow for the error of each.
             let common = syms.iter().zip(&orders).all(|(s, &k)| {
                 s.mirror.is_some_and(|(_, psi_r)| {
-                    group::dist_to_multiple(psi - psi_r, PI / k as f64) <= s.angle_slack
+                    group::dist_to_multiple(psi - psi_r, PI / k as f64)
+                        <= s.angle_slack + ref_slack
                 })
             });
             if common {
@@ -237,11 +245,16 @@ pub fn search(
             if !extra(&perm_s) {
                 continue;
             }
+            // Refit the axis on all points: the reference ring's own axis can be far off
+            // (a ring of one point near the centre has a poorly defined angle).
+            let fitted = group::fit_mirror_angle(
+                (0..n).map(|i| (local[i], local[perm_s[i] as usize])),
+            );
             let cand = Candidate {
                 k,
                 perm_r: rot_only.perm_r.clone(),
                 mirror: Some(Mirror {
-                    angle: psi,
+                    angle: fitted,
                     perm: perm_s,
                 }),
             };

@@ -372,8 +372,9 @@ fn planted_points(rng: &mut Rng, k: usize, mirror: bool, centre: bool) -> Vec<DV
     let mut pts = Vec::new();
     for (o, &r) in radii.iter().enumerate() {
         // Orbit 0 of a C_k set is chiral (two points per sector); the others random.
-        // (a = sector/4 would make a mirrored orbit a regular 2k-gon)
-        let a = rng.range(0.06, 0.2) * sector;
+        // (a = sector/4 would make a mirrored orbit a regular 2k-gon, and a = 0.2·sector
+        // would give the chiral orbit's two 10-gons a common mirror)
+        let a = rng.range(0.06, 0.16) * sector;
         for j in 0..k {
             let base = sector * j as f64;
             if mirror {
@@ -529,7 +530,7 @@ fn planted_axial_3d_groups() {
         let radii = separated(&mut rng, layers, 0.3, 1.0, 0.05);
         for (l, &r) in radii.iter().enumerate() {
             let z = rng.range(-1.0, 1.0);
-            let a = rng.range(0.06, 0.2) * sector;
+            let a = rng.range(0.06, 0.16) * sector;
             for j in 0..k {
                 let base = sector * j as f64;
                 local.push(DVec3::new(r * (base + a).cos(), r * (base + a).sin(), z));
@@ -640,4 +641,235 @@ fn results_are_deterministic_and_serialise() {
     assert!((json["operations"][0]["angle_deg"].as_f64().unwrap() - 72.0).abs() < 1e-9);
     assert_eq!(json["operations"][4]["type"], "reflection");
     assert!(json["tolerance"]["abs"].as_f64().unwrap() > 0.0);
+}
+
+/// Brute-force oracle: the least-squares orthogonal map about the vertex mean that sends
+/// every `a[i]` to `b[σ(i)]` (`det = +1` rotation, `-1` reflection), and its largest miss.
+fn fitted_residual(points: &[DVec2], sigma: &[usize], reflect: bool) -> f64 {
+    let c = points.iter().copied().sum::<DVec2>() / points.len() as f64;
+    let (mut s1, mut s2) = (0.0, 0.0);
+    for (i, &j) in sigma.iter().enumerate() {
+        let (a, b) = (points[i] - c, points[j] - c);
+        if reflect {
+            s1 += a.x * b.x - a.y * b.y;
+            s2 += a.y * b.x + a.x * b.y;
+        } else {
+            s1 += a.dot(b);
+            s2 += a.perp_dot(b);
+        }
+    }
+    let t = s2.atan2(s1);
+    let (sn, cs) = t.sin_cos();
+    let g = |a: DVec2| {
+        if reflect {
+            DVec2::new(cs * a.x + sn * a.y, sn * a.x - cs * a.y)
+        } else {
+            DVec2::new(cs * a.x - sn * a.y, sn * a.x + cs * a.y)
+        }
+    };
+    sigma
+        .iter()
+        .enumerate()
+        .map(|(i, &j)| g(points[i] - c).distance(points[j] - c))
+        .fold(0.0, f64::max)
+}
+
+/// `(rotations incl. identity, reflections)` among the correspondences, by brute force.
+fn brute_counts(points: &[DVec2], sigmas: &[Vec<usize>], tol: f64) -> (usize, usize) {
+    let mut rot = 0;
+    let mut refl = 0;
+    for s in sigmas {
+        if fitted_residual(points, s, false) <= tol {
+            rot += 1;
+        }
+        if fitted_residual(points, s, true) <= tol {
+            refl += 1;
+        }
+    }
+    (rot, refl)
+}
+
+fn brute_name((rot, refl): (usize, usize)) -> String {
+    assert!(refl == 0 || refl == rot, "not a dihedral count: {rot} rotations, {refl} mirrors");
+    name(rot, refl > 0)
+}
+
+#[test]
+fn small_polygons_match_brute_force_over_dihedral_relabelings() {
+    let opts = ExactOptions::default();
+    let mut rng = Rng(77);
+    let mut symmetric = 0;
+    for seed in 0..600 {
+        let xy = match seed % 3 {
+            // planted C_k / D_k
+            0 => {
+                let (k, mirror) = (1 + rng.below(6), rng.below(2) == 1);
+                polar_to_xy(&planted_polar(&mut rng, k, mirror))
+            }
+            // planted, then 1 % noise (breaks everything)
+            1 => {
+                let (k, mirror) = (1 + rng.below(6), rng.below(2) == 1);
+                let mut xy = polar_to_xy(&planted_polar(&mut rng, k, mirror));
+                for p in &mut xy {
+                    *p += DVec2::from_angle(rng.range(0.0, TAU)) * 0.01;
+                }
+                xy
+            }
+            // a random star-shaped polygon
+            _ => {
+                let n = 3 + rng.below(8);
+                let mut a: Vec<f64> = (0..n).map(|_| rng.range(0.0, TAU)).collect();
+                a.sort_by(f64::total_cmp);
+                a.iter().map(|&t| DVec2::from_angle(t) * rng.range(0.3, 1.0)).collect()
+            }
+        };
+        if xy.len() > 40 {
+            continue;
+        }
+        let pts = place(&mut rng, &xy);
+        let n = pts.len();
+        let r = detect_shape(&Shape::polygon(pts.clone()), &opts).unwrap();
+        // All 2n relabelings that keep the cycle: i → i + s and i → s − i.
+        let shifts: Vec<Vec<usize>> = (0..n).map(|s| (0..n).map(|i| (i + s) % n).collect()).collect();
+        let flips: Vec<Vec<usize>> =
+            (0..n).map(|s| (0..n).map(|i| (s + n - i) % n).collect()).collect();
+        let tol = r.tolerance.abs;
+        let rot = brute_counts(&pts, &shifts, tol).0;
+        let refl = brute_counts(&pts, &flips, tol).1;
+        assert_eq!(r.group.name, brute_name((rot, refl)), "seed {seed}, {n} vertices");
+        check_operations(&pts, &r);
+        symmetric += usize::from(r.group.order > 1);
+    }
+    assert!(symmetric > 120, "{symmetric}");
+}
+
+/// Every permutation of `0..n` (Heap's algorithm).
+fn permutations(n: usize) -> Vec<Vec<usize>> {
+    let mut p: Vec<usize> = (0..n).collect();
+    let mut c = vec![0; n];
+    let mut out = vec![p.clone()];
+    let mut i = 1;
+    while i < n {
+        if c[i] < i {
+            p.swap(if i % 2 == 0 { 0 } else { c[i] }, i);
+            out.push(p.clone());
+            c[i] += 1;
+            i = 1;
+        } else {
+            c[i] = 0;
+            i += 1;
+        }
+    }
+    out
+}
+
+#[test]
+fn small_point_sets_match_brute_force_over_all_permutations() {
+    let opts = ExactOptions::default();
+    let perms: Vec<Vec<Vec<usize>>> = (0..=7).map(permutations).collect();
+    let mut rng = Rng(4242);
+    let mut symmetric = 0;
+    let mut tried = 0;
+    while tried < 150 {
+        let seed = tried;
+        let raw = match seed % 3 {
+            0 => {
+                let (k, mirror, centre) = (1 + rng.below(6), rng.below(2) == 1, rng.below(2) == 1);
+                planted_points(&mut rng, k, mirror, centre)
+            }
+            1 => {
+                // a regular k-gon, one point pushed off by 2 % (or not), maybe the centre
+                let k = 3 + rng.below(4);
+                let mut v: Vec<DVec2> = (0..k).map(|i| DVec2::from_angle(TAU * i as f64 / k as f64)).collect();
+                if rng.below(2) == 1 {
+                    v[0] *= 1.02;
+                }
+                if rng.below(2) == 1 {
+                    v.push(DVec2::ZERO);
+                }
+                v
+            }
+            _ => (0..3 + rng.below(5))
+                .map(|_| DVec2::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)))
+                .collect(),
+        };
+        if raw.len() < 3 || raw.len() > 7 {
+            continue;
+        }
+        tried += 1;
+        let mut pts = place(&mut rng, &raw);
+        shuffle(&mut rng, &mut pts);
+        let r = detect_points_2d(&pts, &opts).unwrap();
+        let counts = brute_counts(&pts, &perms[pts.len()], r.tolerance.abs);
+        assert_eq!(r.group.name, brute_name(counts), "seed {seed}: {pts:?}");
+        check_operations(&pts, &r);
+        symmetric += usize::from(r.group.order > 1);
+    }
+    assert!(symmetric > 50, "{symmetric}");
+}
+
+/// The planar sets of `../shared/data/pointsets` (noisy, 1 % of an edge): at the README's
+/// tolerance (`eps`, an absolute length) each has its known group; at the default
+/// (10⁻³ of the radius) the noise breaks every symmetry.
+#[test]
+fn shared_planar_point_sets_have_their_known_groups() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/pointsets");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let file = path.file_name().unwrap().to_string_lossy().to_string();
+        if !file.ends_with("_2d.json") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let meta: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let cloud = crate::formats::read_points(&text, crate::formats::Format::from_path(&file).unwrap())
+            .unwrap();
+        let pts = cloud.points_2d();
+        let full = meta["expected"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|e| e["points"].as_u64() == Some(pts.len() as u64))
+            .unwrap();
+        let order = full["symmetries"].as_u64().unwrap() as usize;
+        let g3 = full["point_group_3d"].as_str().unwrap();
+        // The 3-D point group of a planar set → its planar group.
+        let expect = match g3 {
+            "C2v" => "D1".to_string(),
+            "Cs" => "C1".to_string(),
+            _ if g3.starts_with('D') && g3.ends_with('h') => format!("D{}", &g3[1..g3.len() - 1]),
+            _ if g3.starts_with('C') && g3.ends_with('h') => format!("C{}", &g3[1..g3.len() - 1]),
+            _ => panic!("{file}: unexpected group {g3}"),
+        };
+        let radius = min_enclosing_circle(&pts).unwrap().radius;
+        let eps = meta["eps"].as_f64().unwrap() / radius;
+        let r = detect_points_2d(&pts, &ExactOptions::with_eps(eps)).unwrap();
+        assert_eq!((r.group.name.as_str(), r.group.order), (expect.as_str(), order), "{file}");
+        check_operations(&pts, &r);
+        let r = detect_points_2d(&pts, &ExactOptions::default()).unwrap();
+        assert_eq!(r.group.name, "C1", "{file} at the default tolerance");
+        seen += 1;
+    }
+    assert_eq!(seen, 8);
+}
+
+/// The paper's shapes are only approximately symmetric: C1 at the default tolerance.
+#[test]
+fn paper_shapes_are_c1_at_the_default_tolerance() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/paper");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().and_then(|e| e.to_str()) != Some("obj") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let raw = crate::formats::obj::read(&text).unwrap();
+        let (shape, _) = crate::validate::validate(&raw).unwrap();
+        let r = detect_shape(&shape, &ExactOptions::default()).unwrap();
+        assert_eq!(r.group.name, "C1", "{}", path.display());
+        seen += 1;
+    }
+    assert!(seen >= 10, "{seen}");
 }
