@@ -24,8 +24,9 @@ pub struct DetectArgs {
     /// fixes the stage-2 symmetry tolerance instead of choosing it automatically.
     #[arg(long)]
     pub eps: Option<f64>,
-    /// 3D axial symmetry about an axis `px,py,pz,dx,dy,dz` (exact mode, 3D point files).
-    #[arg(long, value_delimiter = ',', num_args = 6)]
+    /// 3D axial symmetry about an axis `px,py,pz,dx,dy,dz` (exact mode, 3D point files);
+    /// six numbers, comma- or space-separated.
+    #[arg(long, value_delimiter = ',', num_args = 1..=6, allow_negative_numbers = true)]
     pub axis: Option<Vec<f64>>,
     /// Approximate mode: analyse at most this many consistent groupings.
     #[arg(long)]
