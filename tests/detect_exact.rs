@@ -29,7 +29,10 @@ fn temp(name: &str, text: &str) -> String {
 }
 
 fn obj_polygon(pts: &[(f64, f64)]) -> String {
-    let mut s: String = pts.iter().map(|(x, y)| format!("v {x:.6} {y:.6} 0\n")).collect();
+    let mut s: String = pts
+        .iter()
+        .map(|(x, y)| format!("v {x:.6} {y:.6} 0\n"))
+        .collect();
     let idx: Vec<String> = (1..=pts.len()).map(|i| i.to_string()).collect();
     s.push_str(&format!("f {}\n", idx.join(" ")));
     s
@@ -55,7 +58,12 @@ fn pentagon_json_report_and_png() {
     for op in ops {
         assert!(op["type"] == "rotation" || op["type"] == "reflection");
         assert!(op["max_residual"].as_f64().unwrap() <= v["tolerance"]["abs"].as_f64().unwrap());
-        let mut perm: Vec<u64> = op["permutation"].as_array().unwrap().iter().map(|x| x.as_u64().unwrap()).collect();
+        let mut perm: Vec<u64> = op["permutation"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_u64().unwrap())
+            .collect();
         perm.sort_unstable();
         assert_eq!(perm, vec![0, 1, 2, 3, 4]);
         assert_eq!(op["point"].as_array().unwrap().len(), 2);
@@ -74,7 +82,10 @@ fn pentagon_json_report_and_png() {
     bent[2].0 += 0.02;
     let file = temp("bent.obj", &obj_polygon(&bent));
     assert_eq!(json(&[&file, "--exact"])["group"]["name"], "C1");
-    assert_eq!(json(&[&file, "--exact", "--eps", "0.05"])["group"]["name"], "D5");
+    assert_eq!(
+        json(&[&file, "--exact", "--eps", "0.05"])["group"]["name"],
+        "D5"
+    );
 }
 
 #[test]
@@ -83,7 +94,10 @@ fn shared_point_sets_and_paper_shapes() {
     // ngon5_2d: 1 % noise; its README tolerance is 0.1 (absolute), the radius ≈ 1.
     let f = format!("{dir}pointsets/ngon5_2d.json");
     let v = json(&[&f, "--exact", "--eps", "0.1"]);
-    assert_eq!((v["group"]["name"].as_str(), v["algorithm"].as_str()), (Some("D5"), Some("points2d")));
+    assert_eq!(
+        (v["group"]["name"].as_str(), v["algorithm"].as_str()),
+        (Some("D5"), Some("points2d"))
+    );
     assert_eq!(json(&[&f, "--exact"])["group"]["name"], "C1");
     let v = json(&[&format!("{dir}paper/building.obj"), "--exact"]);
     assert_eq!(v["group"]["name"], "C1");
@@ -100,28 +114,54 @@ fn axial_3d_and_points_flag() {
     for i in 0..3 {
         let a = TAU * i as f64 / 3.0;
         for (dz, da) in [(0.5, 0.0), (1.5, std::f64::consts::PI / 3.0)] {
-            mirror.push(format!("[{},{},{dz}]", 1.0 + (a + da).cos(), 2.0 + (a + da).sin()));
+            mirror.push(format!(
+                "[{},{},{dz}]",
+                1.0 + (a + da).cos(),
+                2.0 + (a + da).sin()
+            ));
         }
         for (dz, da) in [(0.5, 0.0), (1.5, 0.3)] {
-            twisted.push(format!("[{},{},{dz}]", 1.0 + (a + da).cos(), 2.0 + (a + da).sin()));
+            twisted.push(format!(
+                "[{},{},{dz}]",
+                1.0 + (a + da).cos(),
+                2.0 + (a + da).sin()
+            ));
         }
     }
-    let m = temp("c3v.json", &format!("{{\"dim\":3,\"points\":[{}]}}", mirror.join(",")));
-    let t = temp("c3.json", &format!("{{\"dim\":3,\"points\":[{}]}}", twisted.join(",")));
+    let m = temp(
+        "c3v.json",
+        &format!("{{\"dim\":3,\"points\":[{}]}}", mirror.join(",")),
+    );
+    let t = temp(
+        "c3.json",
+        &format!("{{\"dim\":3,\"points\":[{}]}}", twisted.join(",")),
+    );
     let v = json(&[&m, "--exact", "--axis", "1,2,0,0,0,1"]);
     assert_eq!(v["group"]["name"], "C3v");
-    assert_eq!((v["rotation_order"].as_u64(), v["mirror_count"].as_u64()), (Some(3), Some(3)));
+    assert_eq!(
+        (v["rotation_order"].as_u64(), v["mirror_count"].as_u64()),
+        (Some(3), Some(3))
+    );
     assert_eq!(v["axis_direction"][2].as_f64(), Some(1.0));
     let v = json(&[&t, "--exact", "--axis", "1", "2", "-3", "0", "0", "-2"]);
     assert_eq!(v["group"]["name"], "C3");
     // without an axis, 3D points are a usage error (exit 2)
     assert_eq!(run(&[&t, "--exact"]).unwrap_err().exit_code(), 2);
     assert_eq!(run(&[&t, "--axis", "1,2,3"]).unwrap_err().exit_code(), 2);
-    assert_eq!(run(&[&t, "--axis", "0,0,0,0,0,0"]).unwrap_err().exit_code(), 2);
+    assert_eq!(
+        run(&[&t, "--axis", "0,0,0,0,0,0"]).unwrap_err().exit_code(),
+        2
+    );
     // --points: a square polygon file read as its four corners plus nothing else → D4
-    let sq = temp("sq.obj", &obj_polygon(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]));
+    let sq = temp(
+        "sq.obj",
+        &obj_polygon(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]),
+    );
     let v = json(&[&sq, "--points"]);
-    assert_eq!((v["group"]["name"].as_str(), v["algorithm"].as_str()), (Some("D4"), Some("points2d")));
+    assert_eq!(
+        (v["group"]["name"].as_str(), v["algorithm"].as_str()),
+        (Some("D4"), Some("points2d"))
+    );
     // bad options and inputs
     assert_eq!(run(&[&sq, "--eps", "0"]).unwrap_err().exit_code(), 2);
     assert_eq!(run(&[&sq, "--eps", "1.5"]).unwrap_err().exit_code(), 2);

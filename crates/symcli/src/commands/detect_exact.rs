@@ -4,15 +4,15 @@
 
 use super::detect::DetectArgs;
 use crate::{CliError, Diag, io};
+use glam::DVec2;
 use serde::Serialize;
 use std::io::Write;
 use symcore::error::FormatErrorKind;
 use symcore::exact::{self, ExactOptions, ExactResult, OperationKind};
 use symcore::formats::{self, Format};
-use symcore::report::{InputSummary, Report};
 use symcore::render::{self, DetectionScene, RenderOptions};
+use symcore::report::{InputSummary, Report};
 use symcore::shape::{Dim, PointCloud, Shape};
-use glam::DVec2;
 
 /// The `detect --exact` results, flattened into the report envelope.
 #[derive(Serialize)]
@@ -57,9 +57,8 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
     let format = io::pick_format(&args.input, args.from.as_deref())?;
     let text = io::read_text(&args.input)?;
     let path = args.input.as_str();
-    let read_cloud = || {
-        formats::read_points(&text, format).map_err(|e| CliError::Input(format!("{path}: {e}")))
-    };
+    let read_cloud =
+        || formats::read_points(&text, format).map_err(|e| CliError::Input(format!("{path}: {e}")));
     let (input, result, warnings, drawn) = if let Some(axis) = &args.axis {
         let (axis_point, axis_dir) = exact::axis_from_slice(axis)?;
         let cloud = read_cloud()?;
@@ -87,8 +86,10 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
             match formats::read_shape(&text, format) {
                 Ok(s) => Some(s),
                 Err(e)
-                    if matches!(e.kind, FormatErrorKind::Empty | FormatErrorKind::Unsupported)
-                        && formats::read_points(&text, format).is_ok() =>
+                    if matches!(
+                        e.kind,
+                        FormatErrorKind::Empty | FormatErrorKind::Unsupported
+                    ) && formats::read_points(&text, format).is_ok() =>
                 {
                     None
                 }
@@ -191,7 +192,11 @@ fn write_text(input: &InputSummary, r: &ExactResult, out: &mut dyn Write) -> std
                 out,
                 "  reflection axis at {:>8.4}° dir {} residual {:.3e}",
                 op.angle_deg,
-                fmt_vec(op.normal.as_deref().map_or(&op.direction, |_| &op.direction)),
+                fmt_vec(
+                    op.normal
+                        .as_deref()
+                        .map_or(&op.direction, |_| &op.direction)
+                ),
                 op.max_residual
             )?,
         }

@@ -116,7 +116,7 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
         let mean = qs.iter().copied().sum::<DVec3>() / qs.len() as f64;
         let far = qs.iter().map(|q| q.distance(mean)).fold(0.0, f64::max);
         bound = bound.max(2.0 * far);
-        if !(bound <= tol) {
+        if bound.is_nan() || bound > tol {
             return None;
         }
     }
@@ -246,7 +246,7 @@ pub fn divisors_desc(n: usize) -> Vec<usize> {
     let mut large = Vec::new();
     let mut d = 1;
     while d * d <= n {
-        if n % d == 0 {
+        if n.is_multiple_of(d) {
             small.push(d);
             if d * d != n {
                 large.push(n / d);

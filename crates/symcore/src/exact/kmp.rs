@@ -82,7 +82,7 @@ pub fn min_period<T>(s: &[T], eq: impl Fn(&T, &T) -> bool) -> usize {
     // For a string, the smallest cyclic period is n − border(n) when that divides n.
     let fail = failure(s, &eq);
     let p = n - fail[n - 1];
-    if n % p == 0 { p } else { n }
+    if n.is_multiple_of(p) { p } else { n }
 }
 
 #[cfg(test)]
@@ -139,7 +139,10 @@ mod tests {
                 "{s:?} {t:?}"
             );
             let all = naive(&s, &s);
-            assert_eq!(min_period(&s, |a, b| a == b), all.get(1).copied().unwrap_or(n));
+            assert_eq!(
+                min_period(&s, |a, b| a == b),
+                all.get(1).copied().unwrap_or(n)
+            );
         }
     }
 
@@ -150,6 +153,9 @@ mod tests {
         assert!(cyclic_matches(b"ab", b"abc", |a, b| a == b).is_empty());
         assert_eq!(cyclic_matches(b"a", b"a", |a, b| a == b), vec![0]);
         assert_eq!(min_period(&e, |a, b| a == b), 0);
-        assert_eq!(cyclic_matches(b"aaaa", b"aaaa", |a, b| a == b), vec![0, 1, 2, 3]);
+        assert_eq!(
+            cyclic_matches(b"aaaa", b"aaaa", |a, b| a == b),
+            vec![0, 1, 2, 3]
+        );
     }
 }

@@ -102,7 +102,9 @@ mod tests {
         // Random values: any pair within `gap` must be co-labelled (the no-miss property).
         let mut s = 3u64;
         let mut r = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
         for _ in 0..200 {

@@ -329,7 +329,11 @@ fn build_result(
             all.push((Element { m, reflect: true }, norm_deg(a, 180.0)));
         }
     }
-    all.sort_by(|a, b| (a.0.reflect, a.1).partial_cmp(&(b.0.reflect, b.1)).unwrap_or(std::cmp::Ordering::Equal));
+    all.sort_by(|a, b| {
+        (a.0.reflect, a.1)
+            .partial_cmp(&(b.0.reflect, b.1))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
     let mut chosen: Vec<usize> = Vec::new();
     let gen_rot = all.iter().position(|(e, _)| !e.reflect && e.m == 1);
     let gen_mir = all.iter().position(|(e, _)| e.reflect && e.m == 0);
@@ -369,7 +373,12 @@ fn build_result(
                 )
             }
         } else {
-            (OperationKind::Rotation, angle_deg, vec![0.0, 0.0, 1.0], None)
+            (
+                OperationKind::Rotation,
+                angle_deg,
+                vec![0.0, 0.0, 1.0],
+                None,
+            )
         };
         let direction = if !e.reflect && !frame.planar {
             frame.vec(frame.e3)
@@ -458,7 +467,7 @@ pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, E
     crate::validate::validate(shape)?;
     let points: Vec<DVec2> = shape.vertices().collect();
     let (local, mean, tolerance) = planar_setup(&points, opts);
-    if !(tolerance.radius > 0.0) {
+    if tolerance.radius.is_nan() || tolerance.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
     let angle_tol = opts.angle_tol_deg.to_radians();
@@ -505,7 +514,7 @@ pub fn detect_points_2d(points: &[DVec2], opts: &ExactOptions) -> Result<ExactRe
     opts.validate()?;
     check_points(points.iter().map(|p| p.as_ref().as_slice()), 3, "point set")?;
     let (local, mean, tolerance) = planar_setup(points, opts);
-    if !(tolerance.radius > 0.0) {
+    if tolerance.radius.is_nan() || tolerance.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
     let rings = points2d::split_rings(&local, tolerance.abs, false);
@@ -565,10 +574,11 @@ pub fn detect_axial_3d(
     if !axis_point.is_finite() || !axis_dir.is_finite() {
         return Err(bad_axis("must be six finite numbers px,py,pz,dx,dy,dz"));
     }
-    let (e1, e2, e3) = axial3d::frame(axis_dir).ok_or_else(|| bad_axis("direction must be non-zero"))?;
+    let (e1, e2, e3) =
+        axial3d::frame(axis_dir).ok_or_else(|| bad_axis("direction must be non-zero"))?;
     let mean = points.iter().copied().sum::<DVec3>() / points.len() as f64;
     let radius = points.iter().map(|p| p.distance(mean)).fold(0.0, f64::max);
-    if !(radius > 0.0) {
+    if radius.is_nan() || radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
     let local: Vec<DVec3> = points
@@ -601,7 +611,6 @@ pub fn detect_axial_3d(
         opts,
     ))
 }
-
 
 /// An axis `px, py, pz, dx, dy, dz` (as `--axis` spells it) as a point and a direction.
 ///

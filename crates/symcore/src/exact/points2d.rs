@@ -183,8 +183,7 @@ pub fn search(
             // Both axes are estimates: allow for the error of each.
             let common = syms.iter().zip(&orders).all(|(s, &k)| {
                 s.mirror.is_some_and(|(_, psi_r)| {
-                    group::dist_to_multiple(psi - psi_r, PI / k as f64)
-                        <= s.angle_slack + ref_slack
+                    group::dist_to_multiple(psi - psi_r, PI / k as f64) <= s.angle_slack + ref_slack
                 })
             });
             if common {
@@ -247,9 +246,8 @@ pub fn search(
             }
             // Refit the axis on all points: the reference ring's own axis can be far off
             // (a ring of one point near the centre has a poorly defined angle).
-            let fitted = group::fit_mirror_angle(
-                (0..n).map(|i| (local[i], local[perm_s[i] as usize])),
-            );
+            let fitted =
+                group::fit_mirror_angle((0..n).map(|i| (local[i], local[perm_s[i] as usize])));
             let cand = Candidate {
                 k,
                 perm_r: rot_only.perm_r.clone(),

@@ -104,9 +104,8 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
                 continue;
             }
             let perm_s: Vec<u32> = (0..n).map(|i| ((c + n - i) % n) as u32).collect();
-            let psi = group::fit_mirror_angle(
-                (0..n).map(|i| (local[i], local[perm_s[i] as usize])),
-            );
+            let psi =
+                group::fit_mirror_angle((0..n).map(|i| (local[i], local[perm_s[i] as usize])));
             let cand = Candidate {
                 k,
                 perm_r: rot_only.perm_r.clone(),

@@ -83,7 +83,11 @@ fn planted_polar(rng: &mut Rng, k: usize, mirror: bool) -> Vec<(f64, f64)> {
             }
             dom = pts;
         } else {
-            let m = if k == 1 { 4 + rng.below(3) } else { 2 + rng.below(3) };
+            let m = if k == 1 {
+                4 + rng.below(3)
+            } else {
+                2 + rng.below(3)
+            };
             let radii = separated(rng, m, 0.35, 1.0, 0.04);
             let angles = separated(rng, m, 0.02 * sector, 0.98 * sector, 0.08 * sector);
             // A mirror needs all angles congruent mod sector/2: keep them away from that.
@@ -147,7 +151,10 @@ fn name(k: usize, mirror: bool) -> String {
 }
 
 fn polar_to_xy(polar: &[(f64, f64)]) -> Vec<DVec2> {
-    polar.iter().map(|&(a, r)| DVec2::from_angle(a) * r).collect()
+    polar
+        .iter()
+        .map(|&(a, r)| DVec2::from_angle(a) * r)
+        .collect()
 }
 
 /// Checks the operations against the brute-force geometric meaning of each one.
@@ -156,17 +163,22 @@ fn check_operations(points: &[DVec2], r: &ExactResult) {
     for op in &r.operations {
         let map = match op.kind {
             OperationKind::Rotation => crate::geometry::rotate_about(c, op.angle_deg.to_radians()),
-            OperationKind::Reflection => {
-                crate::geometry::reflect_across_line(c, DVec2::new(op.direction[0], op.direction[1]))
-                    .unwrap()
-            }
+            OperationKind::Reflection => crate::geometry::reflect_across_line(
+                c,
+                DVec2::new(op.direction[0], op.direction[1]),
+            )
+            .unwrap(),
         };
         let mut seen = vec![false; points.len()];
         for (i, &p) in points.iter().enumerate() {
             let j = op.permutation[i];
             assert!(!std::mem::replace(&mut seen[j], true), "not a bijection");
             let d = map.transform_point2(p).distance(points[j]);
-            assert!(d <= r.tolerance.abs * (1.0 + 1e-9), "{d} > {}", r.tolerance.abs);
+            assert!(
+                d <= r.tolerance.abs * (1.0 + 1e-9),
+                "{d} > {}",
+                r.tolerance.abs
+            );
             assert!(d <= op.max_residual + 1e-12);
         }
         assert!(op.max_residual <= r.residual_bound + 1e-12);
@@ -185,7 +197,12 @@ fn planted_polygons_give_exactly_their_group() {
         let pts = place(&mut rng, &polar_to_xy(&polar));
         let shape = Shape::polygon(pts.clone());
         let r = detect_shape(&shape, &opts).unwrap();
-        assert_eq!(r.group.name, name(k, mirror), "seed {seed}: {} vertices", pts.len());
+        assert_eq!(
+            r.group.name,
+            name(k, mirror),
+            "seed {seed}: {} vertices",
+            pts.len()
+        );
         assert_eq!(r.group.order, if mirror { 2 * k } else { k });
         assert_eq!(r.operations.len(), r.group.order - 1);
         if seed % 10 == 0 {
@@ -221,7 +238,9 @@ fn planted_polygons_perturbed_by_one_percent_are_c1() {
 fn regular_polygons_up_to_1000_are_dihedral() {
     let opts = ExactOptions::default();
     let mut rng = Rng(5);
-    let sizes: Vec<usize> = (3..=40).chain([64, 97, 120, 360, 500, 720, 997, 1000]).collect();
+    let sizes: Vec<usize> = (3..=40)
+        .chain([64, 97, 120, 360, 500, 720, 997, 1000])
+        .collect();
     for n in sizes {
         let polar: Vec<(f64, f64)> = (0..n).map(|i| (TAU * i as f64 / n as f64, 1.0)).collect();
         let pts = place(&mut rng, &polar_to_xy(&polar));
@@ -237,13 +256,26 @@ fn regular_polygons_up_to_1000_are_dihedral() {
 #[test]
 fn rectangles_parallelograms_and_stars() {
     let opts = ExactOptions::default();
-    let poly = |v: &[(f64, f64)]| Shape::polygon(v.iter().map(|&(x, y)| DVec2::new(x, y)).collect());
+    let poly =
+        |v: &[(f64, f64)]| Shape::polygon(v.iter().map(|&(x, y)| DVec2::new(x, y)).collect());
     let g = |s: &Shape| detect_shape(s, &opts).unwrap().group.name;
-    assert_eq!(g(&poly(&[(0.0, 0.0), (3.0, 0.0), (3.0, 1.0), (0.0, 1.0)])), "D2");
-    assert_eq!(g(&poly(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)])), "D4");
-    assert_eq!(g(&poly(&[(0.0, 0.0), (3.0, 0.0), (4.0, 1.0), (1.0, 1.0)])), "C2");
+    assert_eq!(
+        g(&poly(&[(0.0, 0.0), (3.0, 0.0), (3.0, 1.0), (0.0, 1.0)])),
+        "D2"
+    );
+    assert_eq!(
+        g(&poly(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)])),
+        "D4"
+    );
+    assert_eq!(
+        g(&poly(&[(0.0, 0.0), (3.0, 0.0), (4.0, 1.0), (1.0, 1.0)])),
+        "C2"
+    );
     // rhombus: D2 with axes through vertices
-    assert_eq!(g(&poly(&[(0.0, -1.0), (2.0, 0.0), (0.0, 1.0), (-2.0, 0.0)])), "D2");
+    assert_eq!(
+        g(&poly(&[(0.0, -1.0), (2.0, 0.0), (0.0, 1.0), (-2.0, 0.0)])),
+        "D2"
+    );
     // isosceles trapezoid: D1 with the axis through edge midpoints
     let trap = poly(&[(0.0, 0.0), (4.0, 0.0), (3.0, 1.0), (1.0, 1.0)]);
     let r = detect_shape(&trap, &opts).unwrap();
@@ -288,13 +320,31 @@ fn tolerance_finds_six_digits_and_rejects_one_percent() {
         })
         .collect();
     let opts = ExactOptions::default();
-    assert_eq!(detect_shape(&Shape::polygon(pts.clone()), &opts).unwrap().group.name, "D7");
+    assert_eq!(
+        detect_shape(&Shape::polygon(pts.clone()), &opts)
+            .unwrap()
+            .group
+            .name,
+        "D7"
+    );
     let mut bent = pts.clone();
     bent[3] += DVec2::new(0.1, 0.0); // 1 % of the radius
-    assert_eq!(detect_shape(&Shape::polygon(bent.clone()), &opts).unwrap().group.name, "C1");
+    assert_eq!(
+        detect_shape(&Shape::polygon(bent.clone()), &opts)
+            .unwrap()
+            .group
+            .name,
+        "C1"
+    );
     // A 5 % tolerance swallows the 1 % bend.
     let loose = ExactOptions::with_eps(0.05);
-    assert_eq!(detect_shape(&Shape::polygon(bent), &loose).unwrap().group.name, "D7");
+    assert_eq!(
+        detect_shape(&Shape::polygon(bent), &loose)
+            .unwrap()
+            .group
+            .name,
+        "D7"
+    );
     // Moved radially, vertex 3 keeps its own mirror: D1, with the axis through vertex 3.
     let c = DVec2::new(300.0, -200.0);
     let mut radial = pts.clone();
@@ -310,34 +360,51 @@ fn bad_input_is_a_typed_error() {
     let nan = Shape::polygon(vec![DVec2::ZERO, DVec2::X, DVec2::new(f64::NAN, 1.0)]);
     assert!(matches!(
         detect_shape(&nan, &opts),
-        Err(Error::Geometry(GeometryError::NonFinite { ring: 0, vertex: 2 }))
+        Err(Error::Geometry(GeometryError::NonFinite {
+            ring: 0,
+            vertex: 2
+        }))
     ));
     let two = Shape::polygon(vec![DVec2::ZERO, DVec2::X]);
     assert!(matches!(
         detect_shape(&two, &opts),
         Err(Error::Geometry(GeometryError::TooFewVertices { .. }))
     ));
-    assert!(matches!(detect_shape(&Shape::default(), &opts), Err(Error::Geometry(_))));
+    assert!(matches!(
+        detect_shape(&Shape::default(), &opts),
+        Err(Error::Geometry(_))
+    ));
     let same = [DVec2::ONE; 4];
     assert!(matches!(
         detect_points_2d(&same, &opts),
         Err(Error::Geometry(GeometryError::ZeroExtent))
     ));
     assert!(matches!(
-        detect_points_2d(&[DVec2::ONE, DVec2::new(f64::INFINITY, 0.0), DVec2::ZERO], &opts),
+        detect_points_2d(
+            &[DVec2::ONE, DVec2::new(f64::INFINITY, 0.0), DVec2::ZERO],
+            &opts
+        ),
         Err(Error::Geometry(GeometryError::NonFinite { vertex: 1, .. }))
     ));
     assert!(matches!(
         detect_points_2d(&[DVec2::ONE, DVec2::ZERO], &opts),
-        Err(Error::Geometry(GeometryError::TooFewVertices { count: 2, .. }))
+        Err(Error::Geometry(GeometryError::TooFewVertices {
+            count: 2,
+            ..
+        }))
     ));
     let square = Shape::polygon(vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y]);
     for eps in [0.0, -1.0, 1.0, 2.0, f64::NAN, f64::INFINITY] {
         let e = detect_shape(&square, &ExactOptions::with_eps(eps)).unwrap_err();
-        assert!(matches!(e, Error::Option(OptionError { name: "eps", .. })), "{eps}");
+        assert!(
+            matches!(e, Error::Option(OptionError { name: "eps", .. })),
+            "{eps}"
+        );
     }
-    let mut o = ExactOptions::default();
-    o.angle_tol_deg = f64::NAN;
+    let o = ExactOptions {
+        angle_tol_deg: f64::NAN,
+        ..ExactOptions::default()
+    };
     assert!(detect_shape(&square, &o).is_err());
     let pts = [DVec3::X, DVec3::Y, DVec3::Z];
     for dir in [DVec3::ZERO, DVec3::new(f64::NAN, 0.0, 1.0)] {
@@ -353,14 +420,29 @@ fn bad_input_is_a_typed_error() {
 
 #[test]
 fn listing_is_capped_but_the_group_is_whole() {
-    let pts: Vec<DVec2> = (0..200).map(|i| DVec2::from_angle(TAU * i as f64 / 200.0)).collect();
-    let mut opts = ExactOptions::default();
-    opts.max_listed_operations = 3;
+    let pts: Vec<DVec2> = (0..200)
+        .map(|i| DVec2::from_angle(TAU * i as f64 / 200.0))
+        .collect();
+    let opts = ExactOptions {
+        max_listed_operations: 3,
+        ..ExactOptions::default()
+    };
     let r = detect_shape(&Shape::polygon(pts.clone()), &opts).unwrap();
-    assert_eq!((r.group.order, r.operations_total, r.operations.len()), (400, 399, 3));
+    assert_eq!(
+        (r.group.order, r.operations_total, r.operations.len()),
+        (400, 399, 3)
+    );
     // the generators are kept: the 1.8° rotation and a mirror
-    assert!(r.operations.iter().any(|o| o.kind == OperationKind::Rotation && (o.angle_deg - 1.8).abs() < 1e-9));
-    assert!(r.operations.iter().any(|o| o.kind == OperationKind::Reflection));
+    assert!(
+        r.operations
+            .iter()
+            .any(|o| o.kind == OperationKind::Rotation && (o.angle_deg - 1.8).abs() < 1e-9)
+    );
+    assert!(
+        r.operations
+            .iter()
+            .any(|o| o.kind == OperationKind::Reflection)
+    );
     check_operations(&pts, &r);
 }
 
@@ -417,8 +499,17 @@ fn planted_point_sets_give_exactly_their_group() {
         shuffle(&mut rng, &mut placed);
         pts = placed;
         let r = detect_points_2d(&pts, &opts).unwrap();
-        let expect = if k == 1 && !mirror && pts.len() < 3 { "C1".into() } else { name(k, mirror) };
-        assert_eq!(r.group.name, expect, "seed {seed} k {k} centre {centre} n {}", pts.len());
+        let expect = if k == 1 && !mirror && pts.len() < 3 {
+            "C1".into()
+        } else {
+            name(k, mirror)
+        };
+        assert_eq!(
+            r.group.name,
+            expect,
+            "seed {seed} k {k} centre {centre} n {}",
+            pts.len()
+        );
         if seed % 10 == 0 {
             check_operations(&pts, &r);
         }
@@ -429,7 +520,11 @@ fn planted_point_sets_give_exactly_their_group() {
                 .iter()
                 .map(|&p| p + DVec2::from_angle(rng.range(0.0, TAU)) * 0.01 * radius)
                 .collect();
-            assert_eq!(detect_points_2d(&bent, &opts).unwrap().group.name, "C1", "seed {seed}");
+            assert_eq!(
+                detect_points_2d(&bent, &opts).unwrap().group.name,
+                "C1",
+                "seed {seed}"
+            );
         }
     }
 }
@@ -486,7 +581,10 @@ fn multi_ring_shapes_map_rings_to_rings() {
         ])
     };
     let r = detect_shape(&facade(0.0), &opts).unwrap();
-    assert_eq!((r.algorithm, r.group.name.as_str()), (Algorithm::MultiRing, "D1"));
+    assert_eq!(
+        (r.algorithm, r.group.name.as_str()),
+        (Algorithm::MultiRing, "D1")
+    );
     // the mirror maps the left window (ring 2, vertices 8..12) onto the right one (12..16)
     assert!((8..12).all(|v| (12..16).contains(&r.operations[0].permutation[v])));
     // one window moved: the mirror breaks → C1
@@ -494,7 +592,11 @@ fn multi_ring_shapes_map_rings_to_rings() {
     // Four congruent triangles around the centre, each starting at a different vertex,
     // plus a square hole: C4 (the petals are chiral).
     let petal = |j: usize, start: usize| {
-        let base = [DVec2::new(2.0, 0.0), DVec2::new(3.0, 0.2), DVec2::new(2.5, 1.0)];
+        let base = [
+            DVec2::new(2.0, 0.0),
+            DVec2::new(3.0, 0.2),
+            DVec2::new(2.5, 1.0),
+        ];
         let mut v: Vec<DVec2> = base
             .iter()
             .map(|&p| DVec2::from_angle(TAU * j as f64 / 4.0).rotate(p))
@@ -509,7 +611,11 @@ fn multi_ring_shapes_map_rings_to_rings() {
     // Vertex sets that agree but edges that do not: a square whose two rings join
     // the same four corners differently is not symmetric under the quarter turn.
     let zig = Shape::new(vec![
-        Ring::open(vec![DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0), DVec2::new(-1.0, 0.0)]),
+        Ring::open(vec![
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.0, 1.0),
+            DVec2::new(-1.0, 0.0),
+        ]),
         Ring::open(vec![DVec2::new(0.0, -1.0), DVec2::new(0.3, -0.3)]),
     ]);
     let r = detect_shape(&zig, &opts).unwrap();
@@ -554,7 +660,11 @@ fn planted_axial_3d_groups() {
             rng.range(0.0, PI),
             rng.range(0.0, TAU),
         );
-        let shift = DVec3::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
+        let shift = DVec3::new(
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+        );
         let r6 = |v: DVec3| DVec3::new(sig6(v.x), sig6(v.y), sig6(v.z));
         let mut world: Vec<DVec3> = local.iter().map(|&p| r6(q * p + shift)).collect();
         shuffle(&mut rng, &mut world);
@@ -612,7 +722,13 @@ fn certificates_of_given_mirrors() {
         assert_eq!(cert.permutation, op.permutation);
         assert!(cert.max_residual <= r.tolerance.abs);
         // the same line turned by 3° is no mirror
-        let bad = certify_mirror(&shape, c, DVec2::from_angle(0.05).rotate(d), r.tolerance.abs).unwrap();
+        let bad = certify_mirror(
+            &shape,
+            c,
+            DVec2::from_angle(0.05).rotate(d),
+            r.tolerance.abs,
+        )
+        .unwrap();
         assert!(!bad.holds);
     }
     // points mirror but edges do not: the two diagonals of a square as polylines vs a Z
@@ -623,14 +739,29 @@ fn certificates_of_given_mirrors() {
         DVec2::new(1.0, -1.0),
     ])]);
     let cert = certify_mirror(&z, DVec2::ZERO, DVec2::Y, 1e-9).unwrap();
-    assert!(!cert.holds, "the Z is not mirror-symmetric about the y axis");
-    assert!(certify_mirror(&z, DVec2::ZERO, DVec2::new(1.0, 0.0), 1e-9).unwrap().holds == false);
-    assert!(detect_shape(&z, &ExactOptions::default()).unwrap().group.name == "C2");
+    assert!(
+        !cert.holds,
+        "the Z is not mirror-symmetric about the y axis"
+    );
+    assert!(
+        !certify_mirror(&z, DVec2::ZERO, DVec2::new(1.0, 0.0), 1e-9)
+            .unwrap()
+            .holds
+    );
+    assert!(
+        detect_shape(&z, &ExactOptions::default())
+            .unwrap()
+            .group
+            .name
+            == "C2"
+    );
 }
 
 #[test]
 fn results_are_deterministic_and_serialise() {
-    let pts: Vec<DVec2> = (0..5).map(|i| DVec2::from_angle(TAU * i as f64 / 5.0)).collect();
+    let pts: Vec<DVec2> = (0..5)
+        .map(|i| DVec2::from_angle(TAU * i as f64 / 5.0))
+        .collect();
     let a = detect_shape(&Shape::polygon(pts.clone()), &ExactOptions::default()).unwrap();
     let b = detect_shape(&Shape::polygon(pts), &ExactOptions::default()).unwrap();
     assert_eq!(a, b);
@@ -690,7 +821,10 @@ fn brute_counts(points: &[DVec2], sigmas: &[Vec<usize>], tol: f64) -> (usize, us
 }
 
 fn brute_name((rot, refl): (usize, usize)) -> String {
-    assert!(refl == 0 || refl == rot, "not a dihedral count: {rot} rotations, {refl} mirrors");
+    assert!(
+        refl == 0 || refl == rot,
+        "not a dihedral count: {rot} rotations, {refl} mirrors"
+    );
     name(rot, refl > 0)
 }
 
@@ -720,7 +854,9 @@ fn small_polygons_match_brute_force_over_dihedral_relabelings() {
                 let n = 3 + rng.below(8);
                 let mut a: Vec<f64> = (0..n).map(|_| rng.range(0.0, TAU)).collect();
                 a.sort_by(f64::total_cmp);
-                a.iter().map(|&t| DVec2::from_angle(t) * rng.range(0.3, 1.0)).collect()
+                a.iter()
+                    .map(|&t| DVec2::from_angle(t) * rng.range(0.3, 1.0))
+                    .collect()
             }
         };
         if xy.len() > 40 {
@@ -730,13 +866,20 @@ fn small_polygons_match_brute_force_over_dihedral_relabelings() {
         let n = pts.len();
         let r = detect_shape(&Shape::polygon(pts.clone()), &opts).unwrap();
         // All 2n relabelings that keep the cycle: i → i + s and i → s − i.
-        let shifts: Vec<Vec<usize>> = (0..n).map(|s| (0..n).map(|i| (i + s) % n).collect()).collect();
-        let flips: Vec<Vec<usize>> =
-            (0..n).map(|s| (0..n).map(|i| (s + n - i) % n).collect()).collect();
+        let shifts: Vec<Vec<usize>> = (0..n)
+            .map(|s| (0..n).map(|i| (i + s) % n).collect())
+            .collect();
+        let flips: Vec<Vec<usize>> = (0..n)
+            .map(|s| (0..n).map(|i| (s + n - i) % n).collect())
+            .collect();
         let tol = r.tolerance.abs;
         let rot = brute_counts(&pts, &shifts, tol).0;
         let refl = brute_counts(&pts, &flips, tol).1;
-        assert_eq!(r.group.name, brute_name((rot, refl)), "seed {seed}, {n} vertices");
+        assert_eq!(
+            r.group.name,
+            brute_name((rot, refl)),
+            "seed {seed}, {n} vertices"
+        );
         check_operations(&pts, &r);
         symmetric += usize::from(r.group.order > 1);
     }
@@ -780,7 +923,9 @@ fn small_point_sets_match_brute_force_over_all_permutations() {
             1 => {
                 // a regular k-gon, one point pushed off by 2 % (or not), maybe the centre
                 let k = 3 + rng.below(4);
-                let mut v: Vec<DVec2> = (0..k).map(|i| DVec2::from_angle(TAU * i as f64 / k as f64)).collect();
+                let mut v: Vec<DVec2> = (0..k)
+                    .map(|i| DVec2::from_angle(TAU * i as f64 / k as f64))
+                    .collect();
                 if rng.below(2) == 1 {
                     v[0] *= 1.02;
                 }
@@ -813,7 +958,10 @@ fn small_point_sets_match_brute_force_over_all_permutations() {
 /// (10⁻³ of the radius) the noise breaks every symmetry.
 #[test]
 fn shared_planar_point_sets_have_their_known_groups() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/pointsets");
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/pointsets"
+    );
     let mut seen = 0;
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
@@ -823,8 +971,9 @@ fn shared_planar_point_sets_have_their_known_groups() {
         }
         let text = std::fs::read_to_string(&path).unwrap();
         let meta: serde_json::Value = serde_json::from_str(&text).unwrap();
-        let cloud = crate::formats::read_points(&text, crate::formats::Format::from_path(&file).unwrap())
-            .unwrap();
+        let cloud =
+            crate::formats::read_points(&text, crate::formats::Format::from_path(&file).unwrap())
+                .unwrap();
         let pts = cloud.points_2d();
         let full = meta["expected"]
             .as_array()
@@ -845,7 +994,11 @@ fn shared_planar_point_sets_have_their_known_groups() {
         let radius = min_enclosing_circle(&pts).unwrap().radius;
         let eps = meta["eps"].as_f64().unwrap() / radius;
         let r = detect_points_2d(&pts, &ExactOptions::with_eps(eps)).unwrap();
-        assert_eq!((r.group.name.as_str(), r.group.order), (expect.as_str(), order), "{file}");
+        assert_eq!(
+            (r.group.name.as_str(), r.group.order),
+            (expect.as_str(), order),
+            "{file}"
+        );
         check_operations(&pts, &r);
         let r = detect_points_2d(&pts, &ExactOptions::default()).unwrap();
         assert_eq!(r.group.name, "C1", "{file} at the default tolerance");
