@@ -61,6 +61,11 @@ pub enum Command {
         after_help = "Examples:\n  sym render assets/star5.obj -o star.png --size 1024\n  sym render shape.obj -o shape.svg --size 800x600 --vertices --labels"
     )]
     Render(commands::render::RenderArgs),
+    /// Write the exactly symmetric point set nearest an approximately symmetric one.
+    #[command(
+        after_help = "Examples:\n  sym rectify points.xyz -o exact.xyz\n  sym rectify pts.json -o out.obj --grouping 1 --eps 0.05"
+    )]
+    Rectify(commands::rectify::RectifyArgs),
 }
 
 /// Where diagnostics go, honouring `-q`/`-v`.
@@ -99,6 +104,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Convert(a) => commands::convert::run(a, diag, out),
         Command::Detect(a) => commands::detect::run(a, diag, out),
         Command::Render(a) => commands::render::run(a, diag, out),
+        Command::Rectify(a) => commands::rectify::run(a, diag, out),
     }
 }
 

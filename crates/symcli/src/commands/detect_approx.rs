@@ -1,10 +1,308 @@
-//! `sym detect --approx`.
+//! `sym detect --approx`: approximate symmetry detection (Mills et al. 2001) of a 2D or 3D
+//! point set, or of a polygon file's vertices.
+//!
+//! Prints every consistent grouping with its tolerance interval, merged clusters, symmetry
+//! group and the stage-2 tolerance (and the plateau it was chosen on); `--json` prints the
+//! [`symcore::report::Report`] envelope around [`symcore::approx::ApproxResult`]; `--png`
+//! draws the default grouping (its orbits and the rectified points).
 
 use super::detect::DetectArgs;
-use crate::{CliError, Diag};
+use super::render::{render_error, write_bytes};
+use crate::{CliError, Diag, io};
+use glam::{DVec2, DVec3};
+use serde::Serialize;
 use std::io::Write;
+use symcore::approx::{self, ApproxOptions, ApproxResult, GroupingResult, Status};
+use symcore::formats::{self, Format};
+use symcore::render::{self, DetectionScene, RenderOptions};
+use symcore::report::{InputSummary, Report};
+use symcore::shape::{Dim, PointCloud};
+
+/// A point set read from a file, with where it came from.
+pub struct LoadedPoints {
+    /// The points (a polygon file gives its vertices).
+    pub cloud: PointCloud,
+    /// The format used.
+    pub format: Format,
+    /// The path given.
+    pub path: String,
+}
+
+/// Reads a point set: point formats give their points, shape formats their vertices.
+pub fn load_points(path: &str, from: Option<&str>) -> Result<LoadedPoints, CliError> {
+    let format = io::pick_format(path, from)?;
+    let text = io::read_text(path)?;
+    let cloud =
+        formats::read_points(&text, format).map_err(|e| CliError::Input(format!("{path}: {e}")))?;
+    Ok(LoadedPoints {
+        cloud,
+        format,
+        path: path.to_string(),
+    })
+}
+
+/// Runs the detector, mapping its errors to the CLI's exit-code classes.
+pub fn analyse(loaded: &LoadedPoints, opts: &ApproxOptions) -> Result<ApproxResult, CliError> {
+    approx::detect(&loaded.cloud, opts).map_err(|e| {
+        let e: symcore::Error = e.into();
+        let msg = format!("{}: {e}", loaded.path);
+        match CliError::from(e) {
+            CliError::Usage(_) => CliError::Usage(msg),
+            CliError::Geometry(_) => CliError::Geometry(msg),
+            _ => CliError::Input(msg),
+        }
+    })
+}
+
+/// The input summary of a point set.
+pub fn summary(loaded: &LoadedPoints) -> InputSummary {
+    InputSummary {
+        path: loaded.path.clone(),
+        format: loaded.format.name().to_string(),
+        rings: 0,
+        vertices: loaded.cloud.points.len(),
+        edges: 0,
+    }
+}
+
+/// Options from the flags shared by `detect --approx` and `rectify`.
+pub fn options(eps: Option<f64>, max_groupings: Option<usize>) -> ApproxOptions {
+    let mut opts = ApproxOptions::default();
+    if let Some(e) = eps {
+        opts = opts.eps(e);
+    }
+    if let Some(n) = max_groupings {
+        opts = opts.max_groupings(n);
+    }
+    opts
+}
+
+/// The JSON results of `detect --approx`.
+#[derive(Serialize)]
+struct ApproxReport<'a> {
+    /// Always `"approx"`.
+    mode: &'static str,
+    /// Index of the grouping `sym rectify` uses by default.
+    default_grouping: Option<usize>,
+    #[serde(flatten)]
+    result: &'a ApproxResult,
+}
 
 /// Runs `sym detect --approx`.
-pub fn run(_args: DetectArgs, _diag: Diag, _out: &mut dyn Write) -> Result<(), CliError> {
-    Err(CliError::Usage("approx detection is being built".into()))
+pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
+    if args.axis.is_some() {
+        return Err(CliError::Usage(
+            "--axis is for exact detection; --approx finds the symmetries itself".into(),
+        ));
+    }
+    // Approximate detection always works on points: `--points` changes nothing here.
+    let loaded = load_points(&args.input, args.from.as_deref())?;
+    let opts = options(args.eps, args.max_groupings);
+    let result = analyse(&loaded, &opts)?;
+    let default = result.default_grouping();
+    if result.status != Status::Complete {
+        diag.warn(format!(
+            "analysis stopped early ({:?}): the groupings are what was found",
+            result.status
+        ));
+    }
+    if let Some(png) = &args.png {
+        let bytes = detection_picture(&loaded.cloud, &result, default)?;
+        write_bytes(png, &bytes, out)?;
+        diag.info(format!("wrote {png} ({} bytes)", bytes.len()));
+    }
+    if args.json {
+        let report = ApproxReport {
+            mode: "approx",
+            default_grouping: default,
+            result: &result,
+        };
+        return io::print_json(&Report::new("detect", summary(&loaded), report), out);
+    }
+    let text = human(&loaded, &result, default, diag.verbose > 0);
+    out.write_all(text.as_bytes())
+        .map_err(|e| CliError::Io(format!("stdout: {e}")))
+}
+
+fn human(loaded: &LoadedPoints, r: &ApproxResult, default: Option<usize>, verbose: bool) -> String {
+    use std::fmt::Write as _;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{}: {} points ({}D), {} consistent grouping(s), {:?}, {:.1} ms",
+        loaded.path,
+        loaded.cloud.points.len(),
+        r.dim,
+        r.groupings.len(),
+        r.status,
+        r.time_ms
+    );
+    if r.groupings.is_empty() {
+        let _ = writeln!(
+            s,
+            "no grouping with at least {} points",
+            ApproxOptions::default().min_points
+        );
+    }
+    for (k, g) in r.groupings.iter().enumerate() {
+        let mark = if Some(k) == default { " (default)" } else { "" };
+        let _ = writeln!(
+            s,
+            "grouping {k}{mark}: {} points, tolerance [{:.6}, {:.6})",
+            g.points, g.tolerance[0], g.tolerance[1]
+        );
+        let merged: Vec<String> = g
+            .classes
+            .iter()
+            .filter(|c| c.len() > 1)
+            .map(|c| format!("{c:?}"))
+            .collect();
+        if merged.is_empty() {
+            let _ = writeln!(s, "  classes: {} (no point merged)", g.classes.len());
+        } else {
+            let _ = writeln!(
+                s,
+                "  classes: {} (merged: {})",
+                g.classes.len(),
+                merged.join(" ")
+            );
+        }
+        let gi = &g.group;
+        let _ = writeln!(
+            s,
+            "  group {} (order {}; as a 3D point group {}: {} proper, {} improper){}",
+            gi.name,
+            gi.order,
+            gi.point_group_3d,
+            gi.proper,
+            gi.improper,
+            if g.closed {
+                ""
+            } else {
+                "  WARNING: the permutations do not form a group"
+            }
+        );
+        match g.eps_plateau {
+            Some(p) => {
+                let _ = writeln!(
+                    s,
+                    "  eps {:.6} (auto: {} permutations hold on [{:.6}, {:.6}))",
+                    g.eps,
+                    g.permutations.len(),
+                    p[0],
+                    p[1]
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    s,
+                    "  eps {:.6} ({}), {} permutations",
+                    g.eps,
+                    g.eps_source,
+                    g.permutations.len()
+                );
+            }
+        }
+        if verbose {
+            let steps: Vec<String> = g
+                .sweep
+                .iter()
+                .map(|p| {
+                    format!(
+                        "{}@[{:.4},{:.4})",
+                        p.permutations, p.tolerance[0], p.tolerance[1]
+                    )
+                })
+                .collect();
+            let _ = writeln!(s, "  sweep: {}", steps.join(" "));
+            for iso in &g.isometries {
+                let _ = writeln!(
+                    s,
+                    "  {:?} det {} residual max {:.3e} rms {:.3e}",
+                    g.permutations[iso.permutation],
+                    if iso.proper { "+1" } else { "-1" },
+                    iso.residual_max,
+                    iso.residual_rms
+                );
+            }
+        }
+    }
+    s
+}
+
+/// Orbits of a grouping's points under its permutations (sorted, by smallest member).
+pub fn orbits(g: &GroupingResult) -> Vec<Vec<usize>> {
+    let m = g.points;
+    let mut orbit_of = vec![usize::MAX; m];
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    for i in 0..m {
+        if orbit_of[i] != usize::MAX {
+            continue;
+        }
+        let mut o: Vec<usize> = g.permutations.iter().map(|p| p[i]).collect();
+        o.push(i);
+        o.sort_unstable();
+        o.dedup();
+        for &j in &o {
+            orbit_of[j] = out.len();
+        }
+        out.push(o);
+    }
+    out
+}
+
+fn detection_picture(
+    cloud: &PointCloud,
+    r: &ApproxResult,
+    default: Option<usize>,
+) -> Result<Vec<u8>, CliError> {
+    let flat = |p: &DVec3| p.truncate();
+    let mut scene = DetectionScene {
+        points: cloud.points.iter().map(flat).collect(),
+        rotation_order: 1,
+        ..DetectionScene::default()
+    };
+    if let Some(g) = default.and_then(|k| r.groupings.get(k)) {
+        let c = g.centroids.iter().sum::<DVec3>() / g.centroids.len().max(1) as f64;
+        scene.center = Some(c.truncate());
+        scene.grouped_points = orbits(g)
+            .iter()
+            .map(|o| {
+                o.iter()
+                    .flat_map(|&k| g.classes[k].iter().map(|&i| flat(&cloud.points[i])))
+                    .collect()
+            })
+            .collect();
+        scene.rectified_points = g.rectified.iter().flatten().map(flat).collect();
+        if cloud.dim == Dim::Two {
+            let mut reps = std::collections::BTreeSet::new();
+            let mut rotations = 0;
+            for iso in &g.isometries {
+                if !reps.insert(iso.class) {
+                    continue;
+                }
+                let m = iso.matrix;
+                if iso.proper {
+                    rotations += 1;
+                    continue;
+                }
+                // A planar reflection [[cos t, sin t], [sin t, -cos t]] fixes the line at t/2.
+                let t = m[1][0].atan2(m[0][0]);
+                let dir = DVec2::new((t / 2.0).cos(), (t / 2.0).sin());
+                scene.reflection_axes.push((c.truncate(), dir));
+            }
+            scene.rotation_order = rotations.max(1);
+        }
+        scene.caption = format!(
+            "grouping {}: {} points, {} (order {}), eps {:.4}",
+            default.unwrap_or(0),
+            g.points,
+            g.group.name,
+            g.group.order,
+            g.eps
+        );
+    } else {
+        scene.caption = "no symmetric grouping".into();
+    }
+    render::detection_png(&scene, &RenderOptions::default()).map_err(render_error)
 }

@@ -1,0 +1,120 @@
+//! `sym rectify`: write the exactly symmetric point set nearest one consistent grouping of an
+//! approximately symmetric set (Mills et al. 2001, orbit averaging under the grouping's group).
+
+use super::detect_approx::{analyse, load_points, options, summary};
+use crate::{CliError, Diag, io};
+use clap::Args;
+use serde::Serialize;
+use std::io::Write;
+use symcore::formats;
+use symcore::report::Report;
+use symcore::shape::PointCloud;
+
+/// Arguments of `sym rectify`.
+#[derive(Debug, Args)]
+pub struct RectifyArgs {
+    /// Input point file (or polygon file: its vertices; `-` = stdin, needs --from).
+    pub input: String,
+    /// Output point file (`-` = stdout, needs --to); format by extension.
+    #[arg(short, long)]
+    pub output: String,
+    /// Input format; default: from the extension.
+    #[arg(long)]
+    pub from: Option<String>,
+    /// Output format; default: from the extension.
+    #[arg(long)]
+    pub to: Option<String>,
+    /// Which grouping (index as listed by `sym detect --approx`); default: the largest group
+    /// among the groupings that keep the most points.
+    #[arg(long)]
+    pub grouping: Option<usize>,
+    /// Fixed stage-2 symmetry tolerance (absolute length); default: automatic.
+    #[arg(long)]
+    pub eps: Option<f64>,
+    /// Analyse at most this many consistent groupings.
+    #[arg(long)]
+    pub max_groupings: Option<usize>,
+    /// Print a JSON summary on stdout (not with `-o -`).
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Serialize)]
+struct RectifyReport {
+    grouping: usize,
+    points: usize,
+    symmetries: usize,
+    group: String,
+    eps: f64,
+    /// Largest distance a grouping point moved.
+    max_move: f64,
+    output: String,
+}
+
+/// Runs `sym rectify`.
+pub fn run(args: RectifyArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
+    let out_format = io::pick_format(&args.output, args.to.as_deref())?;
+    if args.json && args.output == "-" {
+        return Err(CliError::Usage(
+            "--json prints on stdout: write the points to a file with -o".into(),
+        ));
+    }
+    let loaded = load_points(&args.input, args.from.as_deref())?;
+    let mut opts = options(args.eps, args.max_groupings);
+    if let Some(k) = args.grouping {
+        opts = opts.max_groupings(opts.max_groupings.max(k + 1));
+    }
+    let result = analyse(&loaded, &opts)?;
+    let k = match args.grouping {
+        Some(k) => k,
+        None => result.default_grouping().ok_or_else(|| {
+            CliError::NoSolution(format!(
+                "{}: no consistent grouping to rectify",
+                loaded.path
+            ))
+        })?,
+    };
+    let g = result.groupings.get(k).ok_or_else(|| {
+        CliError::Usage(format!(
+            "--grouping {k}: {} has {} grouping(s) (0..{})",
+            loaded.path,
+            result.groupings.len(),
+            result.groupings.len()
+        ))
+    })?;
+    let rect = g.rectified.clone().ok_or_else(|| {
+        CliError::NoSolution(format!(
+            "{}: grouping {k}'s permutations do not form a group at eps {}; try --eps",
+            loaded.path, g.eps
+        ))
+    })?;
+    let max_move = rect
+        .iter()
+        .zip(&g.centroids)
+        .map(|(a, b)| a.distance(*b))
+        .fold(0.0, f64::max);
+    let cloud = PointCloud {
+        dim: loaded.cloud.dim,
+        points: rect,
+    };
+    let text = formats::write_points(&cloud, out_format)
+        .map_err(|e| CliError::Usage(format!("{}: {e}", args.output)))?;
+    io::write_text(&args.output, &text, out)?;
+    diag.info(format!(
+        "grouping {k}: {} points, {} ({} symmetries), moved at most {max_move:.3e}; wrote {}",
+        g.points, g.group.name, g.symmetries, args.output
+    ));
+    if args.json {
+        let report = RectifyReport {
+            grouping: k,
+            points: g.points,
+            symmetries: g.symmetries,
+            group: g.group.name.clone(),
+            eps: g.eps,
+            max_move,
+            output: args.output.clone(),
+        };
+        return io::print_json(&Report::new("rectify", summary(&loaded), report), out);
+    }
+    Ok(())
+}
