@@ -90,6 +90,31 @@ fn expected(s: &Set) -> Vec<(usize, usize, String)> {
     s.expected.iter().map(|e| (e.0, e.1, e.2.clone())).collect()
 }
 
+/// Independent closure oracle: identity first, every product and inverse in the set, and
+/// every permutation a bijection.
+fn assert_is_group(perms: &[Vec<usize>], what: &str) {
+    let set: std::collections::HashSet<&Vec<usize>> = perms.iter().collect();
+    assert_eq!(set.len(), perms.len(), "{what}: duplicate permutations");
+    let m = perms.first().map_or(0, Vec::len);
+    assert_eq!(
+        perms[0],
+        (0..m).collect::<Vec<_>>(),
+        "{what}: identity first"
+    );
+    for a in perms {
+        let mut seen = vec![false; m];
+        a.iter().for_each(|&j| seen[j] = true);
+        assert!(seen.iter().all(|&x| x), "{what}: not a bijection");
+        let mut inv = vec![0; m];
+        a.iter().enumerate().for_each(|(i, &j)| inv[j] = i);
+        assert!(set.contains(&inv), "{what}: inverse missing");
+        for b in perms {
+            let ab: Vec<usize> = b.iter().map(|&x| a[x]).collect();
+            assert!(set.contains(&ab), "{what}: product missing");
+        }
+    }
+}
+
 #[test]
 fn table1_sets_with_the_files_eps() {
     for s in load_sets() {
@@ -98,6 +123,7 @@ fn table1_sets_with_the_files_eps() {
         assert_eq!(listed(&r, s.max_tol), expected(&s), "{}", s.name);
         for g in &r.groupings {
             assert!(g.closed, "{}: grouping of {} not closed", s.name, g.points);
+            assert_is_group(&g.permutations, &s.name);
         }
     }
 }
