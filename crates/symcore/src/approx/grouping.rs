@@ -229,9 +229,9 @@ mod tests {
                 for i in 0..n {
                     if !seen[i] {
                         c += 1;
-                        for j in 0..n {
+                        for (j, s) in seen.iter_mut().enumerate() {
                             if close(i, j) {
-                                seen[j] = true;
+                                *s = true;
                             }
                         }
                     }

@@ -32,18 +32,14 @@ pub fn sym_eigen(m: DMat3) -> ([f64; 3], DMat3) {
             let c = 1.0 / (t * t + 1.0).sqrt();
             let s = t * c;
             // A ← Jᵀ A J with the rotation J in the (p, q) plane.
-            for k in 0..3 {
-                let akp = a[k][p];
-                let akq = a[k][q];
-                a[k][p] = c * akp - s * akq;
-                a[k][q] = s * akp + c * akq;
+            for row in a.iter_mut() {
+                let (akp, akq) = (row[p], row[q]);
+                row[p] = c * akp - s * akq;
+                row[q] = s * akp + c * akq;
             }
-            for k in 0..3 {
-                let apk = a[p][k];
-                let aqk = a[q][k];
-                a[p][k] = c * apk - s * aqk;
-                a[q][k] = s * apk + c * aqk;
-            }
+            let (rp, rq) = (a[p], a[q]);
+            a[p] = std::array::from_fn(|k| c * rp[k] - s * rq[k]);
+            a[q] = std::array::from_fn(|k| s * rp[k] + c * rq[k]);
             for row in &mut v {
                 let vp = row[p];
                 let vq = row[q];
@@ -129,6 +125,11 @@ pub fn best_orthogonal_2d(pairs: impl Iterator<Item = (DVec3, DVec3)>, proper: b
     }
 }
 
+/// The outer product `a bᵀ`.
+pub fn outer(a: DVec3, b: DVec3) -> DMat3 {
+    DMat3::from_cols(a * b.x, a * b.y, a * b.z)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -179,9 +180,4 @@ mod tests {
         let r2 = best_orthogonal_2d(pts.iter().map(|&p| (p, q * p)), true);
         assert!((r2 - q).to_cols_array().iter().all(|d| d.abs() < 1e-12));
     }
-}
-
-/// The outer product `a bᵀ`.
-pub fn outer(a: DVec3, b: DVec3) -> DMat3 {
-    DMat3::from_cols(a * b.x, a * b.y, a * b.z)
 }

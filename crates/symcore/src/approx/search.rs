@@ -591,7 +591,7 @@ impl Searcher<'_> {
         let mut perm = vec![0u32; m];
         let mut used = vec![false; m];
         let mut clash = false;
-        for i in 0..m {
+        for (i, slot) in perm.iter_mut().enumerate() {
             if !self.tick(1) {
                 return None;
             }
@@ -609,7 +609,7 @@ impl Searcher<'_> {
                     .find(|&k| self.admissible(i, k as usize, images));
             }
             let j = j?;
-            perm[i] = j;
+            *slot = j;
             if std::mem::replace(&mut used[j as usize], true) {
                 clash = true;
             }

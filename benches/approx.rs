@@ -1,0 +1,168 @@
+//! Approximate symmetry detection (Mills et al. 2001): the shared Table 1 sets (fixed and
+//! automatic tolerance, all groupings) and growth with n on icosahedral sets of n = 12…1920.
+//!
+//! `cargo bench --bench approx`; the target is < 10 ms per Table 1 set.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use glam::{DMat3, DVec3};
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+use std::hint::black_box;
+use std::time::Duration;
+use symcore::approx::{ApproxOptions, detect, grouping};
+use symcore::shape::{Dim, PointCloud};
+
+const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/pointsets/");
+
+fn load(name: &str) -> (PointCloud, f64) {
+    let text = std::fs::read_to_string(format!("{DIR}{name}.json")).unwrap_or_default();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
+    let f = |x: &serde_json::Value| x.as_f64().unwrap_or(0.0);
+    let points = v["points"]
+        .as_array()
+        .map(|a| {
+            a.iter()
+                .map(|q| DVec3::new(f(&q[0]), f(&q[1]), q.get(2).map_or(0.0, f)))
+                .collect()
+        })
+        .unwrap_or_default();
+    let dim = if v["dim"].as_u64() == Some(2) {
+        Dim::Two
+    } else {
+        Dim::Three
+    };
+    (PointCloud { dim, points }, f(&v["eps"]))
+}
+
+const TABLE1: &[&str] = &[
+    "penta", "cube1", "cube2", "cubeoct1", "icosa1", "cubeoct2", "snubcube", "icosido1",
+    "icosido2", "icosido4", "icosido6", "prism60", "rhombix",
+];
+
+fn table1(c: &mut Criterion) {
+    let mut g = c.benchmark_group("approx_table1");
+    for &name in TABLE1 {
+        let (cloud, eps) = load(name);
+        if cloud.points.is_empty() {
+            continue;
+        }
+        g.bench_function(BenchmarkId::new("fixed_eps", name), |b| {
+            b.iter(|| detect(black_box(&cloud), &ApproxOptions::default().eps(eps)))
+        });
+        g.bench_function(BenchmarkId::new("auto", name), |b| {
+            b.iter(|| detect(black_box(&cloud), &ApproxOptions::default()))
+        });
+    }
+    g.finish();
+}
+
+/// The icosahedral rotation group with inversion (order 120).
+fn ih() -> Vec<DMat3> {
+    let pi = std::f64::consts::PI;
+    let phi = (1.0 + 5f64.sqrt()) / 2.0;
+    let gens = [
+        DMat3::from_rotation_x(pi),
+        DMat3::from_axis_angle(DVec3::ONE.normalize(), 2.0 * pi / 3.0),
+        DMat3::from_axis_angle(DVec3::new(0.0, 1.0, phi).normalize(), 2.0 * pi / 5.0),
+        -DMat3::IDENTITY,
+    ];
+    let same = |a: &DMat3, b: &DMat3| (*a - *b).to_cols_array().iter().all(|d| d.abs() < 1e-6);
+    let mut g = vec![DMat3::IDENTITY];
+    let mut k = 0;
+    while k < g.len() {
+        for s in &gens {
+            let p = *s * g[k];
+            if !g.iter().any(|h| same(h, &p)) {
+                g.push(p);
+            }
+        }
+        k += 1;
+    }
+    g
+}
+
+/// `orbits` generic Ih orbits (120 points each) with noise 1e-3; 12 = an icosahedron.
+fn ih_set(orbits: usize, rng: &mut SmallRng) -> Vec<DVec3> {
+    let g = ih();
+    if orbits == 0 {
+        let phi = (1.0 + 5f64.sqrt()) / 2.0;
+        let mut v = Vec::new();
+        for a in [-1.0, 1.0] {
+            for b in [-phi, phi] {
+                v.extend([
+                    DVec3::new(0.0, a, b),
+                    DVec3::new(a, b, 0.0),
+                    DVec3::new(b, 0.0, a),
+                ]);
+            }
+        }
+        return v;
+    }
+    let mut pts = Vec::new();
+    for k in 0..orbits {
+        let r = 1.0 + k as f64;
+        let seed = DVec3::new(0.8, 0.35, 0.12 + 0.05 * k as f64).normalize() * r;
+        for q in &g {
+            let n = DVec3::new(
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+            );
+            pts.push(*q * seed + n * 1e-3);
+        }
+    }
+    pts
+}
+
+fn growth(c: &mut Criterion) {
+    let mut g = c.benchmark_group("approx_growth");
+    let mut rng = SmallRng::seed_from_u64(5);
+    for orbits in [0usize, 1, 2, 4, 8, 16] {
+        let pts = ih_set(orbits, &mut rng);
+        let n = pts.len();
+        let cloud = PointCloud::spatial(pts.clone());
+        g.bench_function(BenchmarkId::new("stage1_groupings", n), |b| {
+            b.iter(|| {
+                grouping::consistent_groupings(
+                    black_box(&pts),
+                    grouping::GroupingLimits {
+                        max_groupings: 32,
+                        min_points: 3,
+                        max_tolerance: f64::INFINITY,
+                    },
+                )
+            })
+        });
+        g.bench_function(BenchmarkId::new("detect_first_grouping_eps", n), |b| {
+            b.iter(|| {
+                detect(
+                    black_box(&cloud),
+                    &ApproxOptions::default().eps(0.01).max_groupings(1),
+                )
+            })
+        });
+        g.bench_function(BenchmarkId::new("detect_first_grouping_auto", n), |b| {
+            b.iter(|| {
+                detect(
+                    black_box(&cloud),
+                    &ApproxOptions::default().max_groupings(1),
+                )
+            })
+        });
+    }
+    g.finish();
+}
+
+fn config() -> Criterion {
+    Criterion::default()
+        .sample_size(10)
+        .warm_up_time(Duration::from_millis(300))
+        .measurement_time(Duration::from_secs(1))
+}
+
+criterion_group! {
+    name = benches;
+    config = config();
+    targets = table1, growth
+}
+criterion_main!(benches);
