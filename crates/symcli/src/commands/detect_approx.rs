@@ -28,10 +28,10 @@ pub struct LoadedPoints {
     pub path: String,
 }
 
-/// Reads a point set: point formats give their points, shape formats their vertices.
+/// Reads a point set: point formats give their points, shape formats their vertices
+/// (stdin `-` without `--from`: the format is guessed from the content).
 pub fn load_points(path: &str, from: Option<&str>) -> Result<LoadedPoints, CliError> {
-    let format = io::pick_format(path, from)?;
-    let text = io::read_text(path)?;
+    let (text, format) = io::read_input(path, from)?;
     let cloud =
         formats::read_points(&text, format).map_err(|e| CliError::Input(format!("{path}: {e}")))?;
     Ok(LoadedPoints {
