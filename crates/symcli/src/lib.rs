@@ -61,6 +61,11 @@ pub enum Command {
         after_help = "Examples:\n  sym render assets/star5.obj -o star.png --size 1024\n  sym render shape.obj -o shape.svg --size 800x600 --vertices --labels"
     )]
     Render(commands::render::RenderArgs),
+    /// Solve a mixed-integer convex QP given as JSON (format: docs/miqp.md).
+    #[command(
+        after_help = "Examples:\n  sym miqp assets/miqp/portfolio.json\n  sym miqp problem.json --json --time-limit 5 --node-limit 100000"
+    )]
+    Miqp(commands::miqp::MiqpArgs),
 }
 
 /// Where diagnostics go, honouring `-q`/`-v`.
@@ -99,6 +104,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Convert(a) => commands::convert::run(a, diag, out),
         Command::Detect(a) => commands::detect::run(a, diag, out),
         Command::Render(a) => commands::render::run(a, diag, out),
+        Command::Miqp(a) => commands::miqp::run(a, diag, out),
     }
 }
 

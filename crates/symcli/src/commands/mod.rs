@@ -5,4 +5,5 @@ pub mod detect;
 pub mod detect_approx;
 pub mod detect_exact;
 pub mod info;
+pub mod miqp;
 pub mod render;

@@ -13,6 +13,7 @@
 //! | [`bnb`] | the branch-and-bound search |
 //! | [`settings`] | settings with documented defaults and `validate()` |
 //! | [`result`] | status, solution, bound, gap, statistics |
+//! | [`random`] | seeded random instances for benchmarks and measurements |
 //! | [`json`] | the problem JSON format of `sym miqp` |
 //!
 //! Statuses (optimal, infeasible, limits) live in results; errors ([`MiqpError`]) are for
@@ -24,6 +25,7 @@ pub mod json;
 mod linalg;
 pub mod problem;
 pub mod qp;
+pub mod random;
 pub mod relaxation;
 pub mod result;
 pub mod settings;
