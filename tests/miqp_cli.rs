@@ -113,7 +113,7 @@ fn malformed_problems_exit_3_with_a_message() {
         assert_eq!(err.exit_code(), 3, "{text}: {err}");
         assert!(err.to_string().contains(needle), "{text}: {err}");
     }
-    let cli = Cli::try_parse_from(["sym", "miqp", "assets/miqp/portfolio.json", "--time-limit", "-1"])
+    let cli = Cli::try_parse_from(["sym", "miqp", "assets/miqp/portfolio.json", "--time-limit=-1"])
         .unwrap();
     assert_eq!(run(cli, &mut Vec::new()).unwrap_err().exit_code(), 2);
     let cli = Cli::try_parse_from(["sym", "miqp", "no/such/file.json"]).unwrap();

@@ -585,7 +585,8 @@ pub fn solve_with<R: Relaxation>(
     let has = inc.best.is_some();
     let status = match stop {
         Some(s) => s,
-        None if lost_bound.is_finite() => {
+        // +∞ = no unresolved leaf; −∞ (an unbounded relaxation) is unresolved too.
+        None if lost_bound < f64::INFINITY => {
             if has {
                 MiqpStatus::Feasible
             } else {

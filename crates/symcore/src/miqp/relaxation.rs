@@ -578,3 +578,121 @@ impl Problem {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::miqp::testutil::Rng;
+    use crate::miqp::{MiqpStatus, Settings};
+
+    /// A problem with x trivial (n = 1, H = 1) and random binary constraints: the node
+    /// bound minus the QP part is the free-cost bound.
+    fn binary_problem(rng: &mut Rng, m: usize) -> Problem {
+        let mut p = Problem::new(1, m)
+            .h(vec![1.0])
+            .c(rng.vec(m, -2.0, 0.5));
+        for _ in 0..1 + rng.below(3) {
+            let z: Vec<usize> = (0..m).filter(|_| rng.f() < 0.5).collect();
+            let (coef, b) = match rng.below(3) {
+                0 => (Vec::new(), 1.0),
+                1 => (Vec::new(), 2.0),
+                _ => (
+                    z.iter().map(|_| rng.range(-0.5, 1.0)).collect(),
+                    rng.range(0.2, 1.5),
+                ),
+            };
+            let sense = if rng.f() < 0.2 { Sense::Eq } else { Sense::Le };
+            p.binary_linear.push(BinaryLinear { z, coef, sense, b });
+        }
+        p
+    }
+
+    #[test]
+    fn free_cost_bound_is_valid_against_enumeration() {
+        let mut rng = Rng(41);
+        let mut tight = 0;
+        for _ in 0..400 {
+            let m = 1 + rng.below(7);
+            let p = binary_problem(&mut rng, m);
+            let relax = DenseRelaxation::new(&p, &QpSettings::default()).unwrap();
+            let fix: Vec<Fixing> = (0..m)
+                .map(|_| match rng.below(4) {
+                    0 => Fixing::Zero,
+                    1 => Fixing::One,
+                    _ => Fixing::Free,
+                })
+                .collect();
+            let bound = relax.free_cost_bound(&fix);
+            let mut best = f64::INFINITY;
+            for mask in 0u32..(1 << m) {
+                let z: Vec<bool> = (0..m).map(|k| mask >> k & 1 == 1).collect();
+                if (0..m).any(|k| fix[k].is_fixed() && Fixing::from_bool(z[k]) != fix[k]) {
+                    continue;
+                }
+                if p.max_violation(&[0.0], &z) > 1e-9 {
+                    continue;
+                }
+                let free: f64 = (0..m)
+                    .filter(|&k| z[k] && fix[k] == Fixing::Free)
+                    .map(|k| p.c[k])
+                    .sum();
+                best = best.min(free);
+            }
+            assert!(bound <= best + 1e-12, "bound {bound} above optimum {best}");
+            if (bound - best).abs() < 1e-12 {
+                tight += 1;
+            }
+        }
+        assert!(tight > 100, "the bound is valid but never tight: {tight}");
+    }
+
+    fn view(fixings: &[Fixing]) -> NodeView<'_> {
+        NodeView {
+            id: 1,
+            depth: 1,
+            fixings,
+            parent_bound: f64::NEG_INFINITY,
+            branched: None,
+            cutoff: f64::INFINITY,
+        }
+    }
+
+    #[test]
+    fn warm_state_gives_the_cold_answer() {
+        let mut rng = Rng(5);
+        for _ in 0..50 {
+            let p = crate::miqp::random::random_problem(
+                &crate::miqp::random::RandomSpec::new(4, 6),
+                rng.next_u64(),
+            );
+            let mut relax = DenseRelaxation::new(&p, &QpSettings::default()).unwrap();
+            let root = vec![Fixing::Free; 6];
+            let NodeOutcome::Bounded(r) = relax.solve_node(&view(&root), None) else {
+                panic!("root is bounded");
+            };
+            let mut child = root.clone();
+            child[rng.below(6)] = Fixing::One;
+            let cold = relax.solve_node(&view(&child), None);
+            let warm = relax.solve_node(&view(&child), r.state.as_ref());
+            match (cold, warm) {
+                (NodeOutcome::Bounded(a), NodeOutcome::Bounded(b)) => {
+                    assert!((a.bound - b.bound).abs() <= 1e-9 * a.bound.abs().max(1.0));
+                }
+                (NodeOutcome::Infeasible, NodeOutcome::Infeasible) => {}
+                (a, b) => panic!("cold {a:?} vs warm {b:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn unbounded_relaxation_is_not_reported_optimal() {
+        // minimize −x with x free: unbounded; the search must not claim a result.
+        let p = Problem::new(1, 1).g(vec![-1.0]).c(vec![-1.0]);
+        let r = p.solve(&Settings::default()).unwrap();
+        assert!(
+            matches!(r.status, MiqpStatus::Unknown | MiqpStatus::Feasible),
+            "{r:?}"
+        );
+        assert_eq!(r.bound, f64::NEG_INFINITY);
+    }
+}
