@@ -48,7 +48,9 @@ fn qp_case(n: usize, seed: u64) -> QpCase {
         }
     }
     let g: Vec<f64> = (0..n).map(|_| 3.0 * r.u()).collect();
-    let a: Vec<Vec<f64>> = (0..n / 2).map(|_| (0..n).map(|_| r.u()).collect()).collect();
+    let a: Vec<Vec<f64>> = (0..n / 2)
+        .map(|_| (0..n).map(|_| r.u()).collect())
+        .collect();
     let b: Vec<f64> = (0..n / 2).map(|_| 0.5 * r.u()).collect();
     QpCase {
         n,
@@ -81,7 +83,9 @@ fn bench_qp(cr: &mut Criterion) {
     for n in [10usize, 50, 100, 200, 500] {
         let c = qp_case(n, n as u64);
         let solver = QpSolver::new(c.n, &c.h, &c.g, &QpSettings::default()).unwrap();
-        let base = solver.solve(&rows(&c, 0.0), &c.lower, &c.upper, None).unwrap();
+        let base = solver
+            .solve(&rows(&c, 0.0), &c.lower, &c.upper, None)
+            .unwrap();
         assert_eq!(base.status, QpStatus::Optimal);
         // The next solve: right-hand sides moved a little (as between B&B nodes).
         let moved = rows(&c, 0.01);
@@ -90,7 +94,9 @@ fn bench_qp(cr: &mut Criterion) {
             x: None,
         };
         let cold_sol = solver.solve(&moved, &c.lower, &c.upper, None).unwrap();
-        let warm_sol = solver.solve(&moved, &c.lower, &c.upper, Some(&warm)).unwrap();
+        let warm_sol = solver
+            .solve(&moved, &c.lower, &c.upper, Some(&warm))
+            .unwrap();
         eprintln!(
             "qp n={n}: {} active, iterations cold {} / warm {}, |Δobj| = {:e}",
             base.active.len(),

@@ -52,7 +52,10 @@ fn portfolio_example_is_solved_to_optimality() {
             assert!(xi.abs() < 1e-9);
         }
     }
-    let (obj, bound) = (v["objective"].as_f64().unwrap(), v["bound"].as_f64().unwrap());
+    let (obj, bound) = (
+        v["objective"].as_f64().unwrap(),
+        v["bound"].as_f64().unwrap(),
+    );
     assert!(bound <= obj + 1e-12 && v["gap"].as_f64().unwrap() <= 1e-9);
     assert!(v["nodes"].as_u64().unwrap() >= 1);
     assert!(v["time_ms"].as_f64().is_some());
@@ -80,8 +83,20 @@ fn infeasible_problem_prints_status_and_exits_6() {
 
 #[test]
 fn node_limit_is_a_status_and_deterministic() {
-    let a = sym(&["miqp", "assets/miqp/portfolio.json", "--json", "--node-limit", "2"]);
-    let b = sym(&["miqp", "assets/miqp/portfolio.json", "--json", "--node-limit", "2"]);
+    let a = sym(&[
+        "miqp",
+        "assets/miqp/portfolio.json",
+        "--json",
+        "--node-limit",
+        "2",
+    ]);
+    let b = sym(&[
+        "miqp",
+        "assets/miqp/portfolio.json",
+        "--json",
+        "--node-limit",
+        "2",
+    ]);
     assert_eq!(a.0, 0);
     let (va, vb): (Value, Value) = (
         serde_json::from_str(&a.1).unwrap(),
@@ -103,9 +118,18 @@ fn malformed_problems_exit_3_with_a_message() {
             r#"{"n": 2, "m": 0, "h": [[1, 3], [3, 1]]}"#,
             "not positive semidefinite",
         ),
-        (r#"{"n": 1, "m": 1, "c": [0], "indicators": [{"z": 1, "a": [1], "sense": "eq", "b": 0}]}"#, "indicators[0].z"),
-        (r#"{"n": 1, "m": 0, "lower": [1], "upper": [0]}"#, "lower bound"),
-        (r#"{"n": 1, "m": 0, "linear": [{"a": [1], "sense": "ge", "b": 0}]}"#, "malformed"),
+        (
+            r#"{"n": 1, "m": 1, "c": [0], "indicators": [{"z": 1, "a": [1], "sense": "eq", "b": 0}]}"#,
+            "indicators[0].z",
+        ),
+        (
+            r#"{"n": 1, "m": 0, "lower": [1], "upper": [0]}"#,
+            "lower bound",
+        ),
+        (
+            r#"{"n": 1, "m": 0, "linear": [{"a": [1], "sense": "ge", "b": 0}]}"#,
+            "malformed",
+        ),
     ] {
         let path = tmp("bad.json", text);
         let cli = Cli::try_parse_from(["sym", "miqp", &path]).unwrap();
@@ -113,8 +137,13 @@ fn malformed_problems_exit_3_with_a_message() {
         assert_eq!(err.exit_code(), 3, "{text}: {err}");
         assert!(err.to_string().contains(needle), "{text}: {err}");
     }
-    let cli = Cli::try_parse_from(["sym", "miqp", "assets/miqp/portfolio.json", "--time-limit=-1"])
-        .unwrap();
+    let cli = Cli::try_parse_from([
+        "sym",
+        "miqp",
+        "assets/miqp/portfolio.json",
+        "--time-limit=-1",
+    ])
+    .unwrap();
     assert_eq!(run(cli, &mut Vec::new()).unwrap_err().exit_code(), 2);
     let cli = Cli::try_parse_from(["sym", "miqp", "no/such/file.json"]).unwrap();
     assert_eq!(run(cli, &mut Vec::new()).unwrap_err().exit_code(), 5);

@@ -37,13 +37,17 @@ fn random_problem(seed: u64) -> Problem {
     let mut rng = Rng(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0xABCD);
     let n = 1 + rng.below(5);
     // Mostly small, a few up to 12 binaries.
-    let m = if seed % 50 == 0 {
+    let m = if matches!(seed % 50, 0) {
         10 + rng.below(3)
     } else {
         1 + rng.below(8)
     };
     let semidefinite = seed % 7 == 3;
-    let rank = if semidefinite { n.saturating_sub(1).max(1) } else { n };
+    let rank = if semidefinite {
+        n.saturating_sub(1).max(1)
+    } else {
+        n
+    };
     let mm = rng.vec(rank * n, -1.0, 1.0);
     let shift = if semidefinite { 0.0 } else { 0.05 };
     let mut h = vec![0.0; n * n];
@@ -132,12 +136,11 @@ fn enumerate(p: &Problem) -> Option<f64> {
         let z: Vec<bool> = (0..p.m).map(|k| mask >> k & 1 == 1).collect();
         let zf: Vec<f64> = z.iter().map(|&b| f64::from(u8::from(b))).collect();
         let ok = p.binary_linear.iter().all(|c| {
-            let lhs: f64 = c
-                .z
-                .iter()
-                .enumerate()
-                .map(|(i, &k)| c.coef_at(i) * zf[k])
-                .sum();
+            let lhs: f64 =
+                c.z.iter()
+                    .enumerate()
+                    .map(|(i, &k)| c.coef_at(i) * zf[k])
+                    .sum();
             match c.sense {
                 Sense::Le => lhs <= c.b + 1e-9,
                 Sense::Eq => (lhs - c.b).abs() <= 1e-9,
@@ -218,15 +221,28 @@ fn branch_and_bound_matches_enumeration() {
             Some(v) => {
                 feasible += 1;
                 assert_eq!(r.status, MiqpStatus::Optimal, "seed {seed}: {r:?}");
-                assert!(close(r.objective, v), "seed {seed}: B&B {} vs enumeration {v}", r.objective);
-                assert!(p.max_violation(&r.x, &r.z) <= 1e-7, "seed {seed}: infeasible answer");
+                assert!(
+                    close(r.objective, v),
+                    "seed {seed}: B&B {} vs enumeration {v}",
+                    r.objective
+                );
+                assert!(
+                    p.max_violation(&r.x, &r.z) <= 1e-7,
+                    "seed {seed}: infeasible answer"
+                );
                 assert!(close(p.objective(&r.x, &r.z), r.objective), "seed {seed}");
-                assert!(r.bound <= r.objective + 1e-12 && r.gap <= 1e-9, "seed {seed}");
+                assert!(
+                    r.bound <= r.objective + 1e-12 && r.gap <= 1e-9,
+                    "seed {seed}"
+                );
             }
             None => assert_eq!(r.status, MiqpStatus::Infeasible, "seed {seed}: {r:?}"),
         }
     }
-    assert!(feasible > seeds as usize / 2, "generator too often infeasible");
+    assert!(
+        feasible > seeds as usize / 2,
+        "generator too often infeasible"
+    );
 }
 
 #[test]
@@ -247,7 +263,11 @@ fn node_limit_is_deterministic() {
         }
         assert!(a.nodes <= 5);
         if let Some(v) = enumerate(&p) {
-            assert!(a.bound <= v + 1e-9, "seed {seed}: bound {} above optimum {v}", a.bound);
+            assert!(
+                a.bound <= v + 1e-9,
+                "seed {seed}: bound {} above optimum {v}",
+                a.bound
+            );
         }
     }
 }
@@ -268,7 +288,11 @@ fn tiny_time_limit_returns_incumbent_and_honest_bound() {
         assert!(r.has_solution(), "seed {seed}: no incumbent");
         assert!(p.max_violation(&r.x, &r.z) <= 1e-7);
         assert!(r.objective >= v - 1e-9 * v.abs().max(1.0));
-        assert!(r.bound <= v + 1e-9, "seed {seed}: bound {} above optimum {v}", r.bound);
+        assert!(
+            r.bound <= v + 1e-9,
+            "seed {seed}: bound {} above optimum {v}",
+            r.bound
+        );
         checked += 1;
     }
     assert!(checked > 100);

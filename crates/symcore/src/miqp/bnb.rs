@@ -885,9 +885,11 @@ mod tests {
                     NodeSelection::BestBound,
                     NodeSelection::DepthFirst,
                 ] {
-                    let mut st = Settings::default();
-                    st.branching = rule;
-                    st.node_selection = sel;
+                    let st = Settings {
+                        branching: rule,
+                        node_selection: sel,
+                        ..Settings::default()
+                    };
                     let r = solve_with(&model, &mut Toy { c: c.clone(), q }, &st, None).unwrap();
                     if best.is_finite() {
                         assert_eq!(r.status, MiqpStatus::Optimal, "seed {seed}");

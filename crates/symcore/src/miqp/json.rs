@@ -181,11 +181,16 @@ mod tests {
         assert!(e.to_string().contains("h (rows)"), "{e}");
         let e = parse_problem(r#"{"n": 2, "m": 0, "h": [[1, 2], [2, 1]]}"#).unwrap_err();
         assert!(matches!(e, MiqpError::NotPsd { .. }), "{e}");
-        let e = parse_problem(r#"{"n": 1, "m": 1, "indicators": [{"z": 3, "a": [1], "sense": "eq", "b": 0}]}"#)
-            .unwrap_err();
+        let e = parse_problem(
+            r#"{"n": 1, "m": 1, "indicators": [{"z": 3, "a": [1], "sense": "eq", "b": 0}]}"#,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("indicators[0].z"), "{e}");
         let e = parse_problem(r#"{"n": 1, "m": 0, "linera": []}"#).unwrap_err();
-        assert!(matches!(e, MiqpError::Parse(_)) && e.to_string().contains("linera"), "{e}");
+        assert!(
+            matches!(e, MiqpError::Parse(_)) && e.to_string().contains("linera"),
+            "{e}"
+        );
         let e = parse_problem(r#"{"n": 1, "m": 0, "g": [1e999]}"#).unwrap_err();
         assert!(matches!(e, MiqpError::Parse(_)), "{e}");
         let e = parse_problem(r#"{"n": 1, "m": 0, "lower": [2], "upper": [1]}"#).unwrap_err();

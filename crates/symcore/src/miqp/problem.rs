@@ -326,8 +326,8 @@ impl Problem {
             }
         };
         let mut v: f64 = 0.0;
-        for i in 0..self.n {
-            v = v.max(self.lower[i] - x[i]).max(x[i] - self.upper[i]);
+        for ((xi, l), u) in x.iter().zip(&self.lower).zip(&self.upper) {
+            v = v.max(l - xi).max(xi - u);
         }
         for c in &self.linear {
             v = v.max(viol(dot(&c.a, x), c.sense, c.b));

@@ -28,6 +28,9 @@
 //! it is violated), which usually leaves the main loop little to do; a start point seeds the
 //! proximal centre in the semidefinite case.
 
+// Dense matrix code: explicit indices mirror the method's formulas.
+#![allow(clippy::needless_range_loop)]
+
 use super::error::MiqpError;
 use super::linalg::{cholesky_in_place, dot, matvec, solve_dense};
 use super::problem::{LinearConstraint, Sense, check_finite, check_symmetric_psd};
@@ -859,7 +862,7 @@ impl QpSolver {
                 )
             })
             .collect();
-        pairs.sort_by(|a, b| a.0.cmp(&b.0));
+        pairs.sort_by_key(|a| a.0);
         QpSolution {
             status: out.status,
             objective: self.objective(&out.x),

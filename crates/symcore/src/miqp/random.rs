@@ -67,7 +67,7 @@ impl SplitMix {
 /// in the box [−2, 2]ⁿ, so every node relaxation is bounded; all-zero z is feasible.
 pub fn random_problem(spec: &RandomSpec, seed: u64) -> Problem {
     let (n, m) = (spec.n, spec.m);
-    let mut r = SplitMix(seed ^ 0x5EED_0F_1A2B_3C4D);
+    let mut r = SplitMix(seed ^ 0x005E_ED0F_1A2B_3C4D);
     let mm: Vec<f64> = (0..n * n).map(|_| r.range(-1.0, 1.0)).collect();
     let mut h = vec![0.0; n * n];
     for i in 0..n {

@@ -588,9 +588,7 @@ mod tests {
     /// A problem with x trivial (n = 1, H = 1) and random binary constraints: the node
     /// bound minus the QP part is the free-cost bound.
     fn binary_problem(rng: &mut Rng, m: usize) -> Problem {
-        let mut p = Problem::new(1, m)
-            .h(vec![1.0])
-            .c(rng.vec(m, -2.0, 0.5));
+        let mut p = Problem::new(1, m).h(vec![1.0]).c(rng.vec(m, -2.0, 0.5));
         for _ in 0..1 + rng.below(3) {
             let z: Vec<usize> = (0..m).filter(|_| rng.f() < 0.5).collect();
             let (coef, b) = match rng.below(3) {
