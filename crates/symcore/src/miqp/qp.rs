@@ -679,19 +679,30 @@ impl QpSolver {
                 o.u = st.u.clone();
                 return o;
             }
-            // Pick the constraint to add: warm-start constraints first, then the most
-            // violated (ties: lowest index).
+            // Pick the constraint to add: the most violated warm-start constraint first
+            // (the same rule as below, so the warm path takes the cold path's steps minus
+            // the search over all rows), then the most violated of all (ties: lowest index).
             let mut pick: Option<usize> = None;
-            while warm_pos < warm.len() {
-                let p = warm[warm_pos];
-                warm_pos += 1;
-                if let Some(row) = rows.get(p)
-                    && !row.eq
-                    && !st.in_active[p]
-                    && row.dot(&x) - row.b < -row.tol(tol)
-                {
-                    pick = Some(p);
-                    break;
+            if warm_pos < warm.len() {
+                let mut worst = 0.0;
+                let mut any_left = false;
+                for &p in warm {
+                    let Some(row) = rows.get(p) else { continue };
+                    if row.eq || st.in_active[p] {
+                        continue;
+                    }
+                    any_left = true;
+                    let s = row.dot(&x) - row.b;
+                    if s < -row.tol(tol) {
+                        let v = s / (1.0 + row.b.abs());
+                        if v < worst || (v == worst && pick.is_some_and(|q| p < q)) {
+                            worst = v;
+                            pick = Some(p);
+                        }
+                    }
+                }
+                if pick.is_none() || !any_left {
+                    warm_pos = warm.len(); // the warm set is satisfied: switch to all rows
                 }
             }
             if pick.is_none() {
