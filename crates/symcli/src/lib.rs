@@ -66,6 +66,11 @@ pub enum Command {
         after_help = "Examples:\n  sym rectify points.xyz -o exact.xyz\n  sym rectify pts.json -o out.obj --grouping 1 --eps 0.05"
     )]
     Rectify(commands::rectify::RectifyArgs),
+    /// Solve a mixed-integer convex QP given as JSON (format: docs/miqp.md).
+    #[command(
+        after_help = "Examples:\n  sym miqp assets/miqp/portfolio.json\n  sym miqp problem.json --json --time-limit 5 --node-limit 100000"
+    )]
+    Miqp(commands::miqp::MiqpArgs),
 }
 
 /// Where diagnostics go, honouring `-q`/`-v`.
@@ -105,6 +110,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Detect(a) => commands::detect::run(a, diag, out),
         Command::Render(a) => commands::render::run(a, diag, out),
         Command::Rectify(a) => commands::rectify::run(a, diag, out),
+        Command::Miqp(a) => commands::miqp::run(a, diag, out),
     }
 }
 

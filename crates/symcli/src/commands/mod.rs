@@ -6,4 +6,5 @@ pub mod detect_approx;
 pub mod detect_exact;
 pub mod info;
 pub mod rectify;
+pub mod miqp;
 pub mod render;

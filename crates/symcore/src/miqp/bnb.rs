@@ -585,7 +585,8 @@ pub fn solve_with<R: Relaxation>(
     let has = inc.best.is_some();
     let status = match stop {
         Some(s) => s,
-        None if lost_bound.is_finite() => {
+        // +∞ = no unresolved leaf; −∞ (an unbounded relaxation) is unresolved too.
+        None if lost_bound < f64::INFINITY => {
             if has {
                 MiqpStatus::Feasible
             } else {
@@ -884,9 +885,11 @@ mod tests {
                     NodeSelection::BestBound,
                     NodeSelection::DepthFirst,
                 ] {
-                    let mut st = Settings::default();
-                    st.branching = rule;
-                    st.node_selection = sel;
+                    let st = Settings {
+                        branching: rule,
+                        node_selection: sel,
+                        ..Settings::default()
+                    };
                     let r = solve_with(&model, &mut Toy { c: c.clone(), q }, &st, None).unwrap();
                     if best.is_finite() {
                         assert_eq!(r.status, MiqpStatus::Optimal, "seed {seed}");
