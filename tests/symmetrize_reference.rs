@@ -1,31 +1,104 @@
-use glam::DVec2;
-use symcore::symmetrize::frame::Frame;
-use symcore::symmetrize::hypotheses::{build_problem, RingLayout};
-use symcore::symmetrize::solve::{solve, SolveLimits};
+//! Acceptance against the reference optima (`../shared/anchors/miqp/reference.jsonl`, Gurobi 13
+//! and SCIP 10 on the paper's formulation): in paper mode, at every (shape, angle) a reference
+//! solver proved optimal our Eq. 8 optimum equals its `obj_polished` within 1e-6 relative;
+//! where the reference only has an incumbent and a bound, ours is proven optimal and at or
+//! below the incumbent.
+
+use std::collections::BTreeMap;
+use symcore::symmetrize::{AxisMode, Settings, SolveStatus, symmetrize};
+
+const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
+
+fn load(shape: &str) -> symcore::Shape {
+    let path = if shape == "gear192" {
+        format!("{SHARED}anchors/miqp/gear192.obj")
+    } else {
+        format!("{SHARED}data/paper/{shape}.obj")
+    };
+    symcore::formats::obj::read(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// Per (shape, angle): (proven optimum if any solver proved one, best incumbent otherwise,
+/// candidates).
+type Reference = BTreeMap<(String, i64), (Option<f64>, f64, usize)>;
+
+fn reference() -> Reference {
+    let text = std::fs::read_to_string(format!("{SHARED}anchors/miqp/reference.jsonl")).unwrap();
+    let mut out: Reference = BTreeMap::new();
+    for line in text.lines().filter(|l| !l.trim().is_empty()) {
+        let r: serde_json::Value = serde_json::from_str(line).unwrap();
+        let key = (
+            r["shape"].as_str().unwrap().to_string(),
+            r["theta_deg"].as_i64().unwrap(),
+        );
+        let n_pairs = r["n_pairs"].as_u64().unwrap() as usize;
+        let e = out.entry(key).or_insert((None, f64::INFINITY, n_pairs));
+        let value = r["obj_polished"].as_f64().or(r["obj"].as_f64());
+        match (r["status"].as_str().unwrap(), value) {
+            ("optimal", Some(v)) => e.0 = Some(v),
+            ("timelimit", Some(v)) => e.1 = e.1.min(v),
+            _ => {}
+        }
+    }
+    out
+}
 
 #[test]
-fn quick() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
-    let text = std::fs::read_to_string(format!("{dir}anchors/miqp/reference.jsonl")).unwrap();
-    for line in text.lines() {
-        let r: serde_json::Value = serde_json::from_str(line).unwrap();
-        let shape = r["shape"].as_str().unwrap();
-        let solver = r["solver"].as_str().unwrap();
-        if solver != "scip-bigm" || shape == "gear192" { continue; }
-        let path = if shape == "gear192" { format!("{dir}anchors/miqp/gear192.obj") } else { format!("{dir}data/paper/{shape}.obj") };
-        let s = symcore::formats::obj::read(&std::fs::read_to_string(path).unwrap()).unwrap();
-        let pts: Vec<DVec2> = s.vertices().collect();
-        let c = symcore::geometry::min_enclosing_circle(&pts).unwrap();
-        let th = r["theta_deg"].as_f64().unwrap();
-        let f = Frame { center: c.center, angle: th.to_radians(), scale: 1.0, f32_coords: true };
-        let fp: Vec<DVec2> = pts.iter().map(|&p| f.to_frame(p)).collect();
-        let pr = build_problem(&RingLayout::of(&s), &fp, 300.0, None);
-        let t = std::time::Instant::now();
-        let lim = SolveLimits { node_limit: 200_000, ..Default::default() };
-        let sol = solve(&pr, &lim);
-        let el = t.elapsed().as_secs_f64();
-        let refobj = r["obj_polished"].as_f64().unwrap_or(f64::NAN);
-        println!("{shape:20} {th:4} P={:4}/{:4} {} ours={:.9} ref={:.9} rel={:.2e} {:?} nodes={} t={:.4} ref_t={:.2}",
-            pr.candidates.len(), r["n_pairs"], r["status"], sol.objective, refobj, (sol.objective-refobj)/refobj, sol.status, sol.nodes, el, r["wall_s"]);
+fn paper_mode_matches_reference_optima() {
+    let reference = reference();
+    let shapes: Vec<String> = {
+        let mut s: Vec<String> = reference.keys().map(|k| k.0.clone()).collect();
+        s.dedup();
+        s
+    };
+    let (mut proven, mut beaten) = (0, 0);
+    for name in shapes {
+        let shape = load(&name);
+        let angles: Vec<i64> = reference
+            .keys()
+            .filter(|k| k.0 == name)
+            .map(|k| k.1)
+            .collect();
+        let per_angle = if angles.len() == 18 {
+            let out = symmetrize(&shape, &Settings::paper()).unwrap();
+            out.report.per_angle
+        } else {
+            // The gear: only the angles the reference has.
+            angles
+                .iter()
+                .flat_map(|&a| {
+                    let s = Settings {
+                        axis: AxisMode::Angle {
+                            angle_deg: a as f64,
+                        },
+                        ..Settings::paper()
+                    };
+                    symmetrize(&shape, &s).unwrap().report.per_angle
+                })
+                .collect()
+        };
+        assert_eq!(per_angle.len(), angles.len(), "{name}");
+        for r in per_angle {
+            let key = (name.clone(), r.angle_deg.round() as i64);
+            let (opt, inc, n_pairs) = reference[&key];
+            assert_eq!(r.candidates, n_pairs, "{key:?} candidates");
+            assert_eq!(r.status, SolveStatus::Optimal, "{key:?} not proven");
+            match opt {
+                Some(v) => {
+                    let rel = (r.objective - v).abs() / v.abs();
+                    assert!(rel <= 1e-6, "{key:?}: ours {} ref {v} (rel {rel:.2e})", r.objective);
+                    proven += 1;
+                }
+                None => {
+                    assert!(
+                        r.objective <= inc * (1.0 + 1e-6),
+                        "{key:?}: ours {} above the reference incumbent {inc}",
+                        r.objective
+                    );
+                    beaten += 1;
+                }
+            }
+        }
     }
+    assert!(proven > 80 && beaten > 20, "{proven} proven, {beaten} bound-only");
 }

@@ -61,6 +61,11 @@ pub enum Command {
         after_help = "Examples:\n  sym render assets/star5.obj -o star.png --size 1024\n  sym render shape.obj -o shape.svg --size 800x600 --vertices --labels"
     )]
     Render(commands::render::RenderArgs),
+    /// Make a polygon exactly mirror symmetric, changing it as little as possible.
+    #[command(
+        after_help = "Examples:\n  sym symmetrize shape.obj -o sym.obj --png before_after.png\n  sym symmetrize shape.obj --report - --axis 0\n  sym symmetrize shape.obj --paper --report r.json"
+    )]
+    Symmetrize(commands::symmetrize::SymmetrizeArgs),
 }
 
 /// Where diagnostics go, honouring `-q`/`-v`.
@@ -99,6 +104,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Convert(a) => commands::convert::run(a, diag, out),
         Command::Detect(a) => commands::detect::run(a, diag, out),
         Command::Render(a) => commands::render::run(a, diag, out),
+        Command::Symmetrize(a) => commands::symmetrize::run(a, diag, out),
     }
 }
 

@@ -6,3 +6,4 @@ pub mod detect_approx;
 pub mod detect_exact;
 pub mod info;
 pub mod render;
+pub mod symmetrize;

@@ -8,6 +8,7 @@
 //! | [`hypotheses`] | candidate edge pairs, endpoint matches, vertex weights (the paper's rules) |
 //! | [`oracle`] | closed-form energies of fixed selections and the node lower bound |
 //! | [`solve`] | exact branch-and-bound for one axis |
+//! | [`dense`] | the generic path: [`crate::miqp`] branch-and-bound on the dense QP (`--qp dense`) |
 //! | [`sweep`] | axis sweep (parallel), ranking, continuous refinement, output and report |
 //!
 //! Entry point: [`symmetrize`] with [`Settings`]; the result is a [`SymmetrizeResult`]
@@ -29,6 +30,7 @@
 //! assert!(out.report.symmetry_error < 1e-9);
 //! ```
 
+pub mod dense;
 pub mod frame;
 pub mod hypotheses;
 pub mod oracle;
@@ -80,6 +82,16 @@ pub enum Residual {
     Paper,
 }
 
+/// Which node relaxation solves each axis's MIQP.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum QpBackend {
+    /// Closed-form component solution and matching bound ([`oracle`], [`solve`]): fast.
+    Oracle,
+    /// The general MIQP solver on the dense active-set QP ([`dense`]): slow, for checking.
+    Dense,
+}
+
 /// Options of [`symmetrize`]; every field has a documented default.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Settings {
@@ -112,6 +124,8 @@ pub struct Settings {
     pub remove_degenerate: bool,
     /// Worker threads of the sweep (default: rayon's default; 1 = sequential).
     pub threads: Option<usize>,
+    /// Node relaxation (default [`QpBackend::Oracle`]).
+    pub qp: QpBackend,
 }
 
 impl Default for Settings {
@@ -131,6 +145,7 @@ impl Default for Settings {
             strict: false,
             remove_degenerate: false,
             threads: None,
+            qp: QpBackend::Oracle,
         }
     }
 }

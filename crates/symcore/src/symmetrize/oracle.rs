@@ -252,7 +252,6 @@ pub struct Oracle<'a> {
     /// Number of selected pairs.
     pub selected: usize,
     edge_cands: Vec<Vec<usize>>,
-    vertex_edges: Vec<[u32; 2]>,
     // scratch
     alive: Vec<bool>,
     gain: Vec<f64>,
@@ -272,7 +271,6 @@ pub struct NodeBound {
     pub branch: Option<usize>,
 }
 
-const NONE: u32 = u32::MAX;
 
 impl<'a> Oracle<'a> {
     /// The root state (nothing selected; H/V constraints applied).
@@ -286,18 +284,6 @@ impl<'a> Oracle<'a> {
         for &(s, t) in &problem.hv_y {
             dy.union(s, t, false);
         }
-        let mut vertex_edges = vec![[NONE; 2]; n];
-        for (e, &(s, t)) in problem.edge_vertices.iter().enumerate() {
-            for v in [s, t] {
-                if let Some(slot) = vertex_edges.get_mut(v) {
-                    if slot[0] == NONE {
-                        slot[0] = e as u32;
-                    } else {
-                        slot[1] = e as u32;
-                    }
-                }
-            }
-        }
         let m = problem.edge_count();
         let k = problem.candidates.len();
         Self {
@@ -308,7 +294,6 @@ impl<'a> Oracle<'a> {
             edge_used: vec![false; m],
             selected: 0,
             edge_cands: problem.edge_candidates(),
-            vertex_edges,
             alive: vec![false; m],
             gain: vec![0.0; k],
             dual: vec![0.0; m],

@@ -13,10 +13,11 @@
 
 use super::frame::Frame;
 use super::hypotheses::{Match, Problem, RingLayout, build_problem};
-use super::oracle::Dsu;
+use super::dense::solve_dense;
+use super::oracle::{Dsu, Oracle};
 use super::solve::{Solution, SolveLimits, SolveStatus, solve};
 use super::{
-    AngleResult, Axis, AxisMode, Quality, Residual, Settings, SymmetrizeReport, Symmetrized,
+    AngleResult, Axis, AxisMode, QpBackend, Quality, Residual, Settings, SymmetrizeReport, Symmetrized,
 };
 use crate::clock::Deadline;
 use crate::error::{Error, GeometryError};
@@ -85,7 +86,21 @@ impl Ctx<'_> {
             self.settings.lambda,
             self.settings.hv_deg,
         );
-        let sol = solve(&problem, &self.limits);
+        let sol = match self.settings.qp {
+            QpBackend::Oracle => solve(&problem, &self.limits),
+            QpBackend::Dense => match solve_dense(&problem, &self.limits) {
+                Some(mut d) => {
+                    // Exact positions of the selection (the QP's equalities hold to ~1e-9).
+                    let mut o = Oracle::new(&problem);
+                    for &p in &d.selected {
+                        o.select(p);
+                    }
+                    (d.x, d.y) = o.positions();
+                    d
+                }
+                None => solve(&problem, &self.limits),
+            },
+        };
         Solved {
             frame,
             problem,

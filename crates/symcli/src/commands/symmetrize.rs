@@ -1,0 +1,394 @@
+//! `sym symmetrize`: make a polygon exactly mirror symmetric while moving it as little as
+//! possible (Huang, Stoter, Nan), with the axis found by a sweep or given.
+
+use crate::commands::render::{PictureFormat, parse_size, render_error, write_bytes};
+use crate::{CliError, Diag, io};
+use clap::{Args, ValueEnum};
+use std::io::{IsTerminal, Write};
+use symcore::render::{self, Layout, Legend, RenderOptions, SymmetrizationScene};
+use symcore::report::{InputSummary, Report};
+use symcore::symmetrize::{
+    AxisMode, QpBackend, Residual, Settings, SymmetrizeReport, Symmetrized,
+    symmetrize_with_progress,
+};
+
+/// `--residual`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum ResidualArg {
+    /// `E_d − λ·|selected|` (default).
+    Unbiased,
+    /// The paper's Eq. 8 value (biased towards angles with few candidates).
+    Paper,
+}
+
+/// `--qp`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum QpArg {
+    /// Closed-form component oracle (default, fast).
+    Oracle,
+    /// The general MIQP solver on the dense QP (slow; for checking).
+    Dense,
+}
+
+/// `--layout`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum LayoutArg {
+    /// Before | after.
+    Side,
+    /// The output over the ghosted input.
+    Overlay,
+}
+
+/// Arguments of `sym symmetrize`.
+#[derive(Debug, Args)]
+pub struct SymmetrizeArgs {
+    /// Input polygon file (`-` = stdin, needs --from).
+    pub input: String,
+    /// Input format (obj, txt, geojson, wkt, svg, json); default: from the extension.
+    #[arg(long)]
+    pub from: Option<String>,
+    /// Write the symmetrized shape here (format by extension or --to; `-` = stdout).
+    #[arg(short, long)]
+    pub output: Option<String>,
+    /// Output format of -o.
+    #[arg(long)]
+    pub to: Option<String>,
+    /// Write the JSON report here (`-` = stdout).
+    #[arg(long)]
+    pub report: Option<String>,
+    /// Tolerance weight λ of Eq. 8 (in squared units of the normalised shape, radius 50;
+    /// raw units with --paper).
+    #[arg(long, default_value_t = symcore::symmetrize::DEFAULT_LAMBDA)]
+    pub lambda: f64,
+    /// Axis: `sweep` (default), an angle in degrees (0 = the Y axis, counter-clockwise),
+    /// `y` (the paper's fixed vertical axis), or two points `x1,y1,x2,y2`.
+    #[arg(long, default_value = "sweep", allow_hyphen_values = true)]
+    pub axis: String,
+    /// Sweep step in degrees.
+    #[arg(long, default_value_t = 10.0)]
+    pub step: f64,
+    /// Keep near-horizontal/vertical edges exactly so (Eq. 11), within DEG degrees (10 if
+    /// given without a value).
+    #[arg(long, num_args = 0..=1, default_missing_value = "10", require_equals = true)]
+    pub hv: Option<f64>,
+    /// Ranking of swept angles.
+    #[arg(long, value_enum)]
+    pub residual: Option<ResidualArg>,
+    /// Reproduce the paper exactly: raw coordinates, its ranking, no refinement.
+    #[arg(long)]
+    pub paper: bool,
+    /// Do not refine the swept axis continuously.
+    #[arg(long)]
+    pub no_refine: bool,
+    /// Wall-clock limit of the whole run in seconds (a status, not an error).
+    #[arg(long)]
+    pub time_limit: Option<f64>,
+    /// Branch-and-bound node limit per axis (deterministic).
+    #[arg(long)]
+    pub node_limit: Option<u64>,
+    /// Worker threads of the sweep (results do not depend on it).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Node relaxation.
+    #[arg(long, value_enum, default_value = "oracle")]
+    pub qp: QpArg,
+    /// If the output self-intersects, return the input unchanged (status in the report).
+    #[arg(long)]
+    pub strict: bool,
+    /// Remove edges the output contracts to a point.
+    #[arg(long)]
+    pub remove_degenerate: bool,
+    /// Draw before/after to this PNG file.
+    #[arg(long)]
+    pub png: Option<String>,
+    /// Draw before/after to this SVG file.
+    #[arg(long)]
+    pub svg: Option<String>,
+    /// Picture layout.
+    #[arg(long, value_enum, default_value = "side")]
+    pub layout: LayoutArg,
+    /// Picture size in pixels: `W` or `WxH`.
+    #[arg(long, default_value = "1200x600", value_parser = parse_size)]
+    pub size: (u32, u32),
+}
+
+/// Parses `--axis`.
+pub fn parse_axis(s: &str) -> Result<AxisMode, CliError> {
+    let t = s.trim();
+    if t.eq_ignore_ascii_case("sweep") {
+        return Ok(AxisMode::Sweep);
+    }
+    if t.eq_ignore_ascii_case("y") {
+        return Ok(AxisMode::Y);
+    }
+    let bad = || {
+        CliError::Usage(format!(
+            "--axis `{s}`: use sweep, y, an angle in degrees, or two points x1,y1,x2,y2"
+        ))
+    };
+    let nums: Vec<f64> = t
+        .split(',')
+        .map(|v| v.trim().parse::<f64>().map_err(|_| bad()))
+        .collect::<Result<_, _>>()?;
+    match nums.as_slice() {
+        [a] => Ok(AxisMode::Angle { angle_deg: *a }),
+        [x1, y1, x2, y2] => Ok(AxisMode::Line {
+            point: [*x1, *y1],
+            direction: [x2 - x1, y2 - y1],
+        }),
+        _ => Err(bad()),
+    }
+}
+
+/// The effective settings of a command line.
+pub fn settings_of(args: &SymmetrizeArgs) -> Result<Settings, CliError> {
+    let base = if args.paper {
+        Settings::paper()
+    } else {
+        Settings::default()
+    };
+    let mut s = Settings {
+        lambda: args.lambda,
+        axis: parse_axis(&args.axis)?,
+        step_deg: args.step,
+        hv_deg: args.hv,
+        time_limit_s: args.time_limit,
+        threads: args.threads,
+        strict: args.strict,
+        remove_degenerate: args.remove_degenerate,
+        qp: match args.qp {
+            QpArg::Oracle => QpBackend::Oracle,
+            QpArg::Dense => QpBackend::Dense,
+        },
+        ..base
+    };
+    if let Some(r) = args.residual {
+        s.residual = match r {
+            ResidualArg::Unbiased => Residual::Unbiased,
+            ResidualArg::Paper => Residual::Paper,
+        };
+    }
+    if let Some(n) = args.node_limit {
+        s.node_limit = n;
+    }
+    if args.no_refine {
+        s.refine = false;
+    }
+    s.validate()?;
+    Ok(s)
+}
+
+/// The before/after scene of a result.
+pub fn scene_of(input: &symcore::Shape, out: &Symmetrized) -> SymmetrizationScene {
+    let r = &out.report;
+    // Legend angle: of the axis direction, counter-clockwise from +x.
+    let dir_deg = (r.axis.angle_deg + 90.0).rem_euclid(180.0);
+    SymmetrizationScene {
+        input: input.clone(),
+        output: out.shape.clone(),
+        pairs: r.pairs.clone(),
+        axis_point: glam::DVec2::new(r.axis.point[0], r.axis.point[1]),
+        axis_direction: glam::DVec2::new(r.axis.direction[0], r.axis.direction[1]),
+        contracted_edges: r.degenerate_edges.clone(),
+        legend: Legend {
+            angle_deg: dir_deg,
+            lambda: r.parameters.lambda,
+            pairs: r.pairs.len(),
+            edges: input.edge_count(),
+            deformation: r.deformation,
+        },
+    }
+}
+
+fn write_picture(
+    path: &str,
+    format: PictureFormat,
+    scene: &SymmetrizationScene,
+    layout: Layout,
+    size: (u32, u32),
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    let options = RenderOptions::new(size.0, size.1);
+    options.validate()?;
+    let bytes = match format {
+        PictureFormat::Png => {
+            render::symmetrization_png(scene, layout, &options).map_err(render_error)?
+        }
+        PictureFormat::Svg => render::symmetrization_svg(scene, layout, &options)
+            .map_err(render_error)?
+            .into_bytes(),
+    };
+    write_bytes(path, &bytes, out)
+}
+
+/// A few lines for people (stdout, when stdout carries no data).
+fn summary(r: &SymmetrizeReport, out: &mut dyn Write) -> std::io::Result<()> {
+    writeln!(
+        out,
+        "axis: {:.4}° through ({}, {}){}",
+        r.axis.angle_deg,
+        r.axis.point[0],
+        r.axis.point[1],
+        if r.refined { " (refined)" } else { "" }
+    )?;
+    writeln!(
+        out,
+        "status: {}  objective {:.6}  deformation {:.6}  bound {:.6}  gap {:.2e}",
+        serde_json::to_value(r.status)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default(),
+        r.objective,
+        r.deformation,
+        r.bound,
+        r.gap
+    )?;
+    writeln!(
+        out,
+        "pairs: {} of {} candidates; unpaired edges: {}",
+        r.pairs.len(),
+        r.candidates,
+        r.unpaired.len()
+    )?;
+    let p: Vec<String> = r.pairs.iter().map(|[a, b]| format!("{a}-{b}")).collect();
+    writeln!(out, "  {}", p.join(" "))?;
+    writeln!(
+        out,
+        "max displacement {:.6}, rms {:.6}, area change {:+.4}%",
+        r.quality.max_displacement,
+        r.quality.rms_displacement,
+        100.0 * r.quality.area_change_rel
+    )?;
+    if !r.degenerate_edges.is_empty() {
+        writeln!(out, "contracted edges: {:?}", r.degenerate_edges)?;
+    }
+    if !r.self_intersections.is_empty() {
+        writeln!(
+            out,
+            "output self-intersections: {:?}{}",
+            r.self_intersections,
+            if r.returned_input {
+                " (--strict: input returned)"
+            } else {
+                ""
+            }
+        )?;
+    }
+    writeln!(out, "time: {:.1} ms", r.time_ms)
+}
+
+/// Runs `sym symmetrize`.
+pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
+    let settings = settings_of(&args)?;
+    if args.output.as_deref() == Some("-") && args.report.as_deref() == Some("-") {
+        return Err(CliError::Usage(
+            "-o - and --report - both want stdout: give one of them a file".into(),
+        ));
+    }
+    let shape_format = match &args.output {
+        Some(p) => Some(io::pick_format(p, args.to.as_deref())?),
+        None => None,
+    };
+    let png = args.png.as_ref().map(|p| (p.as_str(), PictureFormat::Png));
+    let svg = args.svg.as_ref().map(|p| (p.as_str(), PictureFormat::Svg));
+    let layout = match args.layout {
+        LayoutArg::Side => Layout::SideBySide,
+        LayoutArg::Overlay => Layout::Overlay,
+    };
+    let loaded = io::load_shape(&args.input, args.from.as_deref())?;
+    for w in &loaded.warnings {
+        diag.warn(w);
+    }
+    let bar = (std::io::stderr().is_terminal() && !diag.quiet && settings.axis == AxisMode::Sweep)
+        .then(|| {
+            let b = indicatif::ProgressBar::new(0);
+            if let Ok(style) =
+                indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} axes")
+            {
+                b.set_style(style);
+            }
+            b.set_message("symmetrize");
+            b
+        });
+    let result = symmetrize_with_progress(&loaded.shape, &settings, &|done, total| {
+        if let Some(b) = &bar {
+            b.set_length(total as u64);
+            b.set_position(done as u64);
+        }
+    });
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let result = result?;
+    let r = &result.report;
+    if !r.self_intersections.is_empty() {
+        diag.warn(format!(
+            "the symmetrized shape self-intersects ({} crossing edge pairs){}",
+            r.self_intersections.len(),
+            if r.returned_input {
+                "; --strict: wrote the input unchanged"
+            } else {
+                ""
+            }
+        ));
+    }
+    if !r.degenerate_edges.is_empty() {
+        diag.warn(format!(
+            "{} edge(s) contracted to a point: {:?}",
+            r.degenerate_edges.len(),
+            r.degenerate_edges
+        ));
+    }
+    if let (Some(path), Some(format)) = (&args.output, shape_format) {
+        let text = symcore::formats::write_shape(&result.shape, format);
+        io::write_text(path, &text, out)?;
+        diag.info(format!("wrote {path}"));
+    }
+    for (path, format) in png.into_iter().chain(svg) {
+        if result.shape.vertex_count() != loaded.shape.vertex_count() {
+            return Err(CliError::Usage(
+                "--png/--svg need the same vertices before and after: drop --remove-degenerate"
+                    .into(),
+            ));
+        }
+        let scene = scene_of(&loaded.shape, &result);
+        write_picture(path, format, &scene, layout, args.size, out)?;
+        diag.info(format!("wrote {path}"));
+    }
+    let input = InputSummary::of_shape(&loaded.path, loaded.format.name(), &loaded.shape);
+    if let Some(path) = &args.report {
+        let report = Report::new("symmetrize", input, r);
+        let text = serde_json::to_string_pretty(&report)
+            .map_err(|e| CliError::Io(format!("json: {e}")))?;
+        io::write_text(path, &(text + "\n"), out)?;
+    }
+    let stdout_busy = args.output.as_deref() == Some("-") || args.report.as_deref() == Some("-");
+    if !stdout_busy && !diag.quiet {
+        summary(r, out).map_err(|e| CliError::Io(format!("stdout: {e}")))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_values() {
+        assert_eq!(parse_axis("sweep").unwrap(), AxisMode::Sweep);
+        assert_eq!(parse_axis("Y").unwrap(), AxisMode::Y);
+        assert_eq!(
+            parse_axis("-30").unwrap(),
+            AxisMode::Angle { angle_deg: -30.0 }
+        );
+        assert_eq!(
+            parse_axis("0,0,1,2").unwrap(),
+            AxisMode::Line {
+                point: [0.0, 0.0],
+                direction: [1.0, 2.0]
+            }
+        );
+        assert!(parse_axis("1,2").is_err());
+        assert!(parse_axis("north").is_err());
+    }
+}

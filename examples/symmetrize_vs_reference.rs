@@ -1,0 +1,136 @@
+//! Times our exact solver against the reference solvers (Gurobi 13, SCIP 10) of
+//! `../shared/anchors/miqp/reference.jsonl` on the same (shape, angle), in the paper's mode,
+//! one thread, and prints Markdown tables (the ones in `docs/symmetrize.md`), plus the gear
+//! at 0° and a scaling curve on generated noisy symmetric shapes.
+//!
+//! ```text
+//! cargo run --release --example symmetrize_vs_reference
+//! ```
+
+use glam::DVec2;
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+use std::collections::BTreeMap;
+use symcore::Shape;
+use symcore::symmetrize::{AxisMode, Settings, symmetrize};
+
+const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
+
+fn load(path: &str) -> Shape {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    symcore::formats::obj::read(&text).unwrap()
+}
+
+/// A noisy star-like polygon with `2h` edges, symmetric about an axis at `alpha` radians.
+pub fn planted(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
+    let mut rng = SmallRng::seed_from_u64(seed);
+    let half: Vec<DVec2> = (0..=h)
+        .map(|k| {
+            let phi = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / h as f64;
+            let r = if k == 0 || k == h { 1.0 } else { rng.random_range(0.6..1.0) };
+            r * DVec2::new(phi.cos(), phi.sin())
+        })
+        .collect();
+    let mut pts = half.clone();
+    pts.extend(half[1..h].iter().rev().map(|p| DVec2::new(-p.x, p.y)));
+    let (s, c) = alpha.sin_cos();
+    Shape::polygon(
+        pts.into_iter()
+            .map(|p| {
+                let q = DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
+                let n = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+                40.0 * q + noise * n
+            })
+            .collect(),
+    )
+}
+
+#[derive(Default)]
+struct Ref {
+    gurobi: Option<f64>,
+    scip: Option<(f64, bool)>,
+}
+
+fn main() {
+    let text = std::fs::read_to_string(format!("{SHARED}anchors/miqp/reference.jsonl")).unwrap();
+    let mut refs: BTreeMap<(String, i64), Ref> = BTreeMap::new();
+    for line in text.lines().filter(|l| !l.trim().is_empty()) {
+        let r: serde_json::Value = serde_json::from_str(line).unwrap();
+        let key = (r["shape"].as_str().unwrap().to_string(), r["theta_deg"].as_i64().unwrap());
+        let e = refs.entry(key).or_default();
+        let (status, t) = (r["status"].as_str().unwrap(), r["wall_s"].as_f64().unwrap());
+        match (r["solver"].as_str().unwrap(), status) {
+            ("gurobi-ind", "optimal") => e.gurobi = Some(e.gurobi.map_or(t, |g: f64| g.min(t))),
+            ("gurobi-bilin", "optimal") => e.gurobi = Some(e.gurobi.map_or(t, |g: f64| g.min(t))),
+            ("scip-bigm", s) if s != "error" => e.scip = Some((t, s == "optimal")),
+            _ => {}
+        }
+    }
+    let mut shapes: Vec<String> = refs.keys().map(|k| k.0.clone()).collect();
+    shapes.dedup();
+    println!("| shape | edges | sweep (18 angles), ms | all optimal | Gurobi solved | min / median ratio vs Gurobi | SCIP total, s | ratio vs SCIP (sum) |");
+    println!("|---|---|---|---|---|---|---|---|");
+    let single = Settings { threads: Some(1), ..Settings::paper() };
+    for name in &shapes {
+        if name == "gear192" {
+            continue;
+        }
+        let shape = load(&format!("{SHARED}data/paper/{name}.obj"));
+        // Best of 3 runs per angle to tame the shared machine's noise.
+        let mut best: Vec<f64> = vec![f64::INFINITY; 18];
+        let mut optimal = true;
+        for _ in 0..3 {
+            let out = symmetrize(&shape, &single).unwrap();
+            for (i, a) in out.report.per_angle.iter().enumerate() {
+                best[i] = best[i].min(a.time_ms);
+                optimal &= a.status == symcore::symmetrize::SolveStatus::Optimal;
+            }
+        }
+        let sweep: f64 = best.iter().sum();
+        let mut ratios = Vec::new();
+        let mut scip_sum = 0.0;
+        for (i, &ms) in best.iter().enumerate() {
+            let r = &refs[&(name.clone(), 10 * i as i64)];
+            if let Some(g) = r.gurobi {
+                ratios.push(g * 1e3 / ms.max(1e-3));
+            }
+            if let Some((t, _)) = r.scip {
+                scip_sum += t;
+            }
+        }
+        ratios.sort_by(f64::total_cmp);
+        let gr = if ratios.is_empty() {
+            "—".to_string()
+        } else {
+            format!("{:.0}× / {:.0}×", ratios[0], ratios[ratios.len() / 2])
+        };
+        println!(
+            "| {name} | {} | {sweep:.2} | {} | {}/18 | {gr} | {scip_sum:.1} | {:.0}× |",
+            shape.edge_count(),
+            if optimal { "yes" } else { "no" },
+            ratios.len(),
+            scip_sum * 1e3 / sweep.max(1e-3)
+        );
+    }
+    let gear = load(&format!("{SHARED}anchors/miqp/gear192.obj"));
+    let s = Settings { axis: AxisMode::Angle { angle_deg: 0.0 }, ..single.clone() };
+    let out = symmetrize(&gear, &s).unwrap();
+    let a = &out.report.per_angle[0];
+    println!(
+        "\ngear192 at 0°: {:?}, objective {:.6}, {} pairs, {} nodes, {:.1} ms (SCIP: 7.9% gap after 300 s; paper: 56 min with Gurobi)",
+        a.status, a.objective, a.selected, a.nodes, a.time_ms
+    );
+    println!("\n| edges | candidates | status | gap | nodes | time, ms |");
+    println!("|---|---|---|---|---|---|");
+    for h in [25, 50, 100, 250, 500] {
+        let shape = planted(h, 7, 0.0, 0.5);
+        let s = Settings { axis: AxisMode::Angle { angle_deg: 0.0 }, threads: Some(1), ..Settings::default() };
+        let out = symmetrize(&shape, &s).unwrap();
+        let r = &out.report;
+        let a = &r.per_angle[0];
+        println!(
+            "| {} | {} | {:?} | {:.1e} | {} | {:.1} |",
+            2 * h, a.candidates, a.status, r.gap, a.nodes, a.time_ms
+        );
+    }
+}

@@ -1,0 +1,281 @@
+//! Behaviour of `symcore::symmetrize` beyond the reference optima: output symmetry,
+//! idempotence, scale invariance, the ranking, limits as statuses, thread-count determinism,
+//! the dense-QP path and the continuous axis refinement.
+
+use glam::DVec2;
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+use symcore::Shape;
+use symcore::symmetrize::{
+    AxisMode, QpBackend, Residual, Settings, SolveStatus, Symmetrized, symmetrize,
+};
+
+const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
+const SHAPES: [&str; 12] = [
+    "Great_bell",
+    "bird",
+    "building",
+    "building_2_windows",
+    "butterfly",
+    "church",
+    "design1",
+    "leaves",
+    "self_intersection",
+    "sofa",
+    "tower",
+    "tree",
+];
+
+fn load(name: &str) -> Shape {
+    let text = std::fs::read_to_string(format!("{SHARED}data/paper/{name}.obj")).unwrap();
+    symcore::formats::obj::read(&text).unwrap()
+}
+
+/// A star-like polygon with `2h` edges, mirror symmetric about the Y axis (vertex 0 at the
+/// bottom and vertex h at the top lie on the axis; edge k mirrors edge 2h−1−k), then rotated
+/// by `alpha` (so its axis angle is `alpha`), scaled, moved, and perturbed by `noise`.
+fn planted(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
+    let mut rng = SmallRng::seed_from_u64(seed);
+    let half: Vec<DVec2> = (0..=h)
+        .map(|k| {
+            let phi = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / h as f64;
+            let r = if k == 0 || k == h {
+                1.0
+            } else {
+                rng.random_range(0.6..1.0)
+            };
+            r * DVec2::new(phi.cos(), phi.sin())
+        })
+        .collect();
+    let mut pts = half.clone();
+    pts.extend(half[1..h].iter().rev().map(|p| DVec2::new(-p.x, p.y)));
+    let (s, c) = alpha.sin_cos();
+    let pts = pts
+        .into_iter()
+        .map(|p| {
+            let q = DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
+            let n = DVec2::new(
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+            );
+            40.0 * q + DVec2::new(7.0, -3.0) + noise * n
+        })
+        .collect();
+    Shape::polygon(pts)
+}
+
+/// Angle difference modulo 180°.
+fn axis_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(180.0);
+    d.min(180.0 - d)
+}
+
+fn reflect(out: &Symmetrized, p: DVec2) -> DVec2 {
+    let a = &out.report.axis;
+    let (o, d) = (
+        DVec2::new(a.point[0], a.point[1]),
+        DVec2::new(a.direction[0], a.direction[1]),
+    );
+    let q = p - o;
+    o + 2.0 * q.dot(d) * d - q
+}
+
+/// Every selected pair's edges are exact mirror images (endpoints in either order).
+fn assert_pairs_symmetric(name: &str, out: &Symmetrized, tol: f64) {
+    let edges: Vec<(DVec2, DVec2)> = out.shape.edges().map(|e| (e.a, e.b)).collect();
+    for &[e, f] in &out.report.pairs {
+        let (a, b) = edges[e];
+        let (c, d) = edges[f];
+        let (ra, rb) = (reflect(out, a), reflect(out, b));
+        let err = (ra.distance(c).max(rb.distance(d))).min(ra.distance(d).max(rb.distance(c)));
+        assert!(err <= tol, "{name}: pair {e}-{f} off by {err:e}");
+    }
+    assert!(out.report.symmetry_error <= tol, "{name}");
+}
+
+#[test]
+fn selected_pairs_are_symmetric_to_1e_9() {
+    for name in SHAPES {
+        let shape = load(name);
+        let out = symmetrize(&shape, &Settings::default()).unwrap();
+        let r = &out.report;
+        assert_eq!(r.status, SolveStatus::Optimal, "{name}");
+        assert!(!r.pairs.is_empty(), "{name}");
+        let radius = symcore::geometry::min_enclosing_circle(&shape.vertices().collect::<Vec<_>>())
+            .unwrap()
+            .radius;
+        assert_pairs_symmetric(name, &out, 1e-9 * radius.max(1.0));
+        // Pairs and unpaired edges partition the edges.
+        let mut all: Vec<usize> = r.pairs.iter().flatten().copied().chain(r.unpaired.clone()).collect();
+        all.sort_unstable();
+        assert_eq!(all, (0..shape.edge_count()).collect::<Vec<_>>(), "{name}");
+        assert!(r.bound <= r.objective + 1e-9 * r.objective.abs());
+        assert_eq!(r.per_angle.len(), 18);
+    }
+}
+
+#[test]
+fn symmetric_input_is_a_fixed_point() {
+    for (seed, alpha_deg) in [(1u64, 30.0f64), (2, 0.0), (3, 120.0)] {
+        let shape = planted(6, seed, alpha_deg.to_radians(), 0.0);
+        let out = symmetrize(&shape, &Settings::default()).unwrap();
+        let r = &out.report;
+        assert!(axis_diff(r.axis.angle_deg, alpha_deg) < 1e-6, "{alpha_deg}: {}", r.axis.angle_deg);
+        let want: Vec<[usize; 2]> = (0..6).map(|k| [k, 11 - k]).collect();
+        assert_eq!(r.pairs, want, "every edge pairs with its mirror");
+        assert!(r.unpaired.is_empty());
+        for (a, b) in out.shape.vertices().zip(shape.vertices()) {
+            assert!(a.distance(b) < 1e-9, "moved {a} from {b}");
+        }
+        // And symmetrizing the output again changes nothing.
+        let again = symmetrize(&out.shape, &Settings::default()).unwrap();
+        assert_eq!(again.report.pairs, r.pairs);
+        for (a, b) in again.shape.vertices().zip(out.shape.vertices()) {
+            assert!(a.distance(b) < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn scale_does_not_change_the_answer() {
+    let shape = load("bird");
+    let big = shape.map_points(|p| 1000.0 * p + DVec2::new(5e4, -2e4));
+    let a = symmetrize(&shape, &Settings::default()).unwrap();
+    let b = symmetrize(&big, &Settings::default()).unwrap();
+    assert_eq!(a.report.pairs, b.report.pairs);
+    assert!(axis_diff(a.report.axis.angle_deg, b.report.axis.angle_deg) < 1e-9);
+    assert!((a.report.objective - b.report.objective).abs() <= 1e-9 * a.report.objective);
+    let radius = 1000.0 * a.report.frame_scale.recip();
+    for (p, q) in a.shape.vertices().zip(b.shape.vertices()) {
+        let want = 1000.0 * p + DVec2::new(5e4, -2e4);
+        assert!(want.distance(q) <= 1e-9 * radius, "{want} vs {q}");
+    }
+    // The paper's raw mode is not scale invariant: λ weighs differently.
+    let pa = symmetrize(&shape, &Settings::paper()).unwrap();
+    let pb = symmetrize(&big, &Settings::paper()).unwrap();
+    assert_ne!(pa.report.pairs.len(), pb.report.pairs.len());
+}
+
+#[test]
+fn unbiased_ranking_finds_the_axis_the_paper_misses() {
+    for name in ["butterfly", "bird"] {
+        let shape = load(name);
+        let paper = symmetrize(&shape, &Settings::paper()).unwrap();
+        assert_eq!(paper.report.axis.angle_deg.round(), 80.0, "{name}: paper mode");
+        let s = Settings {
+            refine: false,
+            ..Settings::default()
+        };
+        let ours = symmetrize(&shape, &s).unwrap();
+        assert_eq!(ours.report.axis.angle_deg.round(), 0.0, "{name}: unbiased");
+        // The paper's ranking is selectable on its own.
+        let s = Settings {
+            residual: Residual::Paper,
+            refine: false,
+            ..Settings::paper()
+        };
+        assert_eq!(symmetrize(&shape, &s).unwrap().report.axis.angle_deg.round(), 80.0);
+    }
+}
+
+#[test]
+fn limits_are_statuses() {
+    let text = std::fs::read_to_string(format!("{SHARED}anchors/miqp/gear192.obj")).unwrap();
+    let gear = symcore::formats::obj::read(&text).unwrap();
+    let s = Settings {
+        axis: AxisMode::Angle { angle_deg: 0.0 },
+        node_limit: 1,
+        ..Settings::paper()
+    };
+    let out = symmetrize(&gear, &s).unwrap();
+    assert_eq!(out.report.status, SolveStatus::NodeLimit);
+    assert!(out.report.bound < out.report.objective && out.report.gap > 0.0);
+    assert_pairs_symmetric("gear", &out, 1e-9 * 100.0);
+    let s = Settings {
+        time_limit_s: Some(0.0),
+        ..Settings::paper()
+    };
+    let out = symmetrize(&gear, &s).unwrap();
+    assert_eq!(out.report.status, SolveStatus::TimeLimit);
+    assert!(out.report.bound <= out.report.objective);
+}
+
+#[test]
+fn thread_count_does_not_change_results() {
+    let shape = load("church");
+    let run = |t| {
+        let s = Settings {
+            threads: Some(t),
+            ..Settings::default()
+        };
+        symmetrize(&shape, &s).unwrap().report
+    };
+    let (a, b) = (run(1), run(2));
+    assert_eq!(a.pairs, b.pairs);
+    assert_eq!(a.axis, b.axis);
+    assert_eq!(a.objective.to_bits(), b.objective.to_bits());
+    let key = |r: &symcore::symmetrize::SymmetrizeReport| -> Vec<(u64, usize, u64)> {
+        r.per_angle
+            .iter()
+            .map(|p| (p.objective.to_bits(), p.selected, p.nodes))
+            .collect()
+    };
+    assert_eq!(key(&a), key(&b));
+}
+
+#[test]
+fn dense_qp_path_gives_the_same_optimum() {
+    let mut checked = 0;
+    for seed in 0..4u64 {
+        let shape = planted(3, 10 + seed, 0.3 * seed as f64, 1.5);
+        for angle_deg in [0.0, 17.0, 90.0] {
+            let angle_deg = angle_deg + (0.3 * seed as f64).to_degrees();
+            let s = Settings {
+                axis: AxisMode::Angle { angle_deg },
+                ..Settings::default()
+            };
+            let oracle = symmetrize(&shape, &s).unwrap().report;
+            let dense = symmetrize(
+                &shape,
+                &Settings {
+                    qp: QpBackend::Dense,
+                    ..s
+                },
+            )
+            .unwrap()
+            .report;
+            assert_eq!(dense.status, SolveStatus::Optimal, "seed {seed} {angle_deg}");
+            let rel = (oracle.objective - dense.objective).abs() / oracle.objective;
+            assert!(rel < 1e-6, "seed {seed} {angle_deg}: {} vs {}", oracle.objective, dense.objective);
+            assert_eq!(oracle.pairs, dense.pairs, "seed {seed} {angle_deg}");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 12);
+}
+
+#[test]
+fn refined_axis_follows_random_rotations() {
+    let mut rng = SmallRng::seed_from_u64(6);
+    for name in ["butterfly", "bird", "church", "tower", "Great_bell"] {
+        let shape = load(name);
+        let base = symmetrize(&shape, &Settings::default()).unwrap().report;
+        for _ in 0..2 {
+            let rot: f64 = rng.random_range(0.0..180.0);
+            let (s, c) = rot.to_radians().sin_cos();
+            let turned = shape.map_points(|p| DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y));
+            let r = symmetrize(&turned, &Settings::default()).unwrap().report;
+            let d = axis_diff(r.axis.angle_deg, base.axis.angle_deg + rot);
+            assert!(d < 0.5, "{name} rotated {rot:.2}°: axis off by {d:.3}°");
+            assert!(r.refined, "{name}");
+        }
+    }
+    // The planted axis of a noisy shape at an angle between the sweep's steps.
+    for seed in 0..3 {
+        let alpha: f64 = 10.0 * seed as f64 + 33.7;
+        let shape = planted(12, 40 + seed, alpha.to_radians(), 0.4);
+        let r = symmetrize(&shape, &Settings::default()).unwrap().report;
+        let d = axis_diff(r.axis.angle_deg, alpha);
+        assert!(d < 0.5, "planted {alpha}: off by {d:.3}°");
+    }
+}
