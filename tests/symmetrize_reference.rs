@@ -43,14 +43,28 @@ fn reference() -> Reference {
     out
 }
 
+/// The shapes every CI run checks (debug build, seconds): the ones Gurobi solved.
 #[test]
 fn paper_mode_matches_reference_optima() {
+    check(&["self_intersection", "bird", "butterfly", "tower", "church"]);
+}
+
+/// Every shape and the gear (release: `cargo test --release --test symmetrize_reference --
+/// --ignored`).
+#[test]
+#[ignore]
+fn paper_mode_matches_reference_everywhere() {
     let reference = reference();
-    let shapes: Vec<String> = {
-        let mut s: Vec<String> = reference.keys().map(|k| k.0.clone()).collect();
-        s.dedup();
-        s
-    };
+    let mut shapes: Vec<String> = reference.keys().map(|k| k.0.clone()).collect();
+    shapes.dedup();
+    let names: Vec<&str> = shapes.iter().map(String::as_str).collect();
+    check(&names);
+}
+
+fn check(names: &[&str]) {
+    let reference = reference();
+    let shapes: Vec<String> = names.iter().map(|s| s.to_string()).collect();
+    let full = names.len() > 6;
     let (mut proven, mut beaten) = (0, 0);
     for name in shapes {
         let shape = load(&name);
@@ -100,5 +114,9 @@ fn paper_mode_matches_reference_optima() {
             }
         }
     }
-    assert!(proven > 80 && beaten > 20, "{proven} proven, {beaten} bound-only");
+    if full {
+        assert!(proven > 80 && beaten > 20, "{proven} proven, {beaten} bound-only");
+    } else {
+        assert_eq!(proven, 18 * names.len(), "{proven} proven");
+    }
 }

@@ -222,8 +222,11 @@ pub fn symmetrize_with_progress(
             if cand.sol.status != SolveStatus::Optimal && status == SolveStatus::Optimal {
                 status = cand.sol.status;
             }
-            let better = cand.key(settings.residual)
-                <= best.key(settings.residual) + 1e-9 * best.key(settings.residual).abs();
+            // Only a real improvement: the key is dominated by λ·|selected|, so a relative
+            // slack would accept a worse deformation, and moving an axis for a round-off gain
+            // would move an already symmetric shape.
+            let slack = 1e-12 * (best.sol.deformation.abs() + settings.lambda);
+            let better = cand.key(settings.residual) < best.key(settings.residual) - slack;
             let moved = (cand.frame.angle - best.frame.angle).abs() > 1e-12
                 || cand.frame.center.distance(best.frame.center) > 1e-12 * circle.radius;
             if !better {
