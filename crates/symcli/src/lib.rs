@@ -71,6 +71,11 @@ pub enum Command {
         after_help = "Examples:\n  sym miqp assets/miqp/portfolio.json\n  sym miqp problem.json --json --time-limit 5 --node-limit 100000"
     )]
     Miqp(commands::miqp::MiqpArgs),
+    /// Make a polygon exactly mirror symmetric, changing it as little as possible.
+    #[command(
+        after_help = "Examples:\n  sym symmetrize shape.obj -o sym.obj --png before_after.png\n  sym symmetrize shape.obj --report - --axis 0\n  sym symmetrize shape.obj --paper --report r.json"
+    )]
+    Symmetrize(commands::symmetrize::SymmetrizeArgs),
 }
 
 /// Where diagnostics go, honouring `-q`/`-v`.
@@ -111,6 +116,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Render(a) => commands::render::run(a, diag, out),
         Command::Rectify(a) => commands::rectify::run(a, diag, out),
         Command::Miqp(a) => commands::miqp::run(a, diag, out),
+        Command::Symmetrize(a) => commands::symmetrize::run(a, diag, out),
     }
 }
 

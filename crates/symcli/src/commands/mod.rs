@@ -8,3 +8,4 @@ pub mod info;
 pub mod rectify;
 pub mod miqp;
 pub mod render;
+pub mod symmetrize;

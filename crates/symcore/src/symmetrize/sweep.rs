@@ -13,10 +13,11 @@
 
 use super::frame::Frame;
 use super::hypotheses::{Match, Problem, RingLayout, build_problem};
-use super::oracle::Dsu;
+use super::dense::solve_dense;
+use super::oracle::{Dsu, Oracle};
 use super::solve::{Solution, SolveLimits, SolveStatus, solve};
 use super::{
-    AngleResult, Axis, AxisMode, Quality, Residual, Settings, SymmetrizeReport, Symmetrized,
+    AngleResult, Axis, AxisMode, QpBackend, Quality, Residual, Settings, SymmetrizeReport, Symmetrized,
 };
 use crate::clock::Deadline;
 use crate::error::{Error, GeometryError};
@@ -85,7 +86,21 @@ impl Ctx<'_> {
             self.settings.lambda,
             self.settings.hv_deg,
         );
-        let sol = solve(&problem, &self.limits);
+        let sol = match self.settings.qp {
+            QpBackend::Oracle => solve(&problem, &self.limits),
+            QpBackend::Dense => match solve_dense(&problem, &self.limits) {
+                Some(mut d) => {
+                    // Exact positions of the selection (the QP's equalities hold to ~1e-9).
+                    let mut o = Oracle::new(&problem);
+                    for &p in &d.selected {
+                        o.select(p);
+                    }
+                    (d.x, d.y) = o.positions();
+                    d
+                }
+                None => solve(&problem, &self.limits),
+            },
+        };
         Solved {
             frame,
             problem,
@@ -207,8 +222,11 @@ pub fn symmetrize_with_progress(
             if cand.sol.status != SolveStatus::Optimal && status == SolveStatus::Optimal {
                 status = cand.sol.status;
             }
-            let better = cand.key(settings.residual)
-                <= best.key(settings.residual) + 1e-9 * best.key(settings.residual).abs();
+            // Only a real improvement: the key is dominated by λ·|selected|, so a relative
+            // slack would accept a worse deformation, and moving an axis for a round-off gain
+            // would move an already symmetric shape.
+            let slack = 1e-12 * (best.sol.deformation.abs() + settings.lambda);
+            let better = cand.key(settings.residual) < best.key(settings.residual) - slack;
             let moved = (cand.frame.angle - best.frame.angle).abs() > 1e-12
                 || cand.frame.center.distance(best.frame.center) > 1e-12 * circle.radius;
             if !better {
