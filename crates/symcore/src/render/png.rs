@@ -122,11 +122,29 @@ fn rasterize(canvas: &Canvas) -> Result<Pixmap, RenderError> {
     Ok(pm)
 }
 
-/// PNG bytes of a pixmap.
+/// PNG bytes of a pixmap: straight (demultiplied) 8-bit RGBA, with the png crate's
+/// `Fastest` setting (fdeflate with the `Up` filter). tiny-skia's own `encode_png` uses
+/// `Balanced` (zlib level 6, adaptive filters), which takes three times as long as the
+/// rasterisation at 1024×1024; for line art with large flat areas `Fastest` files are
+/// barely larger. Deterministic: same pixels, same bytes.
 pub(crate) fn encode(pm: &Pixmap) -> Result<Vec<u8>, RenderError> {
-    pm.encode_png().map_err(|e| RenderError::Encode {
+    let encode_error = |e: png::EncodingError| RenderError::Encode {
         message: e.to_string(),
-    })
+    };
+    let mut rgba = Vec::with_capacity(pm.data().len());
+    for p in pm.pixels() {
+        let c = p.demultiply();
+        rgba.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+    }
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, pm.width(), pm.height());
+    encoder.set_color(png::ColorType::Rgba);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fastest);
+    let mut writer = encoder.write_header().map_err(encode_error)?;
+    writer.write_image_data(&rgba).map_err(encode_error)?;
+    writer.finish().map_err(encode_error)?;
+    Ok(bytes)
 }
 
 /// A shape painted into a tiny-skia pixmap (premultiplied RGBA), before PNG encoding.
