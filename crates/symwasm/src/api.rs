@@ -130,6 +130,161 @@ pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
     serde_json::to_string(value).map_err(|e| OptionError::new("output", "", e.to_string()).into())
 }
 
+/// Options of [`symmetrize`]: the flags of `sym symmetrize` in camelCase, with its defaults
+/// (those of [`symcore::symmetrize::Settings`], or of `Settings::paper()` with `paper`).
+///
+/// - `lambda`: number (default 300);
+/// - `axis`: `"sweep"` (default), `"y"`, an angle in degrees, or `{point: [x, y], direction: [dx, dy]}`;
+/// - `step`: sweep step in degrees (default 10);
+/// - `hv`: H/V constraints within this many degrees, `true` for 10, `false`/absent for off;
+/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `refine`, `strict`, `removeDegenerate`.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields, rename_all = "camelCase")]
+pub struct SymmetrizeOptions {
+    /// λ of Eq. 8.
+    pub lambda: Option<f64>,
+    /// Which axes to try (see the type docs).
+    pub axis: Option<serde_json::Value>,
+    /// Sweep step in degrees.
+    pub step: Option<f64>,
+    /// H/V constraint angle, `true` (10°) or `false`.
+    pub hv: Option<serde_json::Value>,
+    /// Wall-clock limit in seconds.
+    pub time_limit: Option<f64>,
+    /// Branch-and-bound node limit per axis.
+    pub node_limit: Option<u64>,
+    /// The paper's exact setting.
+    pub paper: bool,
+    /// Refine the swept axis continuously.
+    pub refine: Option<bool>,
+    /// Return the input if the output self-intersects.
+    pub strict: bool,
+    /// Remove edges contracted to a point.
+    pub remove_degenerate: bool,
+}
+
+/// The H/V angle `hv: true` stands for.
+pub const DEFAULT_HV_DEG: f64 = 10.0;
+
+impl SymmetrizeOptions {
+    /// The engine's settings, checked.
+    ///
+    /// # Errors
+    /// An [`OptionError`] naming the option.
+    pub fn settings(&self) -> Result<symcore::symmetrize::Settings, Error> {
+        use serde_json::Value;
+        use symcore::symmetrize::{AxisMode, Settings};
+        let mut s = if self.paper {
+            Settings::paper()
+        } else {
+            Settings::default()
+        };
+        if let Some(l) = self.lambda {
+            s.lambda = l;
+        }
+        if let Some(st) = self.step {
+            s.step_deg = st;
+        }
+        s.time_limit_s = self.time_limit;
+        if let Some(n) = self.node_limit {
+            s.node_limit = n;
+        }
+        if let Some(r) = self.refine {
+            s.refine = r;
+        }
+        s.strict = self.strict;
+        s.remove_degenerate = self.remove_degenerate;
+        s.hv_deg = match &self.hv {
+            None | Some(Value::Null) | Some(Value::Bool(false)) => None,
+            Some(Value::Bool(true)) => Some(DEFAULT_HV_DEG),
+            Some(Value::Number(n)) => n.as_f64(),
+            Some(other) => {
+                return Err(option_error(
+                    "hv",
+                    other,
+                    "use a number of degrees, true or false",
+                ));
+            }
+        };
+        let bad_axis = |v: &Value| {
+            option_error(
+                "axis",
+                v,
+                "use \"sweep\", \"y\", an angle in degrees or {point: [x, y], direction: [dx, dy]}",
+            )
+        };
+        s.axis = match &self.axis {
+            None | Some(Value::Null) => AxisMode::Sweep,
+            Some(Value::String(m)) if m.eq_ignore_ascii_case("sweep") => AxisMode::Sweep,
+            Some(Value::String(m)) if m.eq_ignore_ascii_case("y") => AxisMode::Y,
+            Some(Value::Number(n)) => AxisMode::Angle {
+                angle_deg: n.as_f64().unwrap_or(f64::NAN),
+            },
+            Some(v @ Value::Object(o)) => {
+                let pair = |key: &str| -> Option<[f64; 2]> {
+                    let a = o.get(key)?.as_array()?;
+                    match a.as_slice() {
+                        [x, y] => Some([x.as_f64()?, y.as_f64()?]),
+                        _ => None,
+                    }
+                };
+                if o.keys().any(|k| k != "point" && k != "direction") {
+                    return Err(bad_axis(v));
+                }
+                match (pair("point"), pair("direction")) {
+                    (Some(point), Some(direction)) => AxisMode::Line { point, direction },
+                    _ => return Err(bad_axis(v)),
+                }
+            }
+            Some(v) => return Err(bad_axis(v)),
+        };
+        s.validate()?;
+        Ok(s)
+    }
+}
+
+/// The report of [`symmetrize`] plus the symmetrized shape (`output`, in the form
+/// [`parse_shape`] returns), which the CLI writes to a file instead.
+#[derive(Clone, Debug, Serialize)]
+pub struct SymmetrizeResults {
+    /// The engine's report.
+    #[serde(flatten)]
+    pub report: symcore::symmetrize::SymmetrizeReport,
+    /// The symmetrized shape.
+    pub output: Shape,
+}
+
+/// `sym symmetrize --report -`: the report, with the symmetrized shape as `output`.
+///
+/// # Errors
+/// As [`load_shape`], plus an [`OptionError`] for a bad option. Time and node limits are
+/// statuses in the report, not errors.
+///
+/// # Examples
+/// ```
+/// let kite = "0 -2\n1.05 0\n0 1\n-1 0.02\n";
+/// let o = symwasm::api::SymmetrizeOptions::default();
+/// let r = symwasm::api::symmetrize(kite, "txt", &o).unwrap();
+/// assert_eq!(r.results.report.pairs, vec![[0, 3], [1, 2]]);
+/// assert_eq!(r.results.output.vertex_count(), 4);
+/// ```
+pub fn symmetrize(
+    text: &str,
+    format_name: &str,
+    opts: &SymmetrizeOptions,
+) -> Result<Report<SymmetrizeResults>, Error> {
+    let settings = opts.settings()?;
+    let fmt = format(format_name)?;
+    let (shape, _) = load_shape(text, format_name)?;
+    let out = symcore::symmetrize::symmetrize(&shape, &settings)?;
+    let input = InputSummary::of_shape(NO_PATH, fmt.name(), &shape);
+    let results = SymmetrizeResults {
+        report: out.report,
+        output: out.shape,
+    };
+    Ok(Report::new("symmetrize", input, results))
+}
+
 /// Detection mode, as the CLI's `--exact` / `--approx`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -389,12 +544,8 @@ fn abbreviate(s: &str) -> String {
 /// bad file from a bad option without parsing messages.
 pub fn error_kind(e: &Error) -> (&'static str, String) {
     match e {
-        Error::Format(f) => ("FormatError", format!("{:?}", f.kind).to_ascii_lowercase()),
-        Error::Geometry(g) => {
-            let dbg = format!("{g:?}");
-            let variant = dbg.split([' ', '{', '(']).next().unwrap_or("").to_string();
-            ("GeometryError", variant.to_ascii_lowercase())
-        }
+        Error::Format(f) => ("FormatError", f.kind.name().to_ascii_lowercase()),
+        Error::Geometry(g) => ("GeometryError", g.kind_name().to_ascii_lowercase()),
         Error::Option(o) => ("OptionError", o.name.to_string()),
         Error::Problem(_) => ("ProblemError", "problem".to_string()),
         _ => ("SymError", "other".to_string()),

@@ -12,13 +12,14 @@
 //! | `parseShape(text, format)` | `{rings: [{points, closed}]}` | — (for drawing) |
 //! | `parsePoints(text, format)` | `{dim, points}` | — (for drawing) |
 //! | `writeShape(shape, to)` | string | — (downloads of a result shape) |
+//! | `symmetrize(text, format, options)` | report object + `output` shape | `sym symmetrize --report -` |
 //! | `detect(text, format, options)` | report object | `sym detect --json` |
 //! | `renderSvg(text, format, options)` | string | `sym render -o out.svg` |
 //! | `renderPng(text, format, options)` | `Uint8Array` | `sym render -o out.png` |
 //!
 //! Options are plain JS objects whose keys are the CLI's flags in camelCase; a missing key
-//! takes the CLI's default, an unknown key is an `OptionError` (see [`api::DetectOptions`],
-//! [`api::RenderOpts`]).
+//! takes the CLI's default, an unknown key is an `OptionError` (see
+//! [`api::SymmetrizeOptions`], [`api::DetectOptions`], [`api::RenderOpts`]).
 //!
 //! Results are built with serde_json and handed to JS through `JSON.parse`, so every number
 //! is bit-identical to the CLI's JSON output.
@@ -133,4 +134,13 @@ pub fn render_svg(text: &str, format: &str, options: &JsValue) -> Result<String,
 pub fn render_png(text: &str, format: &str, options: &JsValue) -> Result<Vec<u8>, JsValue> {
     let opts: api::RenderOpts = api::parse_options(&stringify(options)?).map_err(throw)?;
     api::render_png(text, format, &opts).map_err(throw)
+}
+
+/// `sym symmetrize --report -`: the report object, with the symmetrized shape as `output`.
+/// Options `{lambda, axis, step, hv, timeLimit, nodeLimit, paper, refine, strict,
+/// removeDegenerate}` (all optional; see [`api::SymmetrizeOptions`]).
+#[wasm_bindgen]
+pub fn symmetrize(text: &str, format: &str, options: &JsValue) -> Result<JsValue, JsValue> {
+    let opts: api::SymmetrizeOptions = api::parse_options(&stringify(options)?).map_err(throw)?;
+    to_js(&api::symmetrize(text, format, &opts).map_err(throw)?)
 }

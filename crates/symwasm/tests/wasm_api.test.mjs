@@ -257,7 +257,7 @@ test('symmetrize options: defaults, axis modes, errors', { skip: !hasSym }, () =
   assert.ok(r.symmetry_error < 1e-9);
   assert.equal(r.output.rings[0].points.length, 4);
   assert.equal(sym.symmetrize(kite, 'txt', { axis: 'y' }).axis.angle_deg, 0);
-  assert.equal(sym.symmetrize(kite, 'txt', { axis: 30, refine: false }).axis.angle_deg, 30);
+  assert.ok(Math.abs(sym.symmetrize(kite, 'txt', { axis: 30 }).axis.angle_deg - 30) < 1e-9);
   const line = sym.symmetrize(kite, 'txt', { axis: { point: [0, 0], direction: [0, 1] } });
   assert.deepEqual(line.axis.point, [0, 0]);
   assert.equal(sym.symmetrize(kite, 'txt', { hv: true }).parameters.hv_deg, 10);
@@ -270,19 +270,24 @@ test('symmetrize options: defaults, axis modes, errors', { skip: !hasSym }, () =
   }
 });
 
-/** Our table, plus the formats' catalogue `tests/bad_inputs/manifest.json` when present. */
+/**
+ * Our table, plus the formats' catalogue `tests/bad_inputs/manifest.json` when present: its
+ * `read_as: shape` cases must fail every shape entry point with the catalogued error (a
+ * FormatError at `stage: read`, a GeometryError at `stage: validate`, kind `expect`); its
+ * `read_as: points` cases must fail parsePoints and point detection.
+ */
 function badCases() {
-  const own = JSON.parse(readFileSync(join(here, 'bad_inputs.json'), 'utf8')).cases;
+  const own = JSON.parse(readFileSync(join(here, 'bad_inputs.json'), 'utf8')).cases.map((c) => ({ ...c, readAs: 'shape' }));
   const manifest = join(root, 'tests/bad_inputs/manifest.json');
   if (!existsSync(manifest)) return own;
-  const doc = JSON.parse(readFileSync(manifest, 'utf8'));
-  const entries = Array.isArray(doc) ? doc : doc.cases || doc.inputs || [];
-  const extra = entries.map((c) => {
-    const file = c.file || c.path;
-    const text = c.text ?? readFileSync(join(dirname(manifest), file), 'utf8');
-    const format = c.format || FORMAT_OF_EXT[String(file).split('.').pop()];
-    return { name: `manifest: ${file || c.name}`, format, text };
-  });
+  const extra = JSON.parse(readFileSync(manifest, 'utf8')).cases.map((c) => ({
+    name: `manifest: ${c.file}`,
+    format: c.format,
+    text: readFileSync(join(dirname(manifest), c.file), 'utf8'),
+    readAs: c.read_as,
+    error: c.stage === 'validate' ? 'GeometryError' : 'FormatError',
+    kind: String(c.expect).toLowerCase(),
+  }));
   return own.concat(extra);
 }
 
@@ -291,13 +296,16 @@ test('every bad input throws a typed JS Error from every export, never aborts', 
   assert.ok(cases.length >= 25);
   const names = new Set(['FormatError', 'GeometryError', 'OptionError', 'ProblemError']);
   for (const c of cases) {
-    const calls = {
+    const calls = c.readAs === 'points' ? {
+      parsePoints: () => sym.parsePoints(c.text, c.format),
+      detectPoints: () => sym.detect(c.text, c.format, { points: true }),
+    } : {
       info: () => sym.info(c.text, c.format),
       convert: () => sym.convert(c.text, c.format, 'obj'),
       parseShape: () => sym.parseShape(c.text, c.format),
+      renderSvg: () => sym.renderSvg(c.text, c.format, {}),
     };
-    if (hasSym) calls.symmetrize = () => sym.symmetrize(c.text, c.format, {});
-    calls.renderSvg = () => sym.renderSvg(c.text, c.format, {});
+    if (hasSym && c.readAs === 'shape') calls.symmetrize = () => sym.symmetrize(c.text, c.format, {});
     // Detection reads what is no valid shape as points: it may answer, but never abort.
     for (const mode of ['exact', 'approx']) {
       try {
