@@ -123,6 +123,60 @@ try {
   if (!hasSym) assert.equal(objText, cli(['convert', butterfly.path, '-', '--to', 'obj']));
   assert.match(objText, /^f /m);
 
+  const fetchDownload = async (kind) => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click(`[data-download="${kind}"]`)]);
+    return { name: dl.suggestedFilename(), text: readFileSync(await dl.path(), 'utf8') };
+  };
+  if (hasSym) {
+    // The other downloads: the result shape in each format (it reads back as the same shape
+    // through the CLI), and the report the stats came from.
+    const shown = await page.evaluate(() => state.result);
+    const outTxt = await page.evaluate(() => wasm_bindgen.writeShape(state.result.output, 'txt'));
+    for (const [kind, format] of [['obj', 'obj'], ['geojson', 'geojson'], ['wkt', 'wkt']]) {
+      const dl = kind === 'obj' ? { text: objText } : await fetchDownload(kind);
+      const back = await page.evaluate(([t, f]) => wasm_bindgen.convert(t, f, 'txt'), [dl.text, format]);
+      assert.equal(back, outTxt, `${kind} download reads back as the result shape`);
+    }
+    const json = await fetchDownload('json');
+    assert.match(json.name, /_sym\.json$/);
+    const report = JSON.parse(json.text);
+    assert.deepEqual(report.pairs, shown.pairs);
+    assert.equal(report.axis.angle_deg, shown.axis.angle_deg);
+    console.log('OBJ, GeoJSON, WKT and JSON downloads check');
+
+    // Side by side: two panels, each with every edge and the axis.
+    await page.check('input[name=layout][value=side]');
+    assert.equal(await page.locator('#view g.before line[data-edge]').count(), info.input.edges);
+    assert.equal(await page.locator('#view g.after line[data-edge]').count(), info.input.edges);
+    assert.equal(await page.locator('#view line.axis').count(), 2);
+    await page.screenshot({ path: join(logDir, 'symwasm-side.png') });
+    // Overlay, then back to after.
+    await page.check('input[name=layout][value=overlay]');
+    assert.equal(await page.locator('#view g.ghost line[data-edge]').count(), info.input.edges);
+    await page.check('input[name=layout][value=after]');
+
+    // The λ slider re-runs: a huge λ pairs at least as many edges as a tiny one.
+    const pairsAt = async (lambda) => {
+      before = await runs();
+      await page.$eval('#lambda', (el, v) => { el.value = String(v); el.dispatchEvent(new Event('input')); }, lambda);
+      await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+      return Number(await page.getAttribute('#stat-pairs', 'data-count'));
+    };
+    const low = await pairsAt(10);
+    const high = await pairsAt(2000);
+    assert.ok(high >= low, `λ=2000 pairs ${high} < λ=10 pairs ${low}`);
+    // Axis mode Y, H/V on: the stats follow.
+    before = await runs();
+    await page.selectOption('#axis-mode', 'y');
+    await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+    assert.equal(Number(await page.getAttribute('#stat-axis', 'data-angle')), 0);
+    before = await runs();
+    await page.check('#hv');
+    await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+    assert.equal(await page.evaluate(() => state.result.parameters.hv_deg), 10);
+    console.log(`controls: λ 10 → ${low} pairs, λ 2000 → ${high} pairs; Y axis and H/V re-run`);
+  }
+
   // The file button, then drag-and-drop of a file onto the page.
   before = await runs();
   await page.setInputFiles('#file', butterfly.path);
