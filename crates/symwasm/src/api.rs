@@ -611,4 +611,71 @@ mod tests {
         assert_eq!(error_kind(&e), ("OptionError", "options".into()));
         assert!(e.to_string().contains("lamda"), "{e}");
     }
+
+    #[test]
+    fn symmetrize_options_map_to_the_engine_settings() {
+        use symcore::symmetrize::{AxisMode, Settings};
+        let s = parse_options::<SymmetrizeOptions>("")
+            .unwrap()
+            .settings()
+            .unwrap();
+        assert_eq!(s, Settings::default());
+        let o: SymmetrizeOptions = parse_options(
+            r#"{"lambda": 50, "axis": 30, "step": 5, "hv": true, "timeLimit": 2, "nodeLimit": 9}"#,
+        )
+        .unwrap();
+        let s = o.settings().unwrap();
+        assert_eq!(
+            (s.lambda, s.step_deg, s.hv_deg),
+            (50.0, 5.0, Some(DEFAULT_HV_DEG))
+        );
+        assert_eq!(s.axis, AxisMode::Angle { angle_deg: 30.0 });
+        assert_eq!((s.time_limit_s, s.node_limit), (Some(2.0), 9));
+        let y: SymmetrizeOptions = parse_options(r#"{"axis": "Y", "hv": false}"#).unwrap();
+        assert_eq!(y.settings().unwrap().axis, AxisMode::Y);
+        let line: SymmetrizeOptions =
+            parse_options(r#"{"axis": {"point": [1, 2], "direction": [0, 1]}}"#).unwrap();
+        assert_eq!(
+            line.settings().unwrap().axis,
+            AxisMode::Line {
+                point: [1.0, 2.0],
+                direction: [0.0, 1.0]
+            }
+        );
+        let paper: SymmetrizeOptions = parse_options(r#"{"paper": true}"#).unwrap();
+        assert_eq!(paper.settings().unwrap(), Settings::paper());
+        for bad in [
+            r#"{"axis": "x"}"#,
+            r#"{"axis": {"point": [0, 0]}}"#,
+            r#"{"axis": {"point": [0, 0], "direction": [1, 0], "up": 1}}"#,
+            r#"{"axis": [0, 1]}"#,
+            r#"{"hv": "yes"}"#,
+            r#"{"hv": 50}"#,
+            r#"{"lambda": 0}"#,
+            r#"{"step": 0}"#,
+        ] {
+            let o: SymmetrizeOptions = parse_options(bad).unwrap();
+            let e = o.settings().unwrap_err();
+            assert_eq!(error_kind(&e).0, "OptionError", "{bad}: {e}");
+        }
+        assert!(parse_options::<SymmetrizeOptions>(r#"{"lamda": 1}"#).is_err());
+    }
+
+    #[test]
+    fn symmetrize_returns_the_report_and_the_output_shape() {
+        let kite = "0 -2\n1.05 0\n0 1\n-1 0.02\n";
+        let r = symmetrize(kite, "txt", &SymmetrizeOptions::default()).unwrap();
+        assert_eq!(r.command, "symmetrize");
+        assert_eq!(r.input.edges, 4);
+        let json: serde_json::Value = serde_json::from_str(&to_json(&r).unwrap()).unwrap();
+        assert_eq!(json["pairs"], serde_json::json!([[0, 3], [1, 2]]));
+        assert_eq!(
+            json["output"]["rings"][0]["points"]
+                .as_array()
+                .unwrap()
+                .len(),
+            4
+        );
+        assert!(json["symmetry_error"].as_f64().unwrap() < 1e-9);
+    }
 }

@@ -27,6 +27,10 @@ fn every_bad_input_is_a_typed_error_from_every_entry_point() {
                 "render_svg",
                 api::render_svg(text, format, &api::RenderOpts::default()).map(|_| ()),
             ),
+            (
+                "symmetrize",
+                api::symmetrize(text, format, &api::SymmetrizeOptions::default()).map(|_| ()),
+            ),
         ];
         for (entry, r) in results {
             let Err(e) = r else {
