@@ -134,10 +134,12 @@ pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
 /// (those of [`symcore::symmetrize::Settings`], or of `Settings::paper()` with `paper`).
 ///
 /// - `lambda`: number (default 300);
-/// - `axis`: `"sweep"` (default), `"y"`, an angle in degrees, or `{point: [x, y], direction: [dx, dy]}`;
+/// - `axis`: `"sweep"` (default), `"y"`, an angle in degrees, two points `[x1, y1, x2, y2]` (as
+///   the CLI's `--axis x1,y1,x2,y2`) or `{point: [x, y], direction: [dx, dy]}`;
 /// - `step`: sweep step in degrees (default 10);
 /// - `hv`: H/V constraints within this many degrees, `true` for 10, `false`/absent for off;
-/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `refine`, `strict`, `removeDegenerate`.
+/// - `residual`: `"unbiased"` (default) or `"paper"`;
+/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `noRefine`, `strict`, `removeDegenerate`.
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(default, deny_unknown_fields, rename_all = "camelCase")]
 pub struct SymmetrizeOptions {
@@ -155,8 +157,10 @@ pub struct SymmetrizeOptions {
     pub node_limit: Option<u64>,
     /// The paper's exact setting.
     pub paper: bool,
-    /// Refine the swept axis continuously.
-    pub refine: Option<bool>,
+    /// Ranking of swept angles: `unbiased` or `paper`.
+    pub residual: Option<String>,
+    /// Do not refine the swept axis continuously.
+    pub no_refine: bool,
     /// Return the input if the output self-intersects.
     pub strict: bool,
     /// Remove edges contracted to a point.
@@ -173,7 +177,7 @@ impl SymmetrizeOptions {
     /// An [`OptionError`] naming the option.
     pub fn settings(&self) -> Result<symcore::symmetrize::Settings, Error> {
         use serde_json::Value;
-        use symcore::symmetrize::{AxisMode, Settings};
+        use symcore::symmetrize::{AxisMode, Residual, Settings};
         let mut s = if self.paper {
             Settings::paper()
         } else {
@@ -189,9 +193,20 @@ impl SymmetrizeOptions {
         if let Some(n) = self.node_limit {
             s.node_limit = n;
         }
-        if let Some(r) = self.refine {
-            s.refine = r;
+        if self.no_refine {
+            s.refine = false;
         }
+        s.residual = match self
+            .residual
+            .as_deref()
+            .map(str::to_ascii_lowercase)
+            .as_deref()
+        {
+            None => s.residual,
+            Some("unbiased") => Residual::Unbiased,
+            Some("paper") => Residual::Paper,
+            Some(other) => return Err(option_error("residual", other, "use unbiased or paper")),
+        };
         s.strict = self.strict;
         s.remove_degenerate = self.remove_degenerate;
         s.hv_deg = match &self.hv {
@@ -210,7 +225,7 @@ impl SymmetrizeOptions {
             option_error(
                 "axis",
                 v,
-                "use \"sweep\", \"y\", an angle in degrees or {point: [x, y], direction: [dx, dy]}",
+                "use \"sweep\", \"y\", an angle in degrees, [x1, y1, x2, y2] or {point: [x, y], direction: [dx, dy]}",
             )
         };
         s.axis = match &self.axis {
@@ -220,6 +235,16 @@ impl SymmetrizeOptions {
             Some(Value::Number(n)) => AxisMode::Angle {
                 angle_deg: n.as_f64().unwrap_or(f64::NAN),
             },
+            Some(v @ Value::Array(a)) => {
+                let n: Option<Vec<f64>> = a.iter().map(Value::as_f64).collect();
+                match n.as_deref() {
+                    Some(&[x1, y1, x2, y2]) => AxisMode::Line {
+                        point: [x1, y1],
+                        direction: [x2 - x1, y2 - y1],
+                    },
+                    _ => return Err(bad_axis(v)),
+                }
+            }
             Some(v @ Value::Object(o)) => {
                 let pair = |key: &str| -> Option<[f64; 2]> {
                     let a = o.get(key)?.as_array()?;
@@ -614,7 +639,7 @@ mod tests {
 
     #[test]
     fn symmetrize_options_map_to_the_engine_settings() {
-        use symcore::symmetrize::{AxisMode, Settings};
+        use symcore::symmetrize::{AxisMode, Residual, Settings};
         let s = parse_options::<SymmetrizeOptions>("")
             .unwrap()
             .settings()
@@ -642,6 +667,18 @@ mod tests {
                 direction: [0.0, 1.0]
             }
         );
+        let two: SymmetrizeOptions = parse_options(r#"{"axis": [1, 2, 1, 5]}"#).unwrap();
+        assert_eq!(
+            two.settings().unwrap().axis,
+            AxisMode::Line {
+                point: [1.0, 2.0],
+                direction: [0.0, 3.0]
+            }
+        );
+        let r: SymmetrizeOptions =
+            parse_options(r#"{"residual": "paper", "noRefine": true}"#).unwrap();
+        let rs = r.settings().unwrap();
+        assert_eq!((rs.residual, rs.refine), (Residual::Paper, false));
         let paper: SymmetrizeOptions = parse_options(r#"{"paper": true}"#).unwrap();
         assert_eq!(paper.settings().unwrap(), Settings::paper());
         for bad in [
@@ -649,6 +686,8 @@ mod tests {
             r#"{"axis": {"point": [0, 0]}}"#,
             r#"{"axis": {"point": [0, 0], "direction": [1, 0], "up": 1}}"#,
             r#"{"axis": [0, 1]}"#,
+            r#"{"axis": [0, 0, 0, 0]}"#,
+            r#"{"residual": "best"}"#,
             r#"{"hv": "yes"}"#,
             r#"{"hv": 50}"#,
             r#"{"lambda": 0}"#,
