@@ -2,6 +2,7 @@
 # Builds the browser page and the Node test package of symwasm.
 #
 #   crates/symwasm/build.sh            # -> crates/symwasm/www/pkg/ (page), target/symwasm/node/ (Node)
+# (target/ is $CARGO_TARGET_DIR when set.)
 #
 # Needs wasm-bindgen-cli at exactly the wasm-bindgen version in Cargo.lock (ci.sh installs it).
 # wasm-opt runs only from npm's binaryen (SYMWASM_NPM/node_modules/.bin/wasm-opt): Debian's
@@ -14,12 +15,13 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 npm_dir=${SYMWASM_NPM:-$HOME/.cache/symwasm-npm}
+target=${CARGO_TARGET_DIR:-$root/target}
 cd "$root"
 
 cargo build -p symwasm --target wasm32-unknown-unknown --profile wasm-release
-wasm=target/wasm32-unknown-unknown/wasm-release/symwasm.wasm
+wasm=$target/wasm32-unknown-unknown/wasm-release/symwasm.wasm
 pkg=$here/www/pkg
-node_pkg=$root/target/symwasm/node
+node_pkg=$target/symwasm/node
 rm -rf "$pkg" "$node_pkg"
 mkdir -p "$pkg" "$node_pkg"
 wasm-bindgen --target no-modules --no-typescript --out-dir "$pkg" "$wasm"
@@ -29,7 +31,7 @@ opt="$npm_dir/node_modules/.bin/wasm-opt"
 if [ -x "$opt" ]; then
   # npm's wasm-opt is slow (~1 minute here): run it once per distinct input, cached by hash
   # under target/ (both wasm-bindgen targets emit the same module; checked below).
-  cache=$root/target/symwasm/wasm-opt-cache
+  cache=$target/symwasm/wasm-opt-cache
   mkdir -p "$cache"
   for f in "$pkg/symwasm_bg.wasm" "$node_pkg/symwasm_bg.wasm"; do
     key=$(cat "$f" <("$opt" --version) | sha256sum | cut -c1-32)

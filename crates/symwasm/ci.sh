@@ -9,6 +9,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 logs=$(mkdir -p "${1:-$root/ci-logs}" && cd "${1:-$root/ci-logs}" && pwd)
 export SYMWASM_NPM=${SYMWASM_NPM:-$HOME/.cache/symwasm-npm}
+target=${CARGO_TARGET_DIR:-$root/target}
 cd "$root"
 
 section() { echo "--- $* ($SECONDS s)"; }
@@ -37,7 +38,7 @@ section "build"
 bash "$here/build.sh"
 # The test profile: `cargo test --workspace` (run before this in .ci/run) has built it already.
 cargo build --profile test -p symcli --bin sym
-export SYM_BIN=$root/target/debug/sym SYM_ROOT=$root SYMWASM_NODE=$root/target/symwasm/node
+export SYM_BIN=$target/debug/sym SYM_ROOT=$root SYMWASM_NODE=$target/symwasm/node
 [ -d "$root/../shared/data" ] && export SYM_SHARED=$root/../shared/data
 
 section "node test"

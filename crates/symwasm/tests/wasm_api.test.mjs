@@ -111,7 +111,7 @@ const all = samples();
 const hasSym = typeof sym.symmetrize === 'function';
 
 test('there are samples to compare', () => {
-  assert.ok(all.length >= 8, `only ${all.length} samples`);
+  assert.ok(all.length >= 8, `only ${all.length} samples in ${join(root, 'assets')} and ${join(shared, 'paper')} (SYM_SHARED)`);
 });
 
 test('version matches the CLI', () => {
@@ -188,6 +188,7 @@ for (const s of all) {
 
 test('renderPng equals sym render -o x.png, byte for byte', () => {
   const s = all.find((x) => /butterfly/.test(x.name)) || all[0];
+  assert.ok(s, 'no sample to render');
   const opts = { width: 320, height: 200, margin: 10, background: 'none', vertices: true };
   const got = sym.renderPng(readFileSync(s.path, 'utf8'), s.format, opts);
   assert.ok(got instanceof Uint8Array);
