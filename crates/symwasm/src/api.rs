@@ -340,35 +340,62 @@ pub struct DetectOptions {
     pub time_limit: Option<f64>,
 }
 
-/// The results of [`detect`]: the mode and the engine's result, flattened.
+/// The `detect --exact` results (as the CLI's `--json`): the mode, the engine's result and
+/// the validation warnings.
 #[derive(Clone, Debug, Serialize)]
-pub struct DetectResults {
-    /// Which detector ran.
-    pub mode: DetectMode,
+pub struct ExactReport {
+    /// Always `"exact"`.
+    pub mode: &'static str,
     /// The engine's result.
     #[serde(flatten)]
-    pub result: DetectResult,
+    pub result: symcore::exact::ExactResult,
+    /// Validation warnings (merged repeats etc.).
+    pub warnings: Vec<String>,
 }
 
-/// The result of either detector.
+/// The `detect --approx` results (as the CLI's `--json`).
+#[derive(Clone, Debug, Serialize)]
+pub struct ApproxReport {
+    /// Always `"approx"`.
+    pub mode: &'static str,
+    /// Index of the grouping `sym rectify` uses by default.
+    pub default_grouping: Option<usize>,
+    /// The engine's result.
+    #[serde(flatten)]
+    pub result: symcore::approx::ApproxResult,
+}
+
+/// The results of [`detect`], by mode.
 #[derive(Clone, Debug, Serialize)]
 #[serde(untagged)]
-pub enum DetectResult {
-    /// From [`symcore::exact`].
-    Exact(symcore::exact::ExactResult),
-    /// From [`symcore::approx`].
-    Approx(symcore::approx::ApproxResult),
+pub enum DetectResults {
+    /// Exact detection.
+    Exact(ExactReport),
+    /// Approximate detection.
+    Approx(ApproxReport),
 }
 
 fn option_error(name: &'static str, value: impl std::fmt::Display, why: &str) -> Error {
     OptionError::new(name, value.to_string(), why.to_string()).into()
 }
 
-/// `sym detect --json`: exact or approximate symmetry of a shape or a point set.
-///
-/// A text that reads as a shape is analysed as a shape (exact) unless `points` is set; any
-/// other text is read as a 2D or 3D point set. Approximate detection always works on the
-/// points (a shape's vertices).
+/// The input summary of a point set.
+fn points_summary(fmt: Format, cloud: &PointCloud) -> InputSummary {
+    InputSummary {
+        path: NO_PATH.to_string(),
+        format: fmt.name().to_string(),
+        rings: 0,
+        vertices: cloud.points.len(),
+        edges: 0,
+    }
+}
+
+/// `sym detect --json`: exact or approximate symmetry of a shape or a point set, with the
+/// CLI's rules for what is read how:
+/// - exact: a polygon text is analysed as a shape unless `points` is set; a text with no
+///   rings (an OBJ of bare vertices, a JSON point set) is read as points; 3D points need
+///   `axis`, planar ones (all z = 0) are analysed in 2D;
+/// - approx: always the points (a shape's vertices).
 ///
 /// # Errors
 /// Format and geometry errors of the input, an [`OptionError`] for a bad option (e.g. 3D
@@ -380,6 +407,7 @@ fn option_error(name: &'static str, value: impl std::fmt::Display, why: &str) ->
 /// let r = symwasm::api::detect("0 0\n2 0\n2 1\n0 1\n", "txt", &o).unwrap();
 /// let json = serde_json::to_value(&r).unwrap();
 /// assert_eq!(json["group"]["name"], "D2");
+/// assert_eq!(json["mode"], "exact");
 /// ```
 pub fn detect(
     text: &str,
@@ -387,85 +415,112 @@ pub fn detect(
     opts: &DetectOptions,
 ) -> Result<Report<DetectResults>, Error> {
     use symcore::approx::{self, ApproxOptions};
+    use symcore::error::FormatErrorKind;
     use symcore::exact::{self, ExactOptions};
     use symcore::shape::Dim;
     let fmt = format(format_name)?;
-    if opts.axis.is_some() && opts.mode == DetectMode::Approx {
-        return Err(option_error(
-            "axis",
-            "…",
-            "only exact detection takes an axis",
+    if opts.mode == DetectMode::Approx {
+        if opts.axis.is_some() {
+            return Err(option_error(
+                "axis",
+                "given",
+                "is for exact detection; approx finds the symmetries itself",
+            ));
+        }
+        let mut ao = ApproxOptions::default().time_limit_s(opts.time_limit);
+        if let Some(eps) = opts.eps {
+            ao = ao.eps(eps);
+        }
+        if let Some(n) = opts.max_groupings {
+            ao = ao.max_groupings(n);
+        }
+        let cloud = formats::read_points(text, fmt)?;
+        let result = approx::detect(&cloud, &ao)?;
+        let report = ApproxReport {
+            mode: "approx",
+            default_grouping: result.default_grouping(),
+            result,
+        };
+        return Ok(Report::new(
+            "detect",
+            points_summary(fmt, &cloud),
+            DetectResults::Approx(report),
         ));
     }
-    let shape = if opts.points || opts.mode == DetectMode::Approx {
+    if opts.max_groupings.is_some() || opts.time_limit.is_some() {
+        let name = if opts.time_limit.is_some() {
+            "timeLimit"
+        } else {
+            "maxGroupings"
+        };
+        return Err(option_error(
+            name,
+            "given",
+            "belongs to approx, not exact detection",
+        ));
+    }
+    let mut eo = ExactOptions::default();
+    if let Some(eps) = opts.eps {
+        eo.eps = eps;
+    }
+    eo.validate()?;
+    let exact_report = |result, warnings| {
+        DetectResults::Exact(ExactReport {
+            mode: "exact",
+            result,
+            warnings,
+        })
+    };
+    if let Some(a) = opts.axis {
+        let cloud = formats::read_points(text, fmt)?;
+        let p = glam::DVec3::new(a[0], a[1], a[2]);
+        let d = glam::DVec3::new(a[3], a[4], a[5]);
+        let result = exact::detect_axial_3d(&cloud.points, p, d, &eo)?;
+        let input = points_summary(fmt, &cloud);
+        return Ok(Report::new(
+            "detect",
+            input,
+            exact_report(result, Vec::new()),
+        ));
+    }
+    let shape = if opts.points {
         None
     } else {
-        formats::read_shape(text, fmt).ok()
+        match formats::read_shape(text, fmt) {
+            Ok(s) => Some(s),
+            Err(e)
+                if matches!(
+                    e.kind,
+                    FormatErrorKind::Empty | FormatErrorKind::Unsupported
+                ) && formats::read_points(text, fmt).is_ok() =>
+            {
+                None
+            }
+            Err(e) => return Err(e.into()),
+        }
     };
     if let Some(raw) = shape {
-        let (shape, _) = validate(&raw)?;
-        let mut eo = ExactOptions::default();
-        if let Some(eps) = opts.eps {
-            eo.eps = eps;
-        }
+        let (shape, warnings) = validate(&raw)?;
         let result = exact::detect_shape(&shape, &eo)?;
+        let warnings = warnings.iter().map(ToString::to_string).collect();
         let input = InputSummary::of_shape(NO_PATH, fmt.name(), &shape);
-        let results = DetectResults {
-            mode: DetectMode::Exact,
-            result: DetectResult::Exact(result),
-        };
-        return Ok(Report::new("detect", input, results));
+        return Ok(Report::new("detect", input, exact_report(result, warnings)));
     }
     let cloud = formats::read_points(text, fmt)?;
-    let input = InputSummary {
-        path: NO_PATH.to_string(),
-        format: fmt.name().to_string(),
-        rings: 0,
-        vertices: cloud.points.len(),
-        edges: 0,
-    };
-    let result = match opts.mode {
-        DetectMode::Exact => {
-            let mut eo = ExactOptions::default();
-            if let Some(eps) = opts.eps {
-                eo.eps = eps;
-            }
-            let found = match (cloud.dim, opts.axis) {
-                (_, Some(a)) => {
-                    let p = glam::DVec3::new(a[0], a[1], a[2]);
-                    let d = glam::DVec3::new(a[3], a[4], a[5]);
-                    exact::detect_axial_3d(&cloud.points, p, d, &eo)?
-                }
-                (Dim::Two, None) => {
-                    let pts: Vec<glam::DVec2> = cloud.points.iter().map(|p| p.truncate()).collect();
-                    exact::detect_points_2d(&pts, &eo)?
-                }
-                (Dim::Three, None) => {
-                    return Err(option_error(
-                        "axis",
-                        "none",
-                        "exact detection of 3D points needs an axis [px, py, pz, dx, dy, dz] (or use mode approx)",
-                    ));
-                }
-            };
-            DetectResult::Exact(found)
-        }
-        DetectMode::Approx => {
-            let mut ao = ApproxOptions::default().time_limit_s(opts.time_limit);
-            if let Some(eps) = opts.eps {
-                ao = ao.eps(eps);
-            }
-            if let Some(n) = opts.max_groupings {
-                ao = ao.max_groupings(n);
-            }
-            DetectResult::Approx(approx::detect(&cloud, &ao)?)
-        }
-    };
-    let results = DetectResults {
-        mode: opts.mode,
-        result,
-    };
-    Ok(Report::new("detect", input, results))
+    if cloud.dim == Dim::Three && cloud.points.iter().any(|p| p.z != 0.0) {
+        return Err(option_error(
+            "axis",
+            "none",
+            "3D points: exact detection needs an axis [px, py, pz, dx, dy, dz] (or mode approx)",
+        ));
+    }
+    let result = exact::detect_points_2d(&cloud.points_2d(), &eo)?;
+    let input = points_summary(fmt, &cloud);
+    Ok(Report::new(
+        "detect",
+        input,
+        exact_report(result, Vec::new()),
+    ))
 }
 
 /// Options of [`render_svg`] / [`render_png`]: the flags of `sym render`, with its defaults.

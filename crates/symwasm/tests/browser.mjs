@@ -90,6 +90,8 @@ try {
       `axis ${angle} vs native ${report.axis.angle_deg}`);
     assert.equal(pairs, report.pairs.length, 'pair count');
     assert.equal(await page.locator('#view line.axis').count() >= 1, true, 'axis drawn');
+    // The output is exactly mirror symmetric: exact detection finds at least one mirror.
+    assert.match(await page.textContent('#stat-group'), /→ D\d+$/);
     // The page's own timer over a few full sweeps.
     const times = [];
     for (let i = 0; i < 5; i++) {

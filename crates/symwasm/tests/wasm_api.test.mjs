@@ -102,7 +102,11 @@ function againstCli(name, wasmCall, cliArgs, parse = JSON.parse) {
   }
   const e = mustThrow(wasmCall, name);
   const line = native.stderr.trim().split('\n').pop();
-  assert.ok(line.endsWith(e.message), `${name}: wasm message «${e.message}» vs native «${line}»`);
+  // Input errors carry the typed error's message, which the CLI prints after the path; the
+  // CLI words its usage errors itself (its flags), the wasm API names the option.
+  if (e.name !== 'OptionError') {
+    assert.ok(line.endsWith(e.message), `${name}: wasm message «${e.message}» vs native «${line}»`);
+  }
   return null;
 }
 

@@ -19,6 +19,7 @@ const state = {
   info: null,      // info report
   result: null,    // symmetrize or detect report
   resultKind: '',  // 'symmetrize' | 'detect' | ''
+  groups: null,    // exact group names [before, after] of a symmetrization
   pageMs: null,    // the page's own timer around the last engine call
   drawing: null,   // points of a polygon being drawn, or null
   view: null,      // current viewBox [x, y, w, h] (SVG coordinates, y down)
@@ -167,6 +168,12 @@ function run() {
   } catch (e) {
     showError(e);
   }
+  // The exact symmetry group before and after (outside the timer): a check the user can see.
+  state.groups = null;
+  if (state.resultKind === 'symmetrize' && state.result.output) {
+    const out = state.result.output;
+    state.groups = [groupOf(() => [state.text, state.format]), groupOf(() => [sym.writeShape(out, 'txt'), 'txt'])];
+  }
   updateStats();
   draw();
   document.body.dataset.runs = String(Number(document.body.dataset.runs || 0) + 1);
@@ -179,6 +186,16 @@ const fmt = (x, digits = 6) => (typeof x === 'number' && Number.isFinite(x) ? Nu
 function pairList(report) {
   const pairs = (report && report.pairs) || [];
   return pairs.map((p) => (Array.isArray(p) ? p : p.edges || [p.a, p.b]));
+}
+
+/** The exact symmetry group's name of the shape text `input()` gives, or '?' if that fails. */
+function groupOf(input) {
+  try {
+    const [text, format] = input();
+    return sym.detect(text, format, {}).group.name;
+  } catch (e) {
+    return '?';
+  }
 }
 
 /** The group of an approximate detection's default grouping (see ApproxResult::default_grouping). */
@@ -201,7 +218,8 @@ function updateStats() {
   }
   const axis = r && (r.axis || mirrorAxes(r)[0]);
   const group = r && (r.group || (r.groupings && r.groupings.length && groupOfApprox(r)));
-  set('stat-group', group && group.name ? `${group.name} (order ${group.order})` : '—');
+  if (state.groups) set('stat-group', `${state.groups[0]} → ${state.groups[1]}`);
+  else set('stat-group', group && group.name ? `${group.name} (order ${group.order})` : '—');
   set('stat-axis', axis && typeof axis.angle_deg === 'number' ? `${fmt(axis.angle_deg, 5)}°` : '—');
   set('stat-objective', fmt(r && r.objective));
   set('stat-deformation', fmt(r && r.deformation));
