@@ -39,10 +39,12 @@ pub fn load_shape(text: &str, format_name: &str) -> Result<(Shape, Vec<Validatio
     Ok(validate(&raw)?)
 }
 
-/// `sym convert`: reads `text` as `from`, validates it, writes it as `to`.
+/// `sym convert`: reads `text` as `from`, validates it, writes it as `to`. As the CLI does, a
+/// text that holds points rather than a shape (a JSON point set, a MultiPoint, 3D vertices)
+/// is converted as a point set.
 ///
 /// # Errors
-/// As [`load_shape`], plus an unknown `to` format.
+/// As [`load_shape`], plus an unknown `to` format or one that cannot hold the points.
 ///
 /// # Examples
 /// ```
@@ -52,9 +54,41 @@ pub fn load_shape(text: &str, format_name: &str) -> Result<(Shape, Vec<Validatio
 /// assert_eq!(back.lines().filter(|l| !l.is_empty()).count(), 3);
 /// ```
 pub fn convert(text: &str, from: &str, to: &str) -> Result<String, Error> {
+    use symcore::error::{FormatErrorKind, GeometryError};
     let to = format(to)?;
-    let (shape, _) = load_shape(text, from)?;
-    Ok(formats::write_shape(&shape, to))
+    let from = format(from)?;
+    match formats::read_document(text, from) {
+        Ok(mut doc) => {
+            doc.shape = validate(&doc.shape)?.0;
+            return Ok(formats::write_document(&doc, to));
+        }
+        // Point data (or 3D vertices) is no shape: convert it as a point set, and report
+        // the shape error if that fails too.
+        Err(e) if e.kind == FormatErrorKind::Unsupported => {
+            if formats::read_points(text, from).is_err() {
+                return Err(e.into());
+            }
+        }
+        Err(e) => return Err(e.into()),
+    }
+    let cloud = formats::read_points(text, from)?;
+    let limit = symcore::validate::MAX_COORDINATE;
+    for (vertex, p) in cloud.points.iter().enumerate() {
+        if !p.is_finite() {
+            return Err(GeometryError::NonFinite { ring: 0, vertex }.into());
+        }
+        let value = p.abs().max_element();
+        if value > limit {
+            return Err(GeometryError::TooLarge {
+                ring: 0,
+                vertex,
+                value,
+                limit,
+            }
+            .into());
+        }
+    }
+    Ok(formats::write_points(&cloud, to)?)
 }
 
 /// `sym info --json`: the same report, with an empty `input.path`.

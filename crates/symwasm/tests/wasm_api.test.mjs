@@ -311,6 +311,13 @@ test('every bad input throws a typed JS Error from every export, never aborts', 
       renderSvg: () => sym.renderSvg(c.text, c.format, {}),
     };
     if (hasSym && c.readAs === 'shape') calls.symmetrize = () => sym.symmetrize(c.text, c.format, {});
+    // `convert` converts a text holding points (3D vertices, MultiPoint) as a point set.
+    if (calls.convert && c.kind === 'unsupported') {
+      try {
+        sym.parsePoints(c.text, c.format);
+        delete calls.convert;
+      } catch (e) { /* not points either: convert must fail */ }
+    }
     // Detection reads what is no valid shape as points: it may answer, but never abort.
     for (const mode of ['exact', 'approx']) {
       try {

@@ -89,7 +89,7 @@ function loadSample(i) {
 /** Reads a shape (or, for point files, a point set) and runs the engine on it. */
 function loadText(text, format, name) {
   showMessage('');
-  const wantsPoints = /(^|\/)points_/.test(name) || /\.xyz$/.test(name);
+  const wantsPoints = /points/i.test(name) || /\.xyz$/i.test(name);
   let shape = null;
   let points = null;
   let shapeError = null;
