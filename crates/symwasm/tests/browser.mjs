@@ -217,6 +217,34 @@ try {
   assert.equal(await page.textContent('#stat-shape'), '1 rings, 5 vertices, 5 edges');
   await page.screenshot({ path: join(logDir, 'symwasm-drawn.png') });
 
+  // Paper mode at fixed angles reproduces the proven optima of the reference (paper butterfly).
+  const refPath = join(shared, '../anchors/miqp/reference.jsonl');
+  if (hasSym && existsSync(refPath)) {
+    const rows = readFileSync(refPath, 'utf8').trim().split('\n').map((l) => JSON.parse(l))
+      .filter((r) => r.shape === 'butterfly' && r.solver === 'gurobi-ind' && r.status === 'optimal'
+        && [0, 40, 90].includes(r.theta_deg));
+    const paperValue = await page.$eval('#sample', (sel) => [...sel.options].find((o) => o.textContent === 'paper/butterfly.obj')?.value);
+    assert.ok(paperValue, 'paper/butterfly.obj is in the menu');
+    const rerun = async (fn) => {
+      before = await runs();
+      await fn();
+      await page.waitForFunction((n) => Number(document.body.dataset.runs || 0) > n, before);
+    };
+    await rerun(() => page.selectOption('#sample', paperValue));
+    await rerun(() => page.uncheck('#hv'));
+    await rerun(() => page.$eval('#lambda', (el) => { el.value = '300'; el.dispatchEvent(new Event('input')); }));
+    await rerun(() => page.check('#paper'));
+    await rerun(() => page.selectOption('#axis-mode', 'angle'));
+    for (const r of rows) {
+      await rerun(() => page.fill('#axis-angle', String(r.theta_deg)));
+      const got = await page.evaluate(() => ({ objective: state.result.objective, pairs: state.result.pairs.length }));
+      const rel = Math.abs(got.objective - r.obj_polished) / r.obj_polished;
+      assert.ok(rel <= 1e-7, `paper butterfly at ${r.theta_deg}°: ${got.objective} vs reference ${r.obj_polished}`);
+      assert.equal(got.pairs, r.n_selected);
+    }
+    console.log(`paper mode in the page matches the reference optima at ${rows.map((r) => r.theta_deg).join('°, ')}°`);
+  }
+
   // From file:// too (no server).
   const filePage = await context.newPage();
   filePage.on('pageerror', (e) => problems.push(`file:// page error: ${e.message}`));

@@ -135,6 +135,7 @@ function symmetrizeOptions() {
     step: Number($('step').value),
     hv: $('hv').checked ? Number($('hv-deg').value) : false,
     timeLimit: Number($('time-limit').value),
+    paper: $('paper').checked,
   };
 }
 
@@ -525,7 +526,7 @@ function wireControls() {
     clearTimeout(timer);
     timer = setTimeout(run, 120);
   };
-  for (const id of ['lambda', 'axis-mode', 'axis-angle', 'step', 'hv', 'hv-deg', 'time-limit']) {
+  for (const id of ['lambda', 'axis-mode', 'axis-angle', 'step', 'hv', 'hv-deg', 'time-limit', 'paper']) {
     $(id).addEventListener('input', changed);
   }
   $('run').addEventListener('click', run);
