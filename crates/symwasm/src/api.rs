@@ -39,10 +39,12 @@ pub fn load_shape(text: &str, format_name: &str) -> Result<(Shape, Vec<Validatio
     Ok(validate(&raw)?)
 }
 
-/// `sym convert`: reads `text` as `from`, validates it, writes it as `to`.
+/// `sym convert`: reads `text` as `from`, validates it, writes it as `to`. As the CLI does, a
+/// text that holds points rather than a shape (a JSON point set, a MultiPoint, 3D vertices)
+/// is converted as a point set.
 ///
 /// # Errors
-/// As [`load_shape`], plus an unknown `to` format.
+/// As [`load_shape`], plus an unknown `to` format or one that cannot hold the points.
 ///
 /// # Examples
 /// ```
@@ -52,9 +54,41 @@ pub fn load_shape(text: &str, format_name: &str) -> Result<(Shape, Vec<Validatio
 /// assert_eq!(back.lines().filter(|l| !l.is_empty()).count(), 3);
 /// ```
 pub fn convert(text: &str, from: &str, to: &str) -> Result<String, Error> {
+    use symcore::error::{FormatErrorKind, GeometryError};
     let to = format(to)?;
-    let (shape, _) = load_shape(text, from)?;
-    Ok(formats::write_shape(&shape, to))
+    let from = format(from)?;
+    match formats::read_document(text, from) {
+        Ok(mut doc) => {
+            doc.shape = validate(&doc.shape)?.0;
+            return Ok(formats::write_document(&doc, to));
+        }
+        // Point data (or 3D vertices) is no shape: convert it as a point set, and report
+        // the shape error if that fails too.
+        Err(e) if e.kind == FormatErrorKind::Unsupported => {
+            if formats::read_points(text, from).is_err() {
+                return Err(e.into());
+            }
+        }
+        Err(e) => return Err(e.into()),
+    }
+    let cloud = formats::read_points(text, from)?;
+    let limit = symcore::validate::MAX_COORDINATE;
+    for (vertex, p) in cloud.points.iter().enumerate() {
+        if !p.is_finite() {
+            return Err(GeometryError::NonFinite { ring: 0, vertex }.into());
+        }
+        let value = p.abs().max_element();
+        if value > limit {
+            return Err(GeometryError::TooLarge {
+                ring: 0,
+                vertex,
+                value,
+                limit,
+            }
+            .into());
+        }
+    }
+    Ok(formats::write_points(&cloud, to)?)
 }
 
 /// `sym info --json`: the same report, with an empty `input.path`.
@@ -130,6 +164,186 @@ pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
     serde_json::to_string(value).map_err(|e| OptionError::new("output", "", e.to_string()).into())
 }
 
+/// Options of [`symmetrize`]: the flags of `sym symmetrize` in camelCase, with its defaults
+/// (those of [`symcore::symmetrize::Settings`], or of `Settings::paper()` with `paper`).
+///
+/// - `lambda`: number (default 300);
+/// - `axis`: `"sweep"` (default), `"y"`, an angle in degrees, two points `[x1, y1, x2, y2]` (as
+///   the CLI's `--axis x1,y1,x2,y2`) or `{point: [x, y], direction: [dx, dy]}`;
+/// - `step`: sweep step in degrees (default 10);
+/// - `hv`: H/V constraints within this many degrees, `true` for 10, `false`/absent for off;
+/// - `residual`: `"unbiased"` (default) or `"paper"`;
+/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `noRefine`, `strict`, `removeDegenerate`.
+#[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields, rename_all = "camelCase")]
+pub struct SymmetrizeOptions {
+    /// λ of Eq. 8.
+    pub lambda: Option<f64>,
+    /// Which axes to try (see the type docs).
+    pub axis: Option<serde_json::Value>,
+    /// Sweep step in degrees.
+    pub step: Option<f64>,
+    /// H/V constraint angle, `true` (10°) or `false`.
+    pub hv: Option<serde_json::Value>,
+    /// Wall-clock limit in seconds.
+    pub time_limit: Option<f64>,
+    /// Branch-and-bound node limit per axis.
+    pub node_limit: Option<u64>,
+    /// The paper's exact setting.
+    pub paper: bool,
+    /// Ranking of swept angles: `unbiased` or `paper`.
+    pub residual: Option<String>,
+    /// Do not refine the swept axis continuously.
+    pub no_refine: bool,
+    /// Return the input if the output self-intersects.
+    pub strict: bool,
+    /// Remove edges contracted to a point.
+    pub remove_degenerate: bool,
+}
+
+/// The H/V angle `hv: true` stands for.
+pub const DEFAULT_HV_DEG: f64 = 10.0;
+
+impl SymmetrizeOptions {
+    /// The engine's settings, checked.
+    ///
+    /// # Errors
+    /// An [`OptionError`] naming the option.
+    pub fn settings(&self) -> Result<symcore::symmetrize::Settings, Error> {
+        use serde_json::Value;
+        use symcore::symmetrize::{AxisMode, Residual, Settings};
+        let mut s = if self.paper {
+            Settings::paper()
+        } else {
+            Settings::default()
+        };
+        if let Some(l) = self.lambda {
+            s.lambda = l;
+        }
+        if let Some(st) = self.step {
+            s.step_deg = st;
+        }
+        s.time_limit_s = self.time_limit;
+        if let Some(n) = self.node_limit {
+            s.node_limit = n;
+        }
+        if self.no_refine {
+            s.refine = false;
+        }
+        s.residual = match self
+            .residual
+            .as_deref()
+            .map(str::to_ascii_lowercase)
+            .as_deref()
+        {
+            None => s.residual,
+            Some("unbiased") => Residual::Unbiased,
+            Some("paper") => Residual::Paper,
+            Some(other) => return Err(option_error("residual", other, "use unbiased or paper")),
+        };
+        s.strict = self.strict;
+        s.remove_degenerate = self.remove_degenerate;
+        s.hv_deg = match &self.hv {
+            None | Some(Value::Null) | Some(Value::Bool(false)) => None,
+            Some(Value::Bool(true)) => Some(DEFAULT_HV_DEG),
+            Some(Value::Number(n)) => n.as_f64(),
+            Some(other) => {
+                return Err(option_error(
+                    "hv",
+                    other,
+                    "use a number of degrees, true or false",
+                ));
+            }
+        };
+        let bad_axis = |v: &Value| {
+            option_error(
+                "axis",
+                v,
+                "use \"sweep\", \"y\", an angle in degrees, [x1, y1, x2, y2] or {point: [x, y], direction: [dx, dy]}",
+            )
+        };
+        s.axis = match &self.axis {
+            None | Some(Value::Null) => AxisMode::Sweep,
+            Some(Value::String(m)) if m.eq_ignore_ascii_case("sweep") => AxisMode::Sweep,
+            Some(Value::String(m)) if m.eq_ignore_ascii_case("y") => AxisMode::Y,
+            Some(Value::Number(n)) => AxisMode::Angle {
+                angle_deg: n.as_f64().unwrap_or(f64::NAN),
+            },
+            Some(v @ Value::Array(a)) => {
+                let n: Option<Vec<f64>> = a.iter().map(Value::as_f64).collect();
+                match n.as_deref() {
+                    Some(&[x1, y1, x2, y2]) => AxisMode::Line {
+                        point: [x1, y1],
+                        direction: [x2 - x1, y2 - y1],
+                    },
+                    _ => return Err(bad_axis(v)),
+                }
+            }
+            Some(v @ Value::Object(o)) => {
+                let pair = |key: &str| -> Option<[f64; 2]> {
+                    let a = o.get(key)?.as_array()?;
+                    match a.as_slice() {
+                        [x, y] => Some([x.as_f64()?, y.as_f64()?]),
+                        _ => None,
+                    }
+                };
+                if o.keys().any(|k| k != "point" && k != "direction") {
+                    return Err(bad_axis(v));
+                }
+                match (pair("point"), pair("direction")) {
+                    (Some(point), Some(direction)) => AxisMode::Line { point, direction },
+                    _ => return Err(bad_axis(v)),
+                }
+            }
+            Some(v) => return Err(bad_axis(v)),
+        };
+        s.validate()?;
+        Ok(s)
+    }
+}
+
+/// The report of [`symmetrize`] plus the symmetrized shape (`output`, in the form
+/// [`parse_shape`] returns), which the CLI writes to a file instead.
+#[derive(Clone, Debug, Serialize)]
+pub struct SymmetrizeResults {
+    /// The engine's report.
+    #[serde(flatten)]
+    pub report: symcore::symmetrize::SymmetrizeReport,
+    /// The symmetrized shape.
+    pub output: Shape,
+}
+
+/// `sym symmetrize --report -`: the report, with the symmetrized shape as `output`.
+///
+/// # Errors
+/// As [`load_shape`], plus an [`OptionError`] for a bad option. Time and node limits are
+/// statuses in the report, not errors.
+///
+/// # Examples
+/// ```
+/// let kite = "0 -2\n1.05 0\n0 1\n-1 0.02\n";
+/// let o = symwasm::api::SymmetrizeOptions::default();
+/// let r = symwasm::api::symmetrize(kite, "txt", &o).unwrap();
+/// assert_eq!(r.results.report.pairs, vec![[0, 3], [1, 2]]);
+/// assert_eq!(r.results.output.vertex_count(), 4);
+/// ```
+pub fn symmetrize(
+    text: &str,
+    format_name: &str,
+    opts: &SymmetrizeOptions,
+) -> Result<Report<SymmetrizeResults>, Error> {
+    let settings = opts.settings()?;
+    let fmt = format(format_name)?;
+    let (shape, _) = load_shape(text, format_name)?;
+    let out = symcore::symmetrize::symmetrize(&shape, &settings)?;
+    let input = InputSummary::of_shape(NO_PATH, fmt.name(), &shape);
+    let results = SymmetrizeResults {
+        report: out.report,
+        output: out.shape,
+    };
+    Ok(Report::new("symmetrize", input, results))
+}
+
 /// Detection mode, as the CLI's `--exact` / `--approx`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -160,35 +374,62 @@ pub struct DetectOptions {
     pub time_limit: Option<f64>,
 }
 
-/// The results of [`detect`]: the mode and the engine's result, flattened.
+/// The `detect --exact` results (as the CLI's `--json`): the mode, the engine's result and
+/// the validation warnings.
 #[derive(Clone, Debug, Serialize)]
-pub struct DetectResults {
-    /// Which detector ran.
-    pub mode: DetectMode,
+pub struct ExactReport {
+    /// Always `"exact"`.
+    pub mode: &'static str,
     /// The engine's result.
     #[serde(flatten)]
-    pub result: DetectResult,
+    pub result: symcore::exact::ExactResult,
+    /// Validation warnings (merged repeats etc.).
+    pub warnings: Vec<String>,
 }
 
-/// The result of either detector.
+/// The `detect --approx` results (as the CLI's `--json`).
+#[derive(Clone, Debug, Serialize)]
+pub struct ApproxReport {
+    /// Always `"approx"`.
+    pub mode: &'static str,
+    /// Index of the grouping `sym rectify` uses by default.
+    pub default_grouping: Option<usize>,
+    /// The engine's result.
+    #[serde(flatten)]
+    pub result: symcore::approx::ApproxResult,
+}
+
+/// The results of [`detect`], by mode.
 #[derive(Clone, Debug, Serialize)]
 #[serde(untagged)]
-pub enum DetectResult {
-    /// From [`symcore::exact`].
-    Exact(symcore::exact::ExactResult),
-    /// From [`symcore::approx`].
-    Approx(symcore::approx::ApproxResult),
+pub enum DetectResults {
+    /// Exact detection.
+    Exact(ExactReport),
+    /// Approximate detection.
+    Approx(ApproxReport),
 }
 
 fn option_error(name: &'static str, value: impl std::fmt::Display, why: &str) -> Error {
     OptionError::new(name, value.to_string(), why.to_string()).into()
 }
 
-/// `sym detect --json`: exact or approximate symmetry of a shape or a point set.
-///
-/// A text that reads as a shape is analysed as a shape (exact) unless `points` is set; any
-/// other text is read as a 2D or 3D point set. Approximate detection always works on the
-/// points (a shape's vertices).
+/// The input summary of a point set.
+fn points_summary(fmt: Format, cloud: &PointCloud) -> InputSummary {
+    InputSummary {
+        path: NO_PATH.to_string(),
+        format: fmt.name().to_string(),
+        rings: 0,
+        vertices: cloud.points.len(),
+        edges: 0,
+    }
+}
+
+/// `sym detect --json`: exact or approximate symmetry of a shape or a point set, with the
+/// CLI's rules for what is read how:
+/// - exact: a polygon text is analysed as a shape unless `points` is set; a text with no
+///   rings (an OBJ of bare vertices, a JSON point set) is read as points; 3D points need
+///   `axis`, planar ones (all z = 0) are analysed in 2D;
+/// - approx: always the points (a shape's vertices).
 ///
 /// # Errors
 /// Format and geometry errors of the input, an [`OptionError`] for a bad option (e.g. 3D
@@ -200,6 +441,7 @@ fn option_error(name: &'static str, value: impl std::fmt::Display, why: &str) ->
 /// let r = symwasm::api::detect("0 0\n2 0\n2 1\n0 1\n", "txt", &o).unwrap();
 /// let json = serde_json::to_value(&r).unwrap();
 /// assert_eq!(json["group"]["name"], "D2");
+/// assert_eq!(json["mode"], "exact");
 /// ```
 pub fn detect(
     text: &str,
@@ -207,85 +449,112 @@ pub fn detect(
     opts: &DetectOptions,
 ) -> Result<Report<DetectResults>, Error> {
     use symcore::approx::{self, ApproxOptions};
+    use symcore::error::FormatErrorKind;
     use symcore::exact::{self, ExactOptions};
     use symcore::shape::Dim;
     let fmt = format(format_name)?;
-    if opts.axis.is_some() && opts.mode == DetectMode::Approx {
-        return Err(option_error(
-            "axis",
-            "…",
-            "only exact detection takes an axis",
+    if opts.mode == DetectMode::Approx {
+        if opts.axis.is_some() {
+            return Err(option_error(
+                "axis",
+                "given",
+                "is for exact detection; approx finds the symmetries itself",
+            ));
+        }
+        let mut ao = ApproxOptions::default().time_limit_s(opts.time_limit);
+        if let Some(eps) = opts.eps {
+            ao = ao.eps(eps);
+        }
+        if let Some(n) = opts.max_groupings {
+            ao = ao.max_groupings(n);
+        }
+        let cloud = formats::read_points(text, fmt)?;
+        let result = approx::detect(&cloud, &ao)?;
+        let report = ApproxReport {
+            mode: "approx",
+            default_grouping: result.default_grouping(),
+            result,
+        };
+        return Ok(Report::new(
+            "detect",
+            points_summary(fmt, &cloud),
+            DetectResults::Approx(report),
         ));
     }
-    let shape = if opts.points || opts.mode == DetectMode::Approx {
+    if opts.max_groupings.is_some() || opts.time_limit.is_some() {
+        let name = if opts.time_limit.is_some() {
+            "timeLimit"
+        } else {
+            "maxGroupings"
+        };
+        return Err(option_error(
+            name,
+            "given",
+            "belongs to approx, not exact detection",
+        ));
+    }
+    let mut eo = ExactOptions::default();
+    if let Some(eps) = opts.eps {
+        eo.eps = eps;
+    }
+    eo.validate()?;
+    let exact_report = |result, warnings| {
+        DetectResults::Exact(ExactReport {
+            mode: "exact",
+            result,
+            warnings,
+        })
+    };
+    if let Some(a) = opts.axis {
+        let cloud = formats::read_points(text, fmt)?;
+        let p = glam::DVec3::new(a[0], a[1], a[2]);
+        let d = glam::DVec3::new(a[3], a[4], a[5]);
+        let result = exact::detect_axial_3d(&cloud.points, p, d, &eo)?;
+        let input = points_summary(fmt, &cloud);
+        return Ok(Report::new(
+            "detect",
+            input,
+            exact_report(result, Vec::new()),
+        ));
+    }
+    let shape = if opts.points {
         None
     } else {
-        formats::read_shape(text, fmt).ok()
+        match formats::read_shape(text, fmt) {
+            Ok(s) => Some(s),
+            Err(e)
+                if matches!(
+                    e.kind,
+                    FormatErrorKind::Empty | FormatErrorKind::Unsupported
+                ) && formats::read_points(text, fmt).is_ok() =>
+            {
+                None
+            }
+            Err(e) => return Err(e.into()),
+        }
     };
     if let Some(raw) = shape {
-        let (shape, _) = validate(&raw)?;
-        let mut eo = ExactOptions::default();
-        if let Some(eps) = opts.eps {
-            eo.eps = eps;
-        }
+        let (shape, warnings) = validate(&raw)?;
         let result = exact::detect_shape(&shape, &eo)?;
+        let warnings = warnings.iter().map(ToString::to_string).collect();
         let input = InputSummary::of_shape(NO_PATH, fmt.name(), &shape);
-        let results = DetectResults {
-            mode: DetectMode::Exact,
-            result: DetectResult::Exact(result),
-        };
-        return Ok(Report::new("detect", input, results));
+        return Ok(Report::new("detect", input, exact_report(result, warnings)));
     }
     let cloud = formats::read_points(text, fmt)?;
-    let input = InputSummary {
-        path: NO_PATH.to_string(),
-        format: fmt.name().to_string(),
-        rings: 0,
-        vertices: cloud.points.len(),
-        edges: 0,
-    };
-    let result = match opts.mode {
-        DetectMode::Exact => {
-            let mut eo = ExactOptions::default();
-            if let Some(eps) = opts.eps {
-                eo.eps = eps;
-            }
-            let found = match (cloud.dim, opts.axis) {
-                (_, Some(a)) => {
-                    let p = glam::DVec3::new(a[0], a[1], a[2]);
-                    let d = glam::DVec3::new(a[3], a[4], a[5]);
-                    exact::detect_axial_3d(&cloud.points, p, d, &eo)?
-                }
-                (Dim::Two, None) => {
-                    let pts: Vec<glam::DVec2> = cloud.points.iter().map(|p| p.truncate()).collect();
-                    exact::detect_points_2d(&pts, &eo)?
-                }
-                (Dim::Three, None) => {
-                    return Err(option_error(
-                        "axis",
-                        "none",
-                        "exact detection of 3D points needs an axis [px, py, pz, dx, dy, dz] (or use mode approx)",
-                    ));
-                }
-            };
-            DetectResult::Exact(found)
-        }
-        DetectMode::Approx => {
-            let mut ao = ApproxOptions::default().time_limit_s(opts.time_limit);
-            if let Some(eps) = opts.eps {
-                ao = ao.eps(eps);
-            }
-            if let Some(n) = opts.max_groupings {
-                ao = ao.max_groupings(n);
-            }
-            DetectResult::Approx(approx::detect(&cloud, &ao)?)
-        }
-    };
-    let results = DetectResults {
-        mode: opts.mode,
-        result,
-    };
-    Ok(Report::new("detect", input, results))
+    if cloud.dim == Dim::Three && cloud.points.iter().any(|p| p.z != 0.0) {
+        return Err(option_error(
+            "axis",
+            "none",
+            "3D points: exact detection needs an axis [px, py, pz, dx, dy, dz] (or mode approx)",
+        ));
+    }
+    let result = exact::detect_points_2d(&cloud.points_2d(), &eo)?;
+    let input = points_summary(fmt, &cloud);
+    Ok(Report::new(
+        "detect",
+        input,
+        exact_report(result, Vec::new()),
+    ))
 }
 
 /// Options of [`render_svg`] / [`render_png`]: the flags of `sym render`, with its defaults.
@@ -389,12 +658,8 @@ fn abbreviate(s: &str) -> String {
 /// bad file from a bad option without parsing messages.
 pub fn error_kind(e: &Error) -> (&'static str, String) {
     match e {
-        Error::Format(f) => ("FormatError", format!("{:?}", f.kind).to_ascii_lowercase()),
-        Error::Geometry(g) => {
-            let dbg = format!("{g:?}");
-            let variant = dbg.split([' ', '{', '(']).next().unwrap_or("").to_string();
-            ("GeometryError", variant.to_ascii_lowercase())
-        }
+        Error::Format(f) => ("FormatError", f.kind.name().to_ascii_lowercase()),
+        Error::Geometry(g) => ("GeometryError", g.kind_name().to_ascii_lowercase()),
         Error::Option(o) => ("OptionError", o.name.to_string()),
         Error::Problem(_) => ("ProblemError", "problem".to_string()),
         _ => ("SymError", "other".to_string()),
@@ -459,5 +724,86 @@ mod tests {
         let e = parse_options::<Opts>(r#"{"lamda": 3}"#).unwrap_err();
         assert_eq!(error_kind(&e), ("OptionError", "options".into()));
         assert!(e.to_string().contains("lamda"), "{e}");
+    }
+
+    #[test]
+    fn symmetrize_options_map_to_the_engine_settings() {
+        use symcore::symmetrize::{AxisMode, Residual, Settings};
+        let s = parse_options::<SymmetrizeOptions>("")
+            .unwrap()
+            .settings()
+            .unwrap();
+        assert_eq!(s, Settings::default());
+        let o: SymmetrizeOptions = parse_options(
+            r#"{"lambda": 50, "axis": 30, "step": 5, "hv": true, "timeLimit": 2, "nodeLimit": 9}"#,
+        )
+        .unwrap();
+        let s = o.settings().unwrap();
+        assert_eq!(
+            (s.lambda, s.step_deg, s.hv_deg),
+            (50.0, 5.0, Some(DEFAULT_HV_DEG))
+        );
+        assert_eq!(s.axis, AxisMode::Angle { angle_deg: 30.0 });
+        assert_eq!((s.time_limit_s, s.node_limit), (Some(2.0), 9));
+        let y: SymmetrizeOptions = parse_options(r#"{"axis": "Y", "hv": false}"#).unwrap();
+        assert_eq!(y.settings().unwrap().axis, AxisMode::Y);
+        let line: SymmetrizeOptions =
+            parse_options(r#"{"axis": {"point": [1, 2], "direction": [0, 1]}}"#).unwrap();
+        assert_eq!(
+            line.settings().unwrap().axis,
+            AxisMode::Line {
+                point: [1.0, 2.0],
+                direction: [0.0, 1.0]
+            }
+        );
+        let two: SymmetrizeOptions = parse_options(r#"{"axis": [1, 2, 1, 5]}"#).unwrap();
+        assert_eq!(
+            two.settings().unwrap().axis,
+            AxisMode::Line {
+                point: [1.0, 2.0],
+                direction: [0.0, 3.0]
+            }
+        );
+        let r: SymmetrizeOptions =
+            parse_options(r#"{"residual": "paper", "noRefine": true}"#).unwrap();
+        let rs = r.settings().unwrap();
+        assert_eq!((rs.residual, rs.refine), (Residual::Paper, false));
+        let paper: SymmetrizeOptions = parse_options(r#"{"paper": true}"#).unwrap();
+        assert_eq!(paper.settings().unwrap(), Settings::paper());
+        for bad in [
+            r#"{"axis": "x"}"#,
+            r#"{"axis": {"point": [0, 0]}}"#,
+            r#"{"axis": {"point": [0, 0], "direction": [1, 0], "up": 1}}"#,
+            r#"{"axis": [0, 1]}"#,
+            r#"{"axis": [0, 0, 0, 0]}"#,
+            r#"{"residual": "best"}"#,
+            r#"{"hv": "yes"}"#,
+            r#"{"hv": 50}"#,
+            r#"{"lambda": 0}"#,
+            r#"{"step": 0}"#,
+        ] {
+            let o: SymmetrizeOptions = parse_options(bad).unwrap();
+            let e = o.settings().unwrap_err();
+            assert_eq!(error_kind(&e).0, "OptionError", "{bad}: {e}");
+        }
+        assert!(parse_options::<SymmetrizeOptions>(r#"{"lamda": 1}"#).is_err());
+    }
+
+    #[test]
+    fn symmetrize_returns_the_report_and_the_output_shape() {
+        let kite = "0 -2\n1.05 0\n0 1\n-1 0.02\n";
+        let r = symmetrize(kite, "txt", &SymmetrizeOptions::default()).unwrap();
+        assert_eq!(r.command, "symmetrize");
+        assert_eq!(r.input.edges, 4);
+        let json: serde_json::Value = serde_json::from_str(&to_json(&r).unwrap()).unwrap();
+        assert_eq!(json["pairs"], serde_json::json!([[0, 3], [1, 2]]));
+        assert_eq!(
+            json["output"]["rings"][0]["points"]
+                .as_array()
+                .unwrap()
+                .len(),
+            4
+        );
+        assert!(json["symmetry_error"].as_f64().unwrap() < 1e-9);
     }
 }
