@@ -61,6 +61,21 @@ pub enum Command {
         after_help = "Examples:\n  sym render assets/star5.wkt -o star.png --size 1024\n  sym render shape.obj -o shape.svg --size 800x600 --vertices --labels\n  sym render before.obj after.obj -o compare.png --size 1200x500"
     )]
     Render(commands::render::RenderArgs),
+    /// Write the exactly symmetric point set nearest an approximately symmetric one.
+    #[command(
+        after_help = "Examples:\n  sym rectify points.xyz -o exact.xyz\n  sym rectify pts.json -o out.obj --grouping 1 --eps 0.05"
+    )]
+    Rectify(commands::rectify::RectifyArgs),
+    /// Solve a mixed-integer convex QP given as JSON (format: docs/miqp.md).
+    #[command(
+        after_help = "Examples:\n  sym miqp assets/miqp/portfolio.json\n  sym miqp problem.json --json --time-limit 5 --node-limit 100000"
+    )]
+    Miqp(commands::miqp::MiqpArgs),
+    /// Make a polygon exactly mirror symmetric, changing it as little as possible.
+    #[command(
+        after_help = "Examples:\n  sym symmetrize shape.obj -o sym.obj --png before_after.png\n  sym symmetrize shape.obj --report - --axis 0\n  sym symmetrize shape.obj --paper --report r.json"
+    )]
+    Symmetrize(commands::symmetrize::SymmetrizeArgs),
 }
 
 /// Where diagnostics go, honouring `-q`/`-v`.
@@ -99,6 +114,9 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Convert(a) => commands::convert::run(a, diag, out),
         Command::Detect(a) => commands::detect::run(a, diag, out),
         Command::Render(a) => commands::render::run(a, diag, out),
+        Command::Rectify(a) => commands::rectify::run(a, diag, out),
+        Command::Miqp(a) => commands::miqp::run(a, diag, out),
+        Command::Symmetrize(a) => commands::symmetrize::run(a, diag, out),
     }
 }
 

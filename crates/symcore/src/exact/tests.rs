@@ -83,7 +83,11 @@ fn planted_polar(rng: &mut Rng, k: usize, mirror: bool) -> Vec<(f64, f64)> {
             }
             dom = pts;
         } else {
-            let m = if k == 1 { 4 + rng.below(3) } else { 2 + rng.below(3) };
+            let m = if k == 1 {
+                4 + rng.below(3)
+            } else {
+                2 + rng.below(3)
+            };
             let radii = separated(rng, m, 0.35, 1.0, 0.04);
             let angles = separated(rng, m, 0.02 * sector, 0.98 * sector, 0.08 * sector);
             // A mirror needs all angles congruent mod sector/2: keep them away from that.
@@ -147,7 +151,10 @@ fn name(k: usize, mirror: bool) -> String {
 }
 
 fn polar_to_xy(polar: &[(f64, f64)]) -> Vec<DVec2> {
-    polar.iter().map(|&(a, r)| DVec2::from_angle(a) * r).collect()
+    polar
+        .iter()
+        .map(|&(a, r)| DVec2::from_angle(a) * r)
+        .collect()
 }
 
 /// Checks the operations against the brute-force geometric meaning of each one.
@@ -156,17 +163,22 @@ fn check_operations(points: &[DVec2], r: &ExactResult) {
     for op in &r.operations {
         let map = match op.kind {
             OperationKind::Rotation => crate::geometry::rotate_about(c, op.angle_deg.to_radians()),
-            OperationKind::Reflection => {
-                crate::geometry::reflect_across_line(c, DVec2::new(op.direction[0], op.direction[1]))
-                    .unwrap()
-            }
+            OperationKind::Reflection => crate::geometry::reflect_across_line(
+                c,
+                DVec2::new(op.direction[0], op.direction[1]),
+            )
+            .unwrap(),
         };
         let mut seen = vec![false; points.len()];
         for (i, &p) in points.iter().enumerate() {
             let j = op.permutation[i];
             assert!(!std::mem::replace(&mut seen[j], true), "not a bijection");
             let d = map.transform_point2(p).distance(points[j]);
-            assert!(d <= r.tolerance.abs * (1.0 + 1e-9), "{d} > {}", r.tolerance.abs);
+            assert!(
+                d <= r.tolerance.abs * (1.0 + 1e-9),
+                "{d} > {}",
+                r.tolerance.abs
+            );
             assert!(d <= op.max_residual + 1e-12);
         }
         assert!(op.max_residual <= r.residual_bound + 1e-12);
@@ -185,7 +197,12 @@ fn planted_polygons_give_exactly_their_group() {
         let pts = place(&mut rng, &polar_to_xy(&polar));
         let shape = Shape::polygon(pts.clone());
         let r = detect_shape(&shape, &opts).unwrap();
-        assert_eq!(r.group.name, name(k, mirror), "seed {seed}: {} vertices", pts.len());
+        assert_eq!(
+            r.group.name,
+            name(k, mirror),
+            "seed {seed}: {} vertices",
+            pts.len()
+        );
         assert_eq!(r.group.order, if mirror { 2 * k } else { k });
         assert_eq!(r.operations.len(), r.group.order - 1);
         if seed % 10 == 0 {
@@ -221,7 +238,9 @@ fn planted_polygons_perturbed_by_one_percent_are_c1() {
 fn regular_polygons_up_to_1000_are_dihedral() {
     let opts = ExactOptions::default();
     let mut rng = Rng(5);
-    let sizes: Vec<usize> = (3..=40).chain([64, 97, 120, 360, 500, 720, 997, 1000]).collect();
+    let sizes: Vec<usize> = (3..=40)
+        .chain([64, 97, 120, 360, 500, 720, 997, 1000])
+        .collect();
     for n in sizes {
         let polar: Vec<(f64, f64)> = (0..n).map(|i| (TAU * i as f64 / n as f64, 1.0)).collect();
         let pts = place(&mut rng, &polar_to_xy(&polar));
@@ -237,13 +256,26 @@ fn regular_polygons_up_to_1000_are_dihedral() {
 #[test]
 fn rectangles_parallelograms_and_stars() {
     let opts = ExactOptions::default();
-    let poly = |v: &[(f64, f64)]| Shape::polygon(v.iter().map(|&(x, y)| DVec2::new(x, y)).collect());
+    let poly =
+        |v: &[(f64, f64)]| Shape::polygon(v.iter().map(|&(x, y)| DVec2::new(x, y)).collect());
     let g = |s: &Shape| detect_shape(s, &opts).unwrap().group.name;
-    assert_eq!(g(&poly(&[(0.0, 0.0), (3.0, 0.0), (3.0, 1.0), (0.0, 1.0)])), "D2");
-    assert_eq!(g(&poly(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)])), "D4");
-    assert_eq!(g(&poly(&[(0.0, 0.0), (3.0, 0.0), (4.0, 1.0), (1.0, 1.0)])), "C2");
+    assert_eq!(
+        g(&poly(&[(0.0, 0.0), (3.0, 0.0), (3.0, 1.0), (0.0, 1.0)])),
+        "D2"
+    );
+    assert_eq!(
+        g(&poly(&[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)])),
+        "D4"
+    );
+    assert_eq!(
+        g(&poly(&[(0.0, 0.0), (3.0, 0.0), (4.0, 1.0), (1.0, 1.0)])),
+        "C2"
+    );
     // rhombus: D2 with axes through vertices
-    assert_eq!(g(&poly(&[(0.0, -1.0), (2.0, 0.0), (0.0, 1.0), (-2.0, 0.0)])), "D2");
+    assert_eq!(
+        g(&poly(&[(0.0, -1.0), (2.0, 0.0), (0.0, 1.0), (-2.0, 0.0)])),
+        "D2"
+    );
     // isosceles trapezoid: D1 with the axis through edge midpoints
     let trap = poly(&[(0.0, 0.0), (4.0, 0.0), (3.0, 1.0), (1.0, 1.0)]);
     let r = detect_shape(&trap, &opts).unwrap();
@@ -288,13 +320,31 @@ fn tolerance_finds_six_digits_and_rejects_one_percent() {
         })
         .collect();
     let opts = ExactOptions::default();
-    assert_eq!(detect_shape(&Shape::polygon(pts.clone()), &opts).unwrap().group.name, "D7");
+    assert_eq!(
+        detect_shape(&Shape::polygon(pts.clone()), &opts)
+            .unwrap()
+            .group
+            .name,
+        "D7"
+    );
     let mut bent = pts.clone();
     bent[3] += DVec2::new(0.1, 0.0); // 1 % of the radius
-    assert_eq!(detect_shape(&Shape::polygon(bent.clone()), &opts).unwrap().group.name, "C1");
+    assert_eq!(
+        detect_shape(&Shape::polygon(bent.clone()), &opts)
+            .unwrap()
+            .group
+            .name,
+        "C1"
+    );
     // A 5 % tolerance swallows the 1 % bend.
     let loose = ExactOptions::with_eps(0.05);
-    assert_eq!(detect_shape(&Shape::polygon(bent), &loose).unwrap().group.name, "D7");
+    assert_eq!(
+        detect_shape(&Shape::polygon(bent), &loose)
+            .unwrap()
+            .group
+            .name,
+        "D7"
+    );
     // Moved radially, vertex 3 keeps its own mirror: D1, with the axis through vertex 3.
     let c = DVec2::new(300.0, -200.0);
     let mut radial = pts.clone();
@@ -310,34 +360,51 @@ fn bad_input_is_a_typed_error() {
     let nan = Shape::polygon(vec![DVec2::ZERO, DVec2::X, DVec2::new(f64::NAN, 1.0)]);
     assert!(matches!(
         detect_shape(&nan, &opts),
-        Err(Error::Geometry(GeometryError::NonFinite { ring: 0, vertex: 2 }))
+        Err(Error::Geometry(GeometryError::NonFinite {
+            ring: 0,
+            vertex: 2
+        }))
     ));
     let two = Shape::polygon(vec![DVec2::ZERO, DVec2::X]);
     assert!(matches!(
         detect_shape(&two, &opts),
         Err(Error::Geometry(GeometryError::TooFewVertices { .. }))
     ));
-    assert!(matches!(detect_shape(&Shape::default(), &opts), Err(Error::Geometry(_))));
+    assert!(matches!(
+        detect_shape(&Shape::default(), &opts),
+        Err(Error::Geometry(_))
+    ));
     let same = [DVec2::ONE; 4];
     assert!(matches!(
         detect_points_2d(&same, &opts),
         Err(Error::Geometry(GeometryError::ZeroExtent))
     ));
     assert!(matches!(
-        detect_points_2d(&[DVec2::ONE, DVec2::new(f64::INFINITY, 0.0), DVec2::ZERO], &opts),
+        detect_points_2d(
+            &[DVec2::ONE, DVec2::new(f64::INFINITY, 0.0), DVec2::ZERO],
+            &opts
+        ),
         Err(Error::Geometry(GeometryError::NonFinite { vertex: 1, .. }))
     ));
     assert!(matches!(
         detect_points_2d(&[DVec2::ONE, DVec2::ZERO], &opts),
-        Err(Error::Geometry(GeometryError::TooFewVertices { count: 2, .. }))
+        Err(Error::Geometry(GeometryError::TooFewVertices {
+            count: 2,
+            ..
+        }))
     ));
     let square = Shape::polygon(vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y]);
     for eps in [0.0, -1.0, 1.0, 2.0, f64::NAN, f64::INFINITY] {
         let e = detect_shape(&square, &ExactOptions::with_eps(eps)).unwrap_err();
-        assert!(matches!(e, Error::Option(OptionError { name: "eps", .. })), "{eps}");
+        assert!(
+            matches!(e, Error::Option(OptionError { name: "eps", .. })),
+            "{eps}"
+        );
     }
-    let mut o = ExactOptions::default();
-    o.angle_tol_deg = f64::NAN;
+    let o = ExactOptions {
+        angle_tol_deg: f64::NAN,
+        ..ExactOptions::default()
+    };
     assert!(detect_shape(&square, &o).is_err());
     let pts = [DVec3::X, DVec3::Y, DVec3::Z];
     for dir in [DVec3::ZERO, DVec3::new(f64::NAN, 0.0, 1.0)] {
@@ -353,14 +420,29 @@ fn bad_input_is_a_typed_error() {
 
 #[test]
 fn listing_is_capped_but_the_group_is_whole() {
-    let pts: Vec<DVec2> = (0..200).map(|i| DVec2::from_angle(TAU * i as f64 / 200.0)).collect();
-    let mut opts = ExactOptions::default();
-    opts.max_listed_operations = 3;
+    let pts: Vec<DVec2> = (0..200)
+        .map(|i| DVec2::from_angle(TAU * i as f64 / 200.0))
+        .collect();
+    let opts = ExactOptions {
+        max_listed_operations: 3,
+        ..ExactOptions::default()
+    };
     let r = detect_shape(&Shape::polygon(pts.clone()), &opts).unwrap();
-    assert_eq!((r.group.order, r.operations_total, r.operations.len()), (400, 399, 3));
+    assert_eq!(
+        (r.group.order, r.operations_total, r.operations.len()),
+        (400, 399, 3)
+    );
     // the generators are kept: the 1.8° rotation and a mirror
-    assert!(r.operations.iter().any(|o| o.kind == OperationKind::Rotation && (o.angle_deg - 1.8).abs() < 1e-9));
-    assert!(r.operations.iter().any(|o| o.kind == OperationKind::Reflection));
+    assert!(
+        r.operations
+            .iter()
+            .any(|o| o.kind == OperationKind::Rotation && (o.angle_deg - 1.8).abs() < 1e-9)
+    );
+    assert!(
+        r.operations
+            .iter()
+            .any(|o| o.kind == OperationKind::Reflection)
+    );
     check_operations(&pts, &r);
 }
 
@@ -372,8 +454,9 @@ fn planted_points(rng: &mut Rng, k: usize, mirror: bool, centre: bool) -> Vec<DV
     let mut pts = Vec::new();
     for (o, &r) in radii.iter().enumerate() {
         // Orbit 0 of a C_k set is chiral (two points per sector); the others random.
-        // (a = sector/4 would make a mirrored orbit a regular 2k-gon)
-        let a = rng.range(0.06, 0.2) * sector;
+        // (a = sector/4 would make a mirrored orbit a regular 2k-gon, and a = 0.2·sector
+        // would give the chiral orbit's two 10-gons a common mirror)
+        let a = rng.range(0.06, 0.16) * sector;
         for j in 0..k {
             let base = sector * j as f64;
             if mirror {
@@ -416,8 +499,17 @@ fn planted_point_sets_give_exactly_their_group() {
         shuffle(&mut rng, &mut placed);
         pts = placed;
         let r = detect_points_2d(&pts, &opts).unwrap();
-        let expect = if k == 1 && !mirror && pts.len() < 3 { "C1".into() } else { name(k, mirror) };
-        assert_eq!(r.group.name, expect, "seed {seed} k {k} centre {centre} n {}", pts.len());
+        let expect = if k == 1 && !mirror && pts.len() < 3 {
+            "C1".into()
+        } else {
+            name(k, mirror)
+        };
+        assert_eq!(
+            r.group.name,
+            expect,
+            "seed {seed} k {k} centre {centre} n {}",
+            pts.len()
+        );
         if seed % 10 == 0 {
             check_operations(&pts, &r);
         }
@@ -428,7 +520,11 @@ fn planted_point_sets_give_exactly_their_group() {
                 .iter()
                 .map(|&p| p + DVec2::from_angle(rng.range(0.0, TAU)) * 0.01 * radius)
                 .collect();
-            assert_eq!(detect_points_2d(&bent, &opts).unwrap().group.name, "C1", "seed {seed}");
+            assert_eq!(
+                detect_points_2d(&bent, &opts).unwrap().group.name,
+                "C1",
+                "seed {seed}"
+            );
         }
     }
 }
@@ -485,7 +581,10 @@ fn multi_ring_shapes_map_rings_to_rings() {
         ])
     };
     let r = detect_shape(&facade(0.0), &opts).unwrap();
-    assert_eq!((r.algorithm, r.group.name.as_str()), (Algorithm::MultiRing, "D1"));
+    assert_eq!(
+        (r.algorithm, r.group.name.as_str()),
+        (Algorithm::MultiRing, "D1")
+    );
     // the mirror maps the left window (ring 2, vertices 8..12) onto the right one (12..16)
     assert!((8..12).all(|v| (12..16).contains(&r.operations[0].permutation[v])));
     // one window moved: the mirror breaks → C1
@@ -493,7 +592,11 @@ fn multi_ring_shapes_map_rings_to_rings() {
     // Four congruent triangles around the centre, each starting at a different vertex,
     // plus a square hole: C4 (the petals are chiral).
     let petal = |j: usize, start: usize| {
-        let base = [DVec2::new(2.0, 0.0), DVec2::new(3.0, 0.2), DVec2::new(2.5, 1.0)];
+        let base = [
+            DVec2::new(2.0, 0.0),
+            DVec2::new(3.0, 0.2),
+            DVec2::new(2.5, 1.0),
+        ];
         let mut v: Vec<DVec2> = base
             .iter()
             .map(|&p| DVec2::from_angle(TAU * j as f64 / 4.0).rotate(p))
@@ -508,7 +611,11 @@ fn multi_ring_shapes_map_rings_to_rings() {
     // Vertex sets that agree but edges that do not: a square whose two rings join
     // the same four corners differently is not symmetric under the quarter turn.
     let zig = Shape::new(vec![
-        Ring::open(vec![DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0), DVec2::new(-1.0, 0.0)]),
+        Ring::open(vec![
+            DVec2::new(1.0, 0.0),
+            DVec2::new(0.0, 1.0),
+            DVec2::new(-1.0, 0.0),
+        ]),
         Ring::open(vec![DVec2::new(0.0, -1.0), DVec2::new(0.3, -0.3)]),
     ]);
     let r = detect_shape(&zig, &opts).unwrap();
@@ -529,7 +636,7 @@ fn planted_axial_3d_groups() {
         let radii = separated(&mut rng, layers, 0.3, 1.0, 0.05);
         for (l, &r) in radii.iter().enumerate() {
             let z = rng.range(-1.0, 1.0);
-            let a = rng.range(0.06, 0.2) * sector;
+            let a = rng.range(0.06, 0.16) * sector;
             for j in 0..k {
                 let base = sector * j as f64;
                 local.push(DVec3::new(r * (base + a).cos(), r * (base + a).sin(), z));
@@ -553,7 +660,11 @@ fn planted_axial_3d_groups() {
             rng.range(0.0, PI),
             rng.range(0.0, TAU),
         );
-        let shift = DVec3::new(rng.range(-3.0, 3.0), rng.range(-3.0, 3.0), rng.range(-3.0, 3.0));
+        let shift = DVec3::new(
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+            rng.range(-3.0, 3.0),
+        );
         let r6 = |v: DVec3| DVec3::new(sig6(v.x), sig6(v.y), sig6(v.z));
         let mut world: Vec<DVec3> = local.iter().map(|&p| r6(q * p + shift)).collect();
         shuffle(&mut rng, &mut world);
@@ -611,7 +722,13 @@ fn certificates_of_given_mirrors() {
         assert_eq!(cert.permutation, op.permutation);
         assert!(cert.max_residual <= r.tolerance.abs);
         // the same line turned by 3° is no mirror
-        let bad = certify_mirror(&shape, c, DVec2::from_angle(0.05).rotate(d), r.tolerance.abs).unwrap();
+        let bad = certify_mirror(
+            &shape,
+            c,
+            DVec2::from_angle(0.05).rotate(d),
+            r.tolerance.abs,
+        )
+        .unwrap();
         assert!(!bad.holds);
     }
     // points mirror but edges do not: the two diagonals of a square as polylines vs a Z
@@ -622,14 +739,29 @@ fn certificates_of_given_mirrors() {
         DVec2::new(1.0, -1.0),
     ])]);
     let cert = certify_mirror(&z, DVec2::ZERO, DVec2::Y, 1e-9).unwrap();
-    assert!(!cert.holds, "the Z is not mirror-symmetric about the y axis");
-    assert!(certify_mirror(&z, DVec2::ZERO, DVec2::new(1.0, 0.0), 1e-9).unwrap().holds == false);
-    assert!(detect_shape(&z, &ExactOptions::default()).unwrap().group.name == "C2");
+    assert!(
+        !cert.holds,
+        "the Z is not mirror-symmetric about the y axis"
+    );
+    assert!(
+        !certify_mirror(&z, DVec2::ZERO, DVec2::new(1.0, 0.0), 1e-9)
+            .unwrap()
+            .holds
+    );
+    assert!(
+        detect_shape(&z, &ExactOptions::default())
+            .unwrap()
+            .group
+            .name
+            == "C2"
+    );
 }
 
 #[test]
 fn results_are_deterministic_and_serialise() {
-    let pts: Vec<DVec2> = (0..5).map(|i| DVec2::from_angle(TAU * i as f64 / 5.0)).collect();
+    let pts: Vec<DVec2> = (0..5)
+        .map(|i| DVec2::from_angle(TAU * i as f64 / 5.0))
+        .collect();
     let a = detect_shape(&Shape::polygon(pts.clone()), &ExactOptions::default()).unwrap();
     let b = detect_shape(&Shape::polygon(pts), &ExactOptions::default()).unwrap();
     assert_eq!(a, b);
@@ -640,4 +772,257 @@ fn results_are_deterministic_and_serialise() {
     assert!((json["operations"][0]["angle_deg"].as_f64().unwrap() - 72.0).abs() < 1e-9);
     assert_eq!(json["operations"][4]["type"], "reflection");
     assert!(json["tolerance"]["abs"].as_f64().unwrap() > 0.0);
+}
+
+/// Brute-force oracle: the least-squares orthogonal map about the vertex mean that sends
+/// every `a[i]` to `b[σ(i)]` (`det = +1` rotation, `-1` reflection), and its largest miss.
+fn fitted_residual(points: &[DVec2], sigma: &[usize], reflect: bool) -> f64 {
+    let c = points.iter().copied().sum::<DVec2>() / points.len() as f64;
+    let (mut s1, mut s2) = (0.0, 0.0);
+    for (i, &j) in sigma.iter().enumerate() {
+        let (a, b) = (points[i] - c, points[j] - c);
+        if reflect {
+            s1 += a.x * b.x - a.y * b.y;
+            s2 += a.y * b.x + a.x * b.y;
+        } else {
+            s1 += a.dot(b);
+            s2 += a.perp_dot(b);
+        }
+    }
+    let t = s2.atan2(s1);
+    let (sn, cs) = t.sin_cos();
+    let g = |a: DVec2| {
+        if reflect {
+            DVec2::new(cs * a.x + sn * a.y, sn * a.x - cs * a.y)
+        } else {
+            DVec2::new(cs * a.x - sn * a.y, sn * a.x + cs * a.y)
+        }
+    };
+    sigma
+        .iter()
+        .enumerate()
+        .map(|(i, &j)| g(points[i] - c).distance(points[j] - c))
+        .fold(0.0, f64::max)
+}
+
+/// `(rotations incl. identity, reflections)` among the correspondences, by brute force.
+fn brute_counts(points: &[DVec2], sigmas: &[Vec<usize>], tol: f64) -> (usize, usize) {
+    let mut rot = 0;
+    let mut refl = 0;
+    for s in sigmas {
+        if fitted_residual(points, s, false) <= tol {
+            rot += 1;
+        }
+        if fitted_residual(points, s, true) <= tol {
+            refl += 1;
+        }
+    }
+    (rot, refl)
+}
+
+fn brute_name((rot, refl): (usize, usize)) -> String {
+    assert!(
+        refl == 0 || refl == rot,
+        "not a dihedral count: {rot} rotations, {refl} mirrors"
+    );
+    name(rot, refl > 0)
+}
+
+#[test]
+fn small_polygons_match_brute_force_over_dihedral_relabelings() {
+    let opts = ExactOptions::default();
+    let mut rng = Rng(77);
+    let mut symmetric = 0;
+    for seed in 0..600 {
+        let xy = match seed % 3 {
+            // planted C_k / D_k
+            0 => {
+                let (k, mirror) = (1 + rng.below(6), rng.below(2) == 1);
+                polar_to_xy(&planted_polar(&mut rng, k, mirror))
+            }
+            // planted, then 1 % noise (breaks everything)
+            1 => {
+                let (k, mirror) = (1 + rng.below(6), rng.below(2) == 1);
+                let mut xy = polar_to_xy(&planted_polar(&mut rng, k, mirror));
+                for p in &mut xy {
+                    *p += DVec2::from_angle(rng.range(0.0, TAU)) * 0.01;
+                }
+                xy
+            }
+            // a random star-shaped polygon
+            _ => {
+                let n = 3 + rng.below(8);
+                let mut a: Vec<f64> = (0..n).map(|_| rng.range(0.0, TAU)).collect();
+                a.sort_by(f64::total_cmp);
+                a.iter()
+                    .map(|&t| DVec2::from_angle(t) * rng.range(0.3, 1.0))
+                    .collect()
+            }
+        };
+        if xy.len() > 40 {
+            continue;
+        }
+        let pts = place(&mut rng, &xy);
+        let n = pts.len();
+        let r = detect_shape(&Shape::polygon(pts.clone()), &opts).unwrap();
+        // All 2n relabelings that keep the cycle: i → i + s and i → s − i.
+        let shifts: Vec<Vec<usize>> = (0..n)
+            .map(|s| (0..n).map(|i| (i + s) % n).collect())
+            .collect();
+        let flips: Vec<Vec<usize>> = (0..n)
+            .map(|s| (0..n).map(|i| (s + n - i) % n).collect())
+            .collect();
+        let tol = r.tolerance.abs;
+        let rot = brute_counts(&pts, &shifts, tol).0;
+        let refl = brute_counts(&pts, &flips, tol).1;
+        assert_eq!(
+            r.group.name,
+            brute_name((rot, refl)),
+            "seed {seed}, {n} vertices"
+        );
+        check_operations(&pts, &r);
+        symmetric += usize::from(r.group.order > 1);
+    }
+    assert!(symmetric > 120, "{symmetric}");
+}
+
+/// Every permutation of `0..n` (Heap's algorithm).
+fn permutations(n: usize) -> Vec<Vec<usize>> {
+    let mut p: Vec<usize> = (0..n).collect();
+    let mut c = vec![0; n];
+    let mut out = vec![p.clone()];
+    let mut i = 1;
+    while i < n {
+        if c[i] < i {
+            p.swap(if i % 2 == 0 { 0 } else { c[i] }, i);
+            out.push(p.clone());
+            c[i] += 1;
+            i = 1;
+        } else {
+            c[i] = 0;
+            i += 1;
+        }
+    }
+    out
+}
+
+#[test]
+fn small_point_sets_match_brute_force_over_all_permutations() {
+    let opts = ExactOptions::default();
+    let perms: Vec<Vec<Vec<usize>>> = (0..=7).map(permutations).collect();
+    let mut rng = Rng(4242);
+    let mut symmetric = 0;
+    let mut tried = 0;
+    while tried < 150 {
+        let seed = tried;
+        let raw = match seed % 3 {
+            0 => {
+                let (k, mirror, centre) = (1 + rng.below(6), rng.below(2) == 1, rng.below(2) == 1);
+                planted_points(&mut rng, k, mirror, centre)
+            }
+            1 => {
+                // a regular k-gon, one point pushed off by 2 % (or not), maybe the centre
+                let k = 3 + rng.below(4);
+                let mut v: Vec<DVec2> = (0..k)
+                    .map(|i| DVec2::from_angle(TAU * i as f64 / k as f64))
+                    .collect();
+                if rng.below(2) == 1 {
+                    v[0] *= 1.02;
+                }
+                if rng.below(2) == 1 {
+                    v.push(DVec2::ZERO);
+                }
+                v
+            }
+            _ => (0..3 + rng.below(5))
+                .map(|_| DVec2::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)))
+                .collect(),
+        };
+        if raw.len() < 3 || raw.len() > 7 {
+            continue;
+        }
+        tried += 1;
+        let mut pts = place(&mut rng, &raw);
+        shuffle(&mut rng, &mut pts);
+        let r = detect_points_2d(&pts, &opts).unwrap();
+        let counts = brute_counts(&pts, &perms[pts.len()], r.tolerance.abs);
+        assert_eq!(r.group.name, brute_name(counts), "seed {seed}: {pts:?}");
+        check_operations(&pts, &r);
+        symmetric += usize::from(r.group.order > 1);
+    }
+    assert!(symmetric > 50, "{symmetric}");
+}
+
+/// The planar sets of `../shared/data/pointsets` (noisy, 1 % of an edge): at the README's
+/// tolerance (`eps`, an absolute length) each has its known group; at the default
+/// (10⁻³ of the radius) the noise breaks every symmetry.
+#[test]
+fn shared_planar_point_sets_have_their_known_groups() {
+    let dir = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/data/pointsets"
+    );
+    let mut seen = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let file = path.file_name().unwrap().to_string_lossy().to_string();
+        if !file.ends_with("_2d.json") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let meta: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let cloud =
+            crate::formats::read_points(&text, crate::formats::Format::from_path(&file).unwrap())
+                .unwrap();
+        let pts = cloud.points_2d();
+        let full = meta["expected"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|e| e["points"].as_u64() == Some(pts.len() as u64))
+            .unwrap();
+        let order = full["symmetries"].as_u64().unwrap() as usize;
+        let g3 = full["point_group_3d"].as_str().unwrap();
+        // The 3-D point group of a planar set → its planar group.
+        let expect = match g3 {
+            "C2v" => "D1".to_string(),
+            "Cs" => "C1".to_string(),
+            _ if g3.starts_with('D') && g3.ends_with('h') => format!("D{}", &g3[1..g3.len() - 1]),
+            _ if g3.starts_with('C') && g3.ends_with('h') => format!("C{}", &g3[1..g3.len() - 1]),
+            _ => panic!("{file}: unexpected group {g3}"),
+        };
+        let radius = min_enclosing_circle(&pts).unwrap().radius;
+        let eps = meta["eps"].as_f64().unwrap() / radius;
+        let r = detect_points_2d(&pts, &ExactOptions::with_eps(eps)).unwrap();
+        assert_eq!(
+            (r.group.name.as_str(), r.group.order),
+            (expect.as_str(), order),
+            "{file}"
+        );
+        check_operations(&pts, &r);
+        let r = detect_points_2d(&pts, &ExactOptions::default()).unwrap();
+        assert_eq!(r.group.name, "C1", "{file} at the default tolerance");
+        seen += 1;
+    }
+    assert_eq!(seen, 8);
+}
+
+/// The paper's shapes are only approximately symmetric: C1 at the default tolerance.
+#[test]
+fn paper_shapes_are_c1_at_the_default_tolerance() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/paper");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().and_then(|e| e.to_str()) != Some("obj") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let raw = crate::formats::obj::read(&text).unwrap();
+        let (shape, _) = crate::validate::validate(&raw).unwrap();
+        let r = detect_shape(&shape, &ExactOptions::default()).unwrap();
+        assert_eq!(r.group.name, "C1", "{}", path.display());
+        seen += 1;
+    }
+    assert!(seen >= 10, "{seen}");
 }
