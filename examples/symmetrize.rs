@@ -64,7 +64,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("per-angle unbiased residuals: {}", best.join(" "));
 
     // 4. Write the symmetrized shape (same rings and vertex numbering as the input).
-    std::fs::write(&output, formats::write_shape(&out.shape, Format::from_path(&output)?))?;
+    std::fs::write(
+        &output,
+        formats::write_shape(&out.shape, Format::from_path(&output)?),
+    )?;
     println!("wrote {output}");
     Ok(())
 }

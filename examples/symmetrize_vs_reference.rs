@@ -27,7 +27,11 @@ pub fn planted(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
     let half: Vec<DVec2> = (0..=h)
         .map(|k| {
             let phi = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / h as f64;
-            let r = if k == 0 || k == h { 1.0 } else { rng.random_range(0.6..1.0) };
+            let r = if k == 0 || k == h {
+                1.0
+            } else {
+                rng.random_range(0.6..1.0)
+            };
             r * DVec2::new(phi.cos(), phi.sin())
         })
         .collect();
@@ -56,7 +60,10 @@ fn main() {
     let mut refs: BTreeMap<(String, i64), Ref> = BTreeMap::new();
     for line in text.lines().filter(|l| !l.trim().is_empty()) {
         let r: serde_json::Value = serde_json::from_str(line).unwrap();
-        let key = (r["shape"].as_str().unwrap().to_string(), r["theta_deg"].as_i64().unwrap());
+        let key = (
+            r["shape"].as_str().unwrap().to_string(),
+            r["theta_deg"].as_i64().unwrap(),
+        );
         let e = refs.entry(key).or_default();
         let (status, t) = (r["status"].as_str().unwrap(), r["wall_s"].as_f64().unwrap());
         match (r["solver"].as_str().unwrap(), status) {
@@ -68,9 +75,14 @@ fn main() {
     }
     let mut shapes: Vec<String> = refs.keys().map(|k| k.0.clone()).collect();
     shapes.dedup();
-    println!("| shape | edges | sweep (18 angles), ms | all optimal | Gurobi solved | min / median ratio vs Gurobi | SCIP total, s | ratio vs SCIP (sum) |");
+    println!(
+        "| shape | edges | sweep (18 angles), ms | all optimal | Gurobi solved | min / median ratio vs Gurobi | SCIP total, s | ratio vs SCIP (sum) |"
+    );
     println!("|---|---|---|---|---|---|---|---|");
-    let single = Settings { threads: Some(1), ..Settings::paper() };
+    let single = Settings {
+        threads: Some(1),
+        ..Settings::paper()
+    };
     for name in &shapes {
         if name == "gear192" {
             continue;
@@ -113,7 +125,10 @@ fn main() {
         );
     }
     let gear = load(&format!("{SHARED}anchors/miqp/gear192.obj"));
-    let s = Settings { axis: AxisMode::Angle { angle_deg: 0.0 }, ..single.clone() };
+    let s = Settings {
+        axis: AxisMode::Angle { angle_deg: 0.0 },
+        ..single.clone()
+    };
     let out = symmetrize(&gear, &s).unwrap();
     let a = &out.report.per_angle[0];
     println!(
@@ -124,13 +139,22 @@ fn main() {
     println!("|---|---|---|---|---|---|");
     for h in [25, 50, 100, 250, 500] {
         let shape = planted(h, 7, 0.0, 0.5);
-        let s = Settings { axis: AxisMode::Angle { angle_deg: 0.0 }, threads: Some(1), ..Settings::default() };
+        let s = Settings {
+            axis: AxisMode::Angle { angle_deg: 0.0 },
+            threads: Some(1),
+            ..Settings::default()
+        };
         let out = symmetrize(&shape, &s).unwrap();
         let r = &out.report;
         let a = &r.per_angle[0];
         println!(
             "| {} | {} | {:?} | {:.1e} | {} | {:.1} |",
-            2 * h, a.candidates, a.status, r.gap, a.nodes, a.time_ms
+            2 * h,
+            a.candidates,
+            a.status,
+            r.gap,
+            a.nodes,
+            a.time_ms
         );
     }
 }

@@ -11,20 +11,6 @@ use symcore::symmetrize::{
 };
 
 const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
-const SHAPES: [&str; 12] = [
-    "Great_bell",
-    "bird",
-    "building",
-    "building_2_windows",
-    "butterfly",
-    "church",
-    "design1",
-    "leaves",
-    "self_intersection",
-    "sofa",
-    "tower",
-    "tree",
-];
 
 /// Shared shapes whose default sweep is proven optimal in a few seconds in debug builds.
 const FAST: [&str; 5] = ["bird", "butterfly", "church", "tower", "self_intersection"];
@@ -57,10 +43,7 @@ fn planted(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
         .into_iter()
         .map(|p| {
             let q = DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
-            let n = DVec2::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-            );
+            let n = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
             40.0 * q + DVec2::new(7.0, -3.0) + noise * n
         })
         .collect();
@@ -110,7 +93,13 @@ fn selected_pairs_are_symmetric_to_1e_9() {
             .radius;
         assert_pairs_symmetric(name, &out, 1e-9 * radius.max(1.0));
         // Pairs and unpaired edges partition the edges.
-        let mut all: Vec<usize> = r.pairs.iter().flatten().copied().chain(r.unpaired.clone()).collect();
+        let mut all: Vec<usize> = r
+            .pairs
+            .iter()
+            .flatten()
+            .copied()
+            .chain(r.unpaired.clone())
+            .collect();
         all.sort_unstable();
         assert_eq!(all, (0..shape.edge_count()).collect::<Vec<_>>(), "{name}");
         assert!(r.bound <= r.objective + 1e-9 * r.objective.abs());
@@ -124,7 +113,11 @@ fn symmetric_input_is_a_fixed_point() {
         let shape = planted(6, seed, alpha_deg.to_radians(), 0.0);
         let out = symmetrize(&shape, &Settings::default()).unwrap();
         let r = &out.report;
-        assert!(axis_diff(r.axis.angle_deg, alpha_deg) < 1e-6, "{alpha_deg}: {}", r.axis.angle_deg);
+        assert!(
+            axis_diff(r.axis.angle_deg, alpha_deg) < 1e-6,
+            "{alpha_deg}: {}",
+            r.axis.angle_deg
+        );
         let want: Vec<[usize; 2]> = (0..6).map(|k| [k, 11 - k]).collect();
         assert_eq!(r.pairs, want, "every edge pairs with its mirror");
         assert!(r.unpaired.is_empty());
@@ -185,7 +178,11 @@ fn unbiased_ranking_finds_the_axis_the_paper_misses() {
     for name in ["butterfly", "bird"] {
         let shape = load(name);
         let paper = symmetrize(&shape, &Settings::paper()).unwrap();
-        assert_eq!(paper.report.axis.angle_deg.round(), 80.0, "{name}: paper mode");
+        assert_eq!(
+            paper.report.axis.angle_deg.round(),
+            80.0,
+            "{name}: paper mode"
+        );
         let s = Settings {
             refine: false,
             ..Settings::default()
@@ -198,7 +195,15 @@ fn unbiased_ranking_finds_the_axis_the_paper_misses() {
             refine: false,
             ..Settings::paper()
         };
-        assert_eq!(symmetrize(&shape, &s).unwrap().report.axis.angle_deg.round(), 80.0);
+        assert_eq!(
+            symmetrize(&shape, &s)
+                .unwrap()
+                .report
+                .axis
+                .angle_deg
+                .round(),
+            80.0
+        );
     }
 }
 
@@ -268,9 +273,18 @@ fn dense_qp_path_gives_the_same_optimum() {
             )
             .unwrap()
             .report;
-            assert_eq!(dense.status, SolveStatus::Optimal, "seed {seed} {angle_deg}");
+            assert_eq!(
+                dense.status,
+                SolveStatus::Optimal,
+                "seed {seed} {angle_deg}"
+            );
             let rel = (oracle.objective - dense.objective).abs() / oracle.objective;
-            assert!(rel < 1e-6, "seed {seed} {angle_deg}: {} vs {}", oracle.objective, dense.objective);
+            assert!(
+                rel < 1e-6,
+                "seed {seed} {angle_deg}: {} vs {}",
+                oracle.objective,
+                dense.objective
+            );
             assert_eq!(oracle.pairs, dense.pairs, "seed {seed} {angle_deg}");
             checked += 1;
         }
@@ -301,23 +315,5 @@ fn refined_axis_follows_random_rotations() {
         let r = symmetrize(&shape, &Settings::default()).unwrap().report;
         let d = axis_diff(r.axis.angle_deg, alpha);
         assert!(d < 0.5, "planted {alpha}: off by {d:.3}°");
-    }
-}
-
-#[test]
-#[ignore]
-fn diag_timing() {
-    let names: Vec<String> = std::env::var("DIAG").unwrap().split(',').map(String::from).collect();
-    let paper = std::env::var("PAPER").is_ok();
-    for name in names {
-        let shape = load(&name);
-        for a in 0..18 {
-            let t = std::time::Instant::now();
-            let base = if paper { Settings::paper() } else { Settings::default() };
-            let s = Settings { axis: AxisMode::Angle { angle_deg: 10.0 * a as f64 }, node_limit: 100_000, ..base };
-            let out = symmetrize(&shape, &s).unwrap();
-            let p = &out.report.per_angle[0];
-            println!("{name:20} {a:2} {:.0} ms nodes={} cand={} sel={} {:?}", t.elapsed().as_secs_f64()*1e3, p.nodes, p.candidates, p.selected, p.status);
-        }
     }
 }

@@ -101,7 +101,11 @@ fn check(names: &[&str]) {
             match opt {
                 Some(v) => {
                     let rel = (r.objective - v).abs() / v.abs();
-                    assert!(rel <= 1e-6, "{key:?}: ours {} ref {v} (rel {rel:.2e})", r.objective);
+                    assert!(
+                        rel <= 1e-6,
+                        "{key:?}: ours {} ref {v} (rel {rel:.2e})",
+                        r.objective
+                    );
                     proven += 1;
                 }
                 None => {
@@ -116,7 +120,10 @@ fn check(names: &[&str]) {
         }
     }
     if full {
-        assert!(proven > 80 && beaten > 20, "{proven} proven, {beaten} bound-only");
+        assert!(
+            proven > 80 && beaten > 20,
+            "{proven} proven, {beaten} bound-only"
+        );
     } else {
         assert_eq!(proven + beaten, 18 * names.len());
         assert!(proven >= 70, "{proven} proven");

@@ -14,9 +14,8 @@ use super::hypotheses::Problem;
 use super::solve::{Solution, SolveLimits, SolveStatus};
 use crate::miqp::qp::{QpSolver, QpStatus, Row, WarmStart};
 use crate::miqp::{
-    BinaryLinear, BinaryModel, BranchHint, Candidate, Fixing, MiqpStatus, NodeBound,
-    NodeOutcome, NodeView, QpSettings, Relaxation, Sense, Settings as MiqpSettings,
-    solve_with,
+    BinaryLinear, BinaryModel, BranchHint, Candidate, Fixing, MiqpStatus, NodeBound, NodeOutcome,
+    NodeView, QpSettings, Relaxation, Sense, Settings as MiqpSettings, solve_with,
 };
 
 /// The dense-QP node relaxation of one axis's problem.
@@ -174,11 +173,13 @@ pub fn solve_dense(pr: &Problem, limits: &SolveLimits) -> Option<Solution> {
         c: vec![-pr.lambda; k],
         constraints,
     };
-    let mut settings = MiqpSettings::default();
-    settings.gap_abs = limits.abs_gap;
-    settings.gap_rel = limits.rel_gap;
-    settings.node_limit = Some(limits.node_limit);
-    settings.deadline = Some(limits.deadline);
+    let settings = MiqpSettings {
+        gap_abs: limits.abs_gap,
+        gap_rel: limits.rel_gap,
+        node_limit: Some(limits.node_limit),
+        deadline: Some(limits.deadline),
+        ..MiqpSettings::default()
+    };
     let res = solve_with(&model, &mut relax, &settings, None).ok()?;
     if !res.has_solution() || res.x.len() != 2 * pr.vertex_count() {
         return None;

@@ -164,13 +164,25 @@ impl Settings {
     /// Rejects absurd values, naming the option as the CLI spells it.
     pub fn validate(&self) -> Result<(), OptionError> {
         if !(self.lambda.is_finite() && self.lambda > 0.0) {
-            return Err(OptionError::new("--lambda", self.lambda, "must be a positive finite number"));
+            return Err(OptionError::new(
+                "--lambda",
+                self.lambda,
+                "must be a positive finite number",
+            ));
         }
         if !(self.step_deg.is_finite() && self.step_deg > 0.0 && self.step_deg <= 180.0) {
-            return Err(OptionError::new("--step", self.step_deg, "must be in (0, 180] degrees"));
+            return Err(OptionError::new(
+                "--step",
+                self.step_deg,
+                "must be in (0, 180] degrees",
+            ));
         }
         if self.step_deg < 0.01 {
-            return Err(OptionError::new("--step", self.step_deg, "at least 0.01° (at most 18,000 axes)"));
+            return Err(OptionError::new(
+                "--step",
+                self.step_deg,
+                "at least 0.01° (at most 18,000 axes)",
+            ));
         }
         if let Some(h) = self.hv_deg
             && !(h.is_finite() && (0.0..45.0).contains(&h))
@@ -178,26 +190,40 @@ impl Settings {
             return Err(OptionError::new("--hv", h, "must be in [0, 45) degrees"));
         }
         if !(self.reference_radius.is_finite() && self.reference_radius > 0.0) {
-            return Err(OptionError::new("reference_radius", self.reference_radius, "must be positive"));
+            return Err(OptionError::new(
+                "reference_radius",
+                self.reference_radius,
+                "must be positive",
+            ));
         }
         if let Some(t) = self.time_limit_s
             && !(t.is_finite() && t >= 0.0)
         {
-            return Err(OptionError::new("--time-limit", t, "must be a non-negative number of seconds"));
+            return Err(OptionError::new(
+                "--time-limit",
+                t,
+                "must be a non-negative number of seconds",
+            ));
         }
         if self.node_limit == 0 {
             return Err(OptionError::new("--node-limit", 0, "must be at least 1"));
         }
         if !(self.rel_gap.is_finite() && (0.0..1.0).contains(&self.rel_gap)) {
-            return Err(OptionError::new("rel_gap", self.rel_gap, "must be in [0, 1)"));
+            return Err(OptionError::new(
+                "rel_gap",
+                self.rel_gap,
+                "must be in [0, 1)",
+            ));
         }
         if self.threads == Some(0) {
             return Err(OptionError::new("--threads", 0, "must be at least 1"));
         }
         match self.axis {
-            AxisMode::Angle { angle_deg } if !angle_deg.is_finite() => {
-                Err(OptionError::new("--axis", angle_deg, "angle must be finite"))
-            }
+            AxisMode::Angle { angle_deg } if !angle_deg.is_finite() => Err(OptionError::new(
+                "--axis",
+                angle_deg,
+                "angle must be finite",
+            )),
             AxisMode::Line { point, direction }
                 if !(point.iter().chain(&direction).all(|v| v.is_finite())
                     && (direction[0] != 0.0 || direction[1] != 0.0)) =>

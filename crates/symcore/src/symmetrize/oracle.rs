@@ -271,7 +271,6 @@ pub struct NodeBound {
     pub branch: Option<usize>,
 }
 
-
 impl<'a> Oracle<'a> {
     /// The root state (nothing selected; H/V constraints applied).
     pub fn new(problem: &'a Problem) -> Self {
@@ -450,7 +449,11 @@ impl<'a> Oracle<'a> {
                     let g = self.gain[p];
                     if g > 0.0 {
                         let c = pr.candidates[p];
-                        let other = if c.edges[0] == e { c.edges[1] } else { c.edges[0] };
+                        let other = if c.edges[0] == e {
+                            c.edges[1]
+                        } else {
+                            c.edges[0]
+                        };
                         need = need.max(g - self.dual[other]);
                     }
                 }

@@ -84,7 +84,9 @@ struct Search<'a> {
 
 impl Search<'_> {
     fn tol(&self) -> f64 {
-        self.limits.abs_gap.max(self.limits.rel_gap * self.inc_val.abs())
+        self.limits
+            .abs_gap
+            .max(self.limits.rel_gap * self.inc_val.abs())
     }
 
     fn offer(&mut self) {
@@ -107,7 +109,7 @@ impl Search<'_> {
             let Some(p) = nb.branch else { break };
             if self.nodes >= self.limits.node_limit {
                 self.stop.get_or_insert(SolveStatus::NodeLimit);
-            } else if self.nodes % 64 == 0 && self.limits.deadline.expired() {
+            } else if self.nodes & 63 == 0 && self.limits.deadline.expired() {
                 self.stop.get_or_insert(SolveStatus::TimeLimit);
             }
             if self.stop.is_some() {
@@ -232,7 +234,11 @@ pub fn greedy(o: &mut Oracle<'_>, max_rounds: usize) {
 pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
     let mut start = Oracle::new(problem);
     // Local search re-solves from scratch per trial: only worth it on small problems.
-    let rounds = if problem.candidates.len() <= 200 { 3 } else { 0 };
+    let rounds = if problem.candidates.len() <= 200 {
+        3
+    } else {
+        0
+    };
     greedy(&mut start, rounds);
     let inc_sel = start.selection();
     let inc_val = start.value();

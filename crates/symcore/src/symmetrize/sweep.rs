@@ -11,13 +11,14 @@
 //!   MIQP is then re-solved at the refined axis (twice at most) and kept if it ranks at least
 //!   as well.
 
+use super::dense::solve_dense;
 use super::frame::Frame;
 use super::hypotheses::{Match, Problem, RingLayout, build_problem};
-use super::dense::solve_dense;
 use super::oracle::{Dsu, Oracle};
 use super::solve::{Solution, SolveLimits, SolveStatus, solve};
 use super::{
-    AngleResult, Axis, AxisMode, QpBackend, Quality, Residual, Settings, SymmetrizeReport, Symmetrized,
+    AngleResult, Axis, AxisMode, QpBackend, Quality, Residual, Settings, SymmetrizeReport,
+    Symmetrized,
 };
 use crate::clock::Deadline;
 use crate::error::{Error, GeometryError};
@@ -111,7 +112,11 @@ impl Ctx<'_> {
 }
 
 /// Maps `f` over `0..n` in parallel (rayon) or sequentially; the output order is `0..n`.
-fn map_indexed<T: Send>(n: usize, threads: Option<usize>, f: &(dyn Fn(usize) -> T + Sync)) -> Vec<T> {
+fn map_indexed<T: Send>(
+    n: usize,
+    threads: Option<usize>,
+    f: &(dyn Fn(usize) -> T + Sync),
+) -> Vec<T> {
     #[cfg(feature = "parallel")]
     {
         use rayon::prelude::*;
@@ -144,7 +149,7 @@ pub fn symmetrize_with_progress(
     let (clean, _warnings) = crate::validate::validate(shape)?;
     let pts: Vec<DVec2> = clean.vertices().collect();
     let circle = min_enclosing_circle(&pts).ok_or(GeometryError::Empty)?;
-    if !(circle.radius > 0.0) {
+    if circle.radius.is_nan() || circle.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
     let scale = if settings.paper {
@@ -240,13 +245,28 @@ pub fn symmetrize_with_progress(
         }
     }
     Ok(finish(
-        &clean, &pts, best, per_angle, status, refined, scale, settings, &run_clock, circle.radius,
+        &clean,
+        &pts,
+        best,
+        per_angle,
+        status,
+        refined,
+        scale,
+        settings,
+        &run_clock,
+        circle.radius,
     ))
 }
 
 /// Deformation energy of fixed `matches` as a function of the axis angle, minimised over
 /// the axis offset in closed form; returns the refined `(center, angle)`.
-fn refine_axis(pts: &[DVec2], w: &[f64], matches: &[Match], frame: Frame, step: f64) -> (DVec2, f64) {
+fn refine_axis(
+    pts: &[DVec2],
+    w: &[f64],
+    matches: &[Match],
+    frame: Frame,
+    step: f64,
+) -> (DVec2, f64) {
     let n = pts.len();
     let zeros = vec![0.0; n];
     let mut dx = Dsu::new(w, &zeros);
@@ -336,7 +356,11 @@ fn refine_axis(pts: &[DVec2], w: &[f64], matches: &[Match], frame: Frame, step: 
             f2 = energy(x2).0;
         }
     }
-    let theta = if f1.min(f2) < best.0 { 0.5 * (lo + hi) } else { best.1 };
+    let theta = if f1.min(f2) < best.0 {
+        0.5 * (lo + hi)
+    } else {
+        best.1
+    };
     let (_, c) = energy(theta);
     let (s, co) = theta.sin_cos();
     (frame.center + (c / frame.scale) * DVec2::new(co, s), theta)
@@ -369,10 +393,12 @@ fn finish(
         }
     }
     let out_pts: Vec<DVec2> = (0..pts.len())
-        .map(|v| match (touched[v], best.sol.x.get(v), best.sol.y.get(v)) {
-            (true, Some(&x), Some(&y)) => frame.from_frame(DVec2::new(x, y)),
-            _ => pts[v],
-        })
+        .map(
+            |v| match (touched[v], best.sol.x.get(v), best.sol.y.get(v)) {
+                (true, Some(&x), Some(&y)) => frame.from_frame(DVec2::new(x, y)),
+                _ => pts[v],
+            },
+        )
         .collect();
     let axis = Axis::new(frame.center, frame.angle);
     let d = DVec2::new(axis.direction[0], axis.direction[1]);
