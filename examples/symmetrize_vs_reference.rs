@@ -73,8 +73,12 @@ fn main() {
             _ => {}
         }
     }
-    let mut shapes: Vec<String> = refs.keys().map(|k| k.0.clone()).collect();
-    shapes.dedup();
+    // Optional arguments: the shapes to time (default: all).
+    let mut shapes: Vec<String> = std::env::args().skip(1).collect();
+    if shapes.is_empty() {
+        shapes = refs.keys().map(|k| k.0.clone()).collect();
+        shapes.dedup();
+    }
     println!(
         "| shape | edges | sweep (18 angles), ms | all optimal | Gurobi solved | min / median ratio vs Gurobi | SCIP total, s | ratio vs SCIP (sum) |"
     );
