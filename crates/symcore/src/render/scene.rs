@@ -33,7 +33,8 @@ impl ShapeScene {
 /// The numbers written in the legend band of a symmetrization picture.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Legend {
-    /// Axis angle in degrees, measured counter-clockwise from +x.
+    /// Axis angle in degrees as the symmetrization report states it: θ, with 0° the Y axis and
+    /// angles counter-clockwise (direction (−sin θ, cos θ)).
     pub angle_deg: f64,
     /// The trade-off weight λ of the objective.
     pub lambda: f64,

@@ -1,0 +1,116 @@
+//! `sym symmetrize` end to end on the bundled butterfly: the written shape, the JSON report
+//! (envelope, axis convention, per-angle rows, the exact detector's certificate), the
+//! before/after picture, and exit codes for bad options and input.
+
+use clap::Parser as _;
+use symcli::{Cli, CliError, run};
+
+const ASSETS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/");
+
+fn sym(args: &[&str]) -> Result<String, CliError> {
+    let cli = Cli::try_parse_from(std::iter::once("sym").chain(args.iter().copied()))
+        .map_err(|e| CliError::Usage(e.to_string()))?;
+    let mut out = Vec::new();
+    run(cli, &mut out)?;
+    Ok(String::from_utf8_lossy(&out).into_owned())
+}
+
+fn tmp(name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("symmetrize_cli_{}", std::process::id()));
+    let _ = std::fs::create_dir_all(&dir);
+    dir.join(name).to_string_lossy().into_owned()
+}
+
+#[test]
+fn butterfly_report_shape_and_picture_agree() {
+    let input = format!("{ASSETS}butterfly.obj");
+    let shape_out = tmp("butterfly_sym.obj");
+    let png = tmp("butterfly.png");
+    let text = sym(&[
+        "symmetrize",
+        &input,
+        "-o",
+        &shape_out,
+        "--report",
+        "-",
+        "--png",
+        &png,
+    ])
+    .unwrap_or_else(|e| panic!("{e}"));
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}"));
+    assert_eq!(v["schema_version"], 1);
+    assert_eq!(v["command"], "symmetrize");
+    assert_eq!(v["status"], "optimal");
+    // The asset's mirror is planted at 12° (assets/README.md); θ counts from the Y axis.
+    let theta = v["axis"]["angle_deg"].as_f64().unwrap();
+    assert!((theta - 12.0).abs() < 0.5, "axis at {theta}°");
+    let d = &v["axis"]["direction"];
+    let t = theta.to_radians();
+    assert!((d[0].as_f64().unwrap() + t.sin()).abs() < 1e-9, "{d}");
+    assert!((d[1].as_f64().unwrap() - t.cos()).abs() < 1e-9, "{d}");
+    // 32 edges, all paired: the whole output is mirror symmetric, and the exact detector says so.
+    assert_eq!(v["pairs"].as_array().unwrap().len(), 16);
+    assert!(v["unpaired"].as_array().unwrap().is_empty());
+    assert_eq!(v["mirror_certificate"]["holds"], true, "{}", v["mirror_certificate"]);
+    assert_eq!(v["per_angle"].as_array().unwrap().len(), 18);
+    assert!(v["gap"].as_f64().unwrap() <= 1e-6);
+
+    // The written shape is what the report describes: symmetric about the reported axis.
+    let out = symcore::formats::obj::read(&std::fs::read_to_string(&shape_out).unwrap()).unwrap();
+    let p = glam::DVec2::new(
+        v["axis"]["point"][0].as_f64().unwrap(),
+        v["axis"]["point"][1].as_f64().unwrap(),
+    );
+    let dir = glam::DVec2::new(-t.sin(), t.cos());
+    let cert = symcore::exact::certify_mirror(&out, p, dir, 1e-6).unwrap();
+    assert!(cert.holds, "max residual {}", cert.max_residual);
+
+    let picture = image::open(&png).unwrap();
+    assert!(picture.width() > picture.height(), "side by side is wider than tall");
+
+    // The human summary names the same axis and the certificate.
+    let summary = sym(&["symmetrize", &input]).unwrap();
+    assert!(summary.contains("status: optimal"), "{summary}");
+    assert!(summary.contains("exact detector: the whole output is mirror symmetric"), "{summary}");
+}
+
+#[test]
+fn deterministic_across_runs_and_threads() {
+    let input = format!("{ASSETS}butterfly.obj");
+    let strip = |s: String| -> serde_json::Value {
+        let mut v: serde_json::Value = serde_json::from_str(&s).unwrap();
+        // Wall times differ; everything else must not.
+        v.as_object_mut().unwrap().remove("time_ms");
+        for row in v["per_angle"].as_array_mut().unwrap() {
+            row.as_object_mut().unwrap().remove("time_ms");
+        }
+        v["parameters"].as_object_mut().unwrap().remove("threads");
+        v
+    };
+    let one = strip(sym(&["symmetrize", &input, "--report", "-", "--threads", "1"]).unwrap());
+    let two = strip(sym(&["symmetrize", &input, "--report", "-", "--threads", "2"]).unwrap());
+    assert_eq!(one, two);
+}
+
+#[test]
+fn bad_options_and_input_are_typed_errors() {
+    let input = format!("{ASSETS}butterfly.obj");
+    for args in [
+        vec!["symmetrize", input.as_str(), "--lambda", "-1"],
+        vec!["symmetrize", input.as_str(), "--lambda", "NaN"],
+        vec!["symmetrize", input.as_str(), "--step", "0"],
+        vec!["symmetrize", input.as_str(), "--axis", "north"],
+        vec!["symmetrize", input.as_str(), "-o", "-", "--report", "-"],
+    ] {
+        match sym(&args) {
+            Err(CliError::Usage(msg)) => assert!(!msg.is_empty()),
+            other => panic!("{args:?}: expected a usage error, got {other:?}"),
+        }
+    }
+    let bad = tmp("bad.obj");
+    std::fs::write(&bad, "v 0 0 0\nv nan 1 0\nv 1 1 0\nf 1 2 3\n").unwrap();
+    assert!(matches!(
+        sym(&["symmetrize", &bad]),
+        Err(CliError::Input(_) | CliError::Geometry(_))
+    ));
+}
