@@ -37,7 +37,8 @@ fn butterfly_report_shape_and_picture_agree() {
         &png,
     ])
     .unwrap_or_else(|e| panic!("{e}"));
-    let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}"));
+    let v: serde_json::Value =
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}"));
     assert_eq!(v["schema_version"], 1);
     assert_eq!(v["command"], "symmetrize");
     assert_eq!(v["status"], "optimal");
@@ -51,7 +52,11 @@ fn butterfly_report_shape_and_picture_agree() {
     // 32 edges, all paired: the whole output is mirror symmetric, and the exact detector says so.
     assert_eq!(v["pairs"].as_array().unwrap().len(), 16);
     assert!(v["unpaired"].as_array().unwrap().is_empty());
-    assert_eq!(v["mirror_certificate"]["holds"], true, "{}", v["mirror_certificate"]);
+    assert_eq!(
+        v["mirror_certificate"]["holds"], true,
+        "{}",
+        v["mirror_certificate"]
+    );
     assert_eq!(v["per_angle"].as_array().unwrap().len(), 18);
     assert!(v["gap"].as_f64().unwrap() <= 1e-6);
 
@@ -66,12 +71,18 @@ fn butterfly_report_shape_and_picture_agree() {
     assert!(cert.holds, "max residual {}", cert.max_residual);
 
     let picture = image::open(&png).unwrap();
-    assert!(picture.width() > picture.height(), "side by side is wider than tall");
+    assert!(
+        picture.width() > picture.height(),
+        "side by side is wider than tall"
+    );
 
     // The human summary names the same axis and the certificate.
     let summary = sym(&["symmetrize", &input]).unwrap();
     assert!(summary.contains("status: optimal"), "{summary}");
-    assert!(summary.contains("exact detector: the whole output is mirror symmetric"), "{summary}");
+    assert!(
+        summary.contains("exact detector: the whole output is mirror symmetric"),
+        "{summary}"
+    );
 }
 
 #[test]

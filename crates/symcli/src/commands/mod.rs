@@ -5,7 +5,7 @@ pub mod detect;
 pub mod detect_approx;
 pub mod detect_exact;
 pub mod info;
-pub mod rectify;
 pub mod miqp;
+pub mod rectify;
 pub mod render;
 pub mod symmetrize;
