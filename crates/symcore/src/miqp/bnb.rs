@@ -656,10 +656,10 @@ impl super::problem::Problem {
         self.solve_from(settings, None)
     }
 
-    /// Like [`Problem::solve`], trying the binaries `start` first as an incumbent.
+    /// Like [`Self::solve`], trying the binaries `start` first as an incumbent.
     ///
     /// # Errors
-    /// As [`Problem::solve`], plus a `start` of the wrong length.
+    /// As [`Self::solve`], plus a `start` of the wrong length.
     pub fn solve_from(
         &self,
         settings: &Settings,

@@ -43,9 +43,9 @@ use serde::Serialize;
 pub enum ConstraintId {
     /// The i-th linear constraint row (in the order given).
     Row(usize),
-    /// The lower bound of x[i].
+    /// The lower bound of `x[i]`.
     Lower(usize),
-    /// The upper bound of x[i].
+    /// The upper bound of `x[i]`.
     Upper(usize),
 }
 

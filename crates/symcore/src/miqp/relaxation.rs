@@ -217,9 +217,9 @@ pub enum RowTag {
     MixedGe(usize),
     /// `problem.mixed[i]` as an equality (all of its free binaries have d = 0).
     MixedEq(usize),
-    /// Lower bound of x[i].
+    /// Lower bound of `x[i]`.
     Lower(usize),
-    /// Upper bound of x[i].
+    /// Upper bound of `x[i]`.
     Upper(usize),
 }
 

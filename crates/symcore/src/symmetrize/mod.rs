@@ -11,7 +11,7 @@
 //! | [`dense`] | the generic path: [`crate::miqp`] branch-and-bound on the dense QP (`--qp dense`) |
 //! | [`sweep`] | axis sweep (parallel), ranking, continuous refinement, output and report |
 //!
-//! Entry point: [`symmetrize`] with [`Settings`]; the result is a [`SymmetrizeResult`]
+//! Entry point: [`symmetrize`] with [`Settings`]; the result is a [`Symmetrized`]
 //! (serde, shared by the CLI and the wasm API) plus the symmetrized [`Shape`].
 //!
 //! # Example
