@@ -23,14 +23,20 @@
 //!    uses both endpoints of each of its two edges and each edge is in at most one pair. So
 //!    `Σ_{v∉V1} w_v d_v² ≥ Σ_{p∈T} s'_p`, where `s'_p` is the least energy of `p`'s own
 //!    constraints counting vertex `v ∉ V1` with weight `w_v / c_v` and `V1` vertices with 0.
+//!    (In the code the points are the current components — "super-vertices" of weight `W`
+//!    and count `c` of incident alive edges — and a pair claims `k·W/c` of a super-vertex that
+//!    `k ∈ {1, 2}` of its own edges touch: each alive edge is in at most one pair of `T`, so
+//!    the claims on a super-vertex never exceed `W`. `k = 2` happens for pairs of adjacent
+//!    edges, whose shared vertex then counts with its full weight instead of half.)
 //!
 //! Hence `bound = E(F1) + λ(P − |F1|) − max_{T compatible} Σ_{p∈T} (λ − s'_p)`, and the max is a
 //! maximum-weight matching on the polygon edges (pair = graph edge), bounded above by any
 //! dual `y_e ≥ 0` with `y_i + y_j ≥ (λ − s'_p)⁺` for every open pair: we start from
 //! `y_e = ½ max_{p∋e} (λ − s'_p)⁺` and tighten by coordinate descent. `brute_force` tests
-//! check `bound ≤` the optimum of every completion on small instances.
+//! check `bound ≤` the optimum of every completion on small instances
+//! (`tests::bound_is_below_every_completion_by_brute_force`).
 
-use super::hypotheses::Problem;
+use super::hypotheses::{Candidate, Problem};
 
 /// One entry of the undo log of a [`Dsu`].
 #[derive(Clone, Copy, Debug)]
@@ -422,7 +428,7 @@ impl<'a> Oracle<'a> {
                 self.gain[p] = 0.0;
                 continue;
             }
-            let s = self.quotient_cost(&c.matches);
+            let s = self.quotient_cost(&c);
             let g = (lambda - s).max(0.0);
             self.gain[p] = g;
             if g > 0.0 && best.is_none_or(|(bg, _)| g > bg) {
@@ -470,7 +476,9 @@ impl<'a> Oracle<'a> {
     /// `s''_p`: least energy increase of one pair's matches on the quotient problem whose
     /// points are the current components (weight `W / c`, position = the component's mean,
     /// pinned at 0 on a parity conflict), using `rx/ry/cx/cy` of the current node.
-    fn quotient_cost(&self, matches: &[(usize, usize); 2]) -> f64 {
+    fn quotient_cost(&self, cand: &Candidate) -> f64 {
+        let matches = &cand.matches;
+        let ends = cand.edges.map(|e| self.problem.edge_vertices[e]);
         let mut total = 0.0;
         for coord in 0..2 {
             // Local union-find over ≤ 4 super-vertices.
@@ -531,11 +539,24 @@ impl<'a> Oracle<'a> {
                     let (w, mu, c) = self.dy.root_info(r);
                     (w, mu, c, self.cy[r])
                 };
+                // How many of this pair's (alive) edges touch the super-vertex: the pair may
+                // claim that many of its `cnt` shares.
+                let root = |v: usize| {
+                    if coord == 0 { self.rx[v].0 } else { self.ry[v] }
+                };
+                let k = ends
+                    .iter()
+                    .filter(|&&(s, t)| root(s) == r || root(t) == r)
+                    .count();
                 if pinned {
                     conflict[lr] = true;
                     continue;
                 }
-                let om = if cnt == 0 { 0.0 } else { w / cnt as f64 };
+                let om = if cnt == 0 {
+                    0.0
+                } else {
+                    w * k.min(cnt as usize) as f64 / cnt as f64
+                };
                 let sm = if s { -mu } else { mu };
                 agg[lr].0 += om;
                 agg[lr].1 += om * sm;
@@ -556,5 +577,78 @@ impl<'a> Oracle<'a> {
             }
         }
         total
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::Shape;
+    use crate::symmetrize::hypotheses::{RingLayout, build_problem};
+    use glam::DVec2;
+
+    /// Least Eq. 8 value over every feasible completion of `o`'s current selection.
+    fn best_completion(o: &mut Oracle<'_>, from: usize) -> f64 {
+        let mut best = o.value();
+        for p in from..o.problem.candidates.len() {
+            if o.is_open(p) {
+                let mark = o.mark();
+                o.select(p);
+                best = best.min(best_completion(o, p + 1));
+                o.deselect(p, mark);
+            }
+        }
+        best
+    }
+
+    fn polygon(n: usize, seed: f64) -> Shape {
+        Shape::polygon(
+            (0..n)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * k as f64 / n as f64;
+                    let r = 10.0 * (1.0 + 0.15 * (seed * (k as f64 + 1.0)).sin());
+                    DVec2::new(r * a.cos() + (seed * 7.0 + k as f64).cos(), r * a.sin())
+                })
+                .collect(),
+        )
+    }
+
+    #[test]
+    fn bound_is_below_every_completion_by_brute_force() {
+        let (mut checked, mut most) = (0, 0);
+        for (n, seed) in [(6, 0.3), (7, 1.7), (8, 2.9), (9, 4.1)] {
+            let s = polygon(n, seed);
+            let pts: Vec<DVec2> = s.vertices().collect();
+            for lambda in [3.0, 30.0, 300.0] {
+                let pr = build_problem(&RingLayout::of(&s), &pts, lambda, None);
+                most = most.max(pr.candidates.len());
+                let mut o = Oracle::new(&pr);
+                // The root and every selection of up to two pairs.
+                let k = pr.candidates.len();
+                for a in 0..=k {
+                    for b in a..=k {
+                        let mut marks = Vec::new();
+                        for p in [a, b] {
+                            if p < k && o.is_open(p) {
+                                marks.push((p, o.mark()));
+                                o.select(p);
+                            }
+                        }
+                        let nb = o.bound();
+                        let opt = best_completion(&mut o, 0);
+                        assert!(
+                            nb.bound <= opt + 1e-9 * opt.abs().max(1.0),
+                            "n {n} λ {lambda} sel {a},{b}: bound {} > best {opt}",
+                            nb.bound
+                        );
+                        checked += 1;
+                        for (p, m) in marks.into_iter().rev() {
+                            o.deselect(p, m);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 100 && most >= 8, "{checked} {most}");
     }
 }
