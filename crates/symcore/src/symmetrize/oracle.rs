@@ -266,6 +266,7 @@ pub struct Oracle<'a> {
     ry: Vec<usize>,
     cx: Vec<u32>,
     cy: Vec<u32>,
+    top: Vec<(f64, usize, f64)>,
 }
 
 /// What a bound evaluation found.
@@ -273,7 +274,9 @@ pub struct Oracle<'a> {
 pub struct NodeBound {
     /// Lower bound on every completion of the current selection.
     pub bound: f64,
-    /// The open candidate with the largest optimistic gain `λ − s'_p` (> 0), if any.
+    /// The open candidate to branch on (optimistic gain `g_p = λ − s'_p > 0`), if any: the one
+    /// maximising the regret `2·g_p − alt(e₀) − alt(e₁)`, where `alt(e)` is the best gain of
+    /// another pair on edge `e`.
     pub branch: Option<usize>,
 }
 
@@ -306,6 +309,7 @@ impl<'a> Oracle<'a> {
             ry: vec![0; n],
             cx: vec![0; n],
             cy: vec![0; n],
+            top: vec![(0.0, usize::MAX, 0.0); m],
         }
     }
 
@@ -467,9 +471,39 @@ impl<'a> Oracle<'a> {
             }
         }
         let relief: f64 = self.dual.iter().sum();
+        // Regret branching: the pair whose gain most exceeds the best alternatives of its two
+        // edges (`top[e]` = best gain on `e`, its pair, second-best gain).
+        let top = &mut self.top;
+        top.iter_mut().for_each(|t| *t = (0.0, usize::MAX, 0.0));
+        for (p, c) in pr.candidates.iter().enumerate() {
+            let g = self.gain[p];
+            if g <= 0.0 {
+                continue;
+            }
+            for e in c.edges {
+                let t = &mut top[e];
+                if g > t.0 {
+                    *t = (g, p, t.0);
+                } else if g > t.2 {
+                    t.2 = g;
+                }
+            }
+        }
+        let mut pick: Option<(f64, usize)> = None;
+        for (p, c) in pr.candidates.iter().enumerate() {
+            let g = self.gain[p];
+            if g <= 0.0 {
+                continue;
+            }
+            let alt = |e: usize| if top[e].1 == p { top[e].2 } else { top[e].0 };
+            let score = 2.0 * g - alt(c.edges[0]) - alt(c.edges[1]);
+            if pick.is_none_or(|(b, _)| score > b) {
+                pick = Some((score, p));
+            }
+        }
         NodeBound {
             bound: self.value() - relief,
-            branch: best.map(|(_, p)| p),
+            branch: pick.or(best).map(|(_, p)| p),
         }
     }
 

@@ -3,8 +3,10 @@
 //!
 //! Search: at a node the bound is computed; the node is closed when the bound reaches the
 //! incumbent (minus the gap tolerance) or when no open pair can still gain (then the bound
-//! *is* the node's own selection value). Otherwise the open pair with the largest optimistic
-//! gain is branched on, `z = 1` first (a greedy dive, so good incumbents come early), then
+//! *is* the node's own selection value). Otherwise the open pair with the largest regret
+//! (optimistic gain over its edges' best alternatives, see
+//! [`NodeBound::branch`](super::oracle::NodeBound::branch)) is branched on, `z = 1` first (a
+//! greedy dive, so good incumbents come early), then
 //! `z = 0` in the same frame. A greedy-by-marginal-gain start with 1-swap local search gives
 //! the first incumbent.
 
