@@ -2,10 +2,10 @@
 //! the measurement behind the node-count table in `docs/symmetrize.md`.
 //!
 //! ```text
-//! cargo run --release --example symmetrize_nodes -- NODE_LIMIT SHAPE.obj...
+//! cargo run --release --example symmetrize_nodes -- NODE_LIMIT [--angle DEG] SHAPE.obj...
 //! ```
 
-use symcore::symmetrize::{Settings, SolveStatus, symmetrize};
+use symcore::symmetrize::{AxisMode, Settings, SolveStatus, symmetrize};
 
 fn main() {
     let mut args = std::env::args().skip(1);
@@ -13,12 +13,20 @@ fn main() {
         .next()
         .and_then(|a| a.parse().ok())
         .unwrap_or(1_000_000);
+    let mut args: Vec<String> = args.collect();
+    let mut axis = Settings::paper().axis;
+    if args.first().is_some_and(|a| a == "--angle") && args.len() > 1 {
+        let angle_deg: f64 = args[1].parse().expect("--angle DEG");
+        axis = AxisMode::Angle { angle_deg };
+        args.drain(..2);
+    }
     for path in args {
         let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
         let shape = symcore::formats::obj::read(&text).unwrap();
         let s = Settings {
             threads: Some(1),
             node_limit: limit,
+            axis,
             ..Settings::paper()
         };
         let t = std::time::Instant::now();

@@ -432,7 +432,7 @@ impl<'a> Oracle<'a> {
                 self.gain[p] = 0.0;
                 continue;
             }
-            let s = self.quotient_cost(&c);
+            let s = self.quotient_cost(c);
             let g = (lambda - s).max(0.0);
             self.gain[p] = g;
             if g > 0.0 && best.is_none_or(|(bg, _)| g > bg) {
