@@ -275,7 +275,8 @@ pub struct NodeBound {
     /// Lower bound on every completion of the current selection.
     pub bound: f64,
     /// The open candidate to branch on (optimistic gain `g_p = λ − s'_p > 0`), if any: the one
-    /// maximising the regret `2·g_p − alt(e₀) − alt(e₁)`, where `alt(e)` is the best gain of
+    /// maximising `1.5·g_p − alt(e₀) − alt(e₁)` (a regret leaning to large gains; measured
+    /// better than `g_p`, `1·`, `2·` and `3·g_p`), where `alt(e)` is the best gain of
     /// another pair on edge `e`.
     pub branch: Option<usize>,
 }
@@ -496,7 +497,7 @@ impl<'a> Oracle<'a> {
                 continue;
             }
             let alt = |e: usize| if top[e].1 == p { top[e].2 } else { top[e].0 };
-            let score = 2.0 * g - alt(c.edges[0]) - alt(c.edges[1]);
+            let score = 1.5 * g - alt(c.edges[0]) - alt(c.edges[1]);
             if pick.is_none_or(|(b, _)| score > b) {
                 pick = Some((score, p));
             }
