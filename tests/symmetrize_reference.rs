@@ -43,11 +43,19 @@ fn reference() -> Reference {
     out
 }
 
-/// The shapes every CI run checks (debug build, seconds): Gurobi solved all their angles.
-/// (tower at 0° exceeds our default node limit in paper mode: see docs/symmetrize.md.)
+/// The shapes every CI run checks (debug build, a few seconds): every angle is proven optimal
+/// by us; where a reference solver proved an optimum it must match. tree, sofa, Great_bell,
+/// the buildings and gear192 are not yet proven within the node limit (docs/symmetrize.md).
 #[test]
 fn paper_mode_matches_reference_optima() {
-    check(&["self_intersection", "bird", "butterfly", "church"]);
+    check(&[
+        "self_intersection",
+        "bird",
+        "butterfly",
+        "church",
+        "tower",
+        "leaves",
+    ]);
 }
 
 /// Every shape and the gear (release: `cargo test --release --test symmetrize_reference --
