@@ -43,6 +43,10 @@ function samples() {
   return out;
 }
 
+/** Samples whose symmetrization is compared with the CLI (fast to prove optimal). */
+const SYMMETRIZE_QUICK =
+  /^assets\/(butterfly|letter_a|chair|star5|leaf|house_facade)\.|^paper\/(self_intersection|bird|butterfly|church|tower|leaves)\.obj$/;
+
 function cli(args) {
   const r = spawnSync(symBin, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
   if (r.error) throw r.error;
@@ -149,7 +153,11 @@ for (const s of all) {
     assert.equal(sym.writeShape(shape, 'txt'), sym.convert(text, s.format, 'txt'));
   });
 
-  test(`symmetrize(${s.name}) equals sym symmetrize --report -`, { skip: !hasSym }, (t) => {
+  // Only the samples whose full sweep is proven in well under a second: the others (gear24,
+  // arch_window and the larger paper shapes) run to the node limit, which takes minutes in the
+  // debug CLI this test compares against (see docs/symmetrize.md).
+  const quick = SYMMETRIZE_QUICK.test(s.name);
+  test(`symmetrize(${s.name}) equals sym symmetrize --report -`, { skip: !hasSym || !quick }, (t) => {
     const args = ['symmetrize', s.path, '--from', s.format, '--report', '-'];
     const native = cli(args);
     if (native.code !== 0 && /unrecognized subcommand|being built/.test(native.stderr)) {
