@@ -58,22 +58,13 @@ fn paper_mode_matches_reference_optima() {
     ]);
 }
 
-/// Every shape and the gear (release: `cargo test --release --test symmetrize_reference --
-/// --ignored`).
-#[test]
-#[ignore]
-fn paper_mode_matches_reference_everywhere() {
-    let reference = reference();
-    let mut shapes: Vec<String> = reference.keys().map(|k| k.0.clone()).collect();
-    shapes.dedup();
-    let names: Vec<&str> = shapes.iter().map(String::as_str).collect();
-    check(&names);
-}
+// The shapes not yet proven (tree, sofa, Great_bell, design1, the buildings, gear192) are
+// compared, with per-angle tables, by `cargo run --release --example symmetrize_vs_reference
+// -- SHAPE...`; they join the list above once they are proven within the node limit.
 
 fn check(names: &[&str]) {
     let reference = reference();
     let shapes: Vec<String> = names.iter().map(|s| s.to_string()).collect();
-    let full = names.len() > 6;
     let (mut proven, mut beaten) = (0, 0);
     for name in shapes {
         let shape = load(&name);
@@ -127,13 +118,7 @@ fn check(names: &[&str]) {
             }
         }
     }
-    if full {
-        assert!(
-            proven > 80 && beaten > 20,
-            "{proven} proven, {beaten} bound-only"
-        );
-    } else {
-        assert_eq!(proven + beaten, 18 * names.len());
-        assert!(proven >= 70, "{proven} proven");
-    }
+    // Every angle of every listed shape is checked, most against a proven reference optimum.
+    assert_eq!(proven + beaten, 18 * names.len());
+    assert!(proven >= 70, "{proven} proven");
 }
