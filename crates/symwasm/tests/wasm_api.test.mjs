@@ -43,7 +43,7 @@ function samples() {
   return out;
 }
 
-/** Samples whose symmetrization is compared with the CLI (fast to prove optimal). */
+/** Samples whose symmetrization is proven optimal fast with the default settings. */
 const SYMMETRIZE_QUICK =
   /^assets\/(butterfly|letter_a|chair|star5|leaf|house_facade)\.|^paper\/(self_intersection|bird|butterfly|church|tower|leaves)\.obj$/;
 
@@ -153,18 +153,21 @@ for (const s of all) {
     assert.equal(sym.writeShape(shape, 'txt'), sym.convert(text, s.format, 'txt'));
   });
 
-  // Only the samples whose full sweep is proven in well under a second: the others (gear24,
-  // arch_window and the larger paper shapes) run to the node limit, which takes minutes in the
-  // debug CLI this test compares against (see docs/symmetrize.md).
+  // Every sample, with the defaults where the sweep is proven in well under a second; the others
+  // (gear24, arch_window and the larger paper shapes) would run to the default node limit for
+  // minutes in the debug CLI, so they compare at a small node limit (deterministic, status
+  // node_limit) — the same numbers either way.
   const quick = SYMMETRIZE_QUICK.test(s.name);
-  test(`symmetrize(${s.name}) equals sym symmetrize --report -`, { skip: !hasSym || !quick }, (t) => {
+  const options = quick ? {} : { nodeLimit: 2000 };
+  test(`symmetrize(${s.name}) equals sym symmetrize --report -`, { skip: !hasSym }, (t) => {
     const args = ['symmetrize', s.path, '--from', s.format, '--report', '-'];
+    if (!quick) args.push('--node-limit', '2000');
     const native = cli(args);
     if (native.code !== 0 && /unrecognized subcommand|being built/.test(native.stderr)) {
       t.diagnostic('sym symmetrize is not in the CLI yet: compared nothing');
       return;
     }
-    const r = againstCli(s.name, () => sym.symmetrize(text, s.format, {}), args);
+    const r = againstCli(s.name, () => sym.symmetrize(text, s.format, options), args);
     if (!r) return;
     assert.deepEqual(compare(r.got, r.want), []);
     assert.ok(r.got.output && Array.isArray(r.got.output.rings), 'the result shape comes along');

@@ -4,7 +4,6 @@
 use crate::commands::render::{PictureFormat, parse_size, render_error, write_bytes};
 use crate::{CliError, Diag, io};
 use clap::{Args, ValueEnum};
-use serde::Serialize;
 use std::io::{IsTerminal, Write};
 use symcore::render::{self, Layout, Legend, RenderOptions, SymmetrizationScene};
 use symcore::report::{InputSummary, Report};
@@ -222,11 +221,7 @@ fn write_picture(
 }
 
 /// A few lines for people (stdout, when stdout carries no data).
-fn summary(
-    r: &SymmetrizeReport,
-    certificate: &Certificate,
-    out: &mut dyn Write,
-) -> std::io::Result<()> {
+fn summary(r: &SymmetrizeReport, out: &mut dyn Write) -> std::io::Result<()> {
     writeln!(
         out,
         "axis: {:.4}° through ({}, {}){}",
@@ -281,51 +276,14 @@ fn summary(
     writeln!(
         out,
         "exact detector: the whole output {} mirror symmetric about the axis (max residual {:.1e})",
-        if certificate.holds { "is" } else { "is not" },
-        certificate.max_residual
+        if r.mirror_certificate.holds {
+            "is"
+        } else {
+            "is not"
+        },
+        r.mirror_certificate.max_residual
     )?;
     writeln!(out, "time: {:.1} ms", r.time_ms)
-}
-
-/// The exact detector's independent verdict on the output (`symcore::exact::certify_mirror`):
-/// whether the mirror about the reported axis maps the whole output shape onto itself. It holds
-/// when every edge is paired (or lies across the axis); unpaired edges usually break it.
-#[derive(Serialize)]
-struct Certificate {
-    holds: bool,
-    max_residual: f64,
-    tolerance: f64,
-}
-
-/// The report with the certificate added (the JSON report's `mirror_certificate`).
-#[derive(Serialize)]
-struct Certified<'a> {
-    #[serde(flatten)]
-    report: &'a SymmetrizeReport,
-    mirror_certificate: &'a Certificate,
-}
-
-fn certify(result: &Symmetrized) -> Result<Certificate, CliError> {
-    let r = &result.report;
-    // 1e-9 of the shape's size: far above the solver's round-off, far below any real asymmetry.
-    let points: Vec<glam::DVec2> = result.shape.vertices().collect();
-    let radius = symcore::geometry::min_enclosing_circle(&points).map_or(0.0, |c| c.radius);
-    let tolerance = 1e-9 * radius.max(f64::MIN_POSITIVE);
-    let point = glam::DVec2::new(r.axis.point[0], r.axis.point[1]);
-    let direction = glam::DVec2::new(r.axis.direction[0], r.axis.direction[1]);
-    match symcore::exact::certify_mirror(&result.shape, point, direction, tolerance) {
-        Ok(c) => Ok(Certificate {
-            holds: c.holds,
-            max_residual: c.max_residual,
-            tolerance,
-        }),
-        // A degenerate output (e.g. contracted edges removed) cannot be certified as a shape.
-        Err(_) => Ok(Certificate {
-            holds: false,
-            max_residual: f64::INFINITY,
-            tolerance,
-        }),
-    }
 }
 
 /// Runs `sym symmetrize`.
@@ -406,21 +364,16 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
         write_picture(path, format, &scene, layout, args.size, out)?;
         diag.info(format!("wrote {path}"));
     }
-    let certificate = certify(&result)?;
     let input = InputSummary::of_shape(&loaded.path, loaded.format.name(), &loaded.shape);
     if let Some(path) = &args.report {
-        let body = Certified {
-            report: r,
-            mirror_certificate: &certificate,
-        };
-        let report = Report::new("symmetrize", input, &body);
+        let report = Report::new("symmetrize", input, r);
         let text = serde_json::to_string_pretty(&report)
             .map_err(|e| CliError::Io(format!("json: {e}")))?;
         io::write_text(path, &(text + "\n"), out)?;
     }
     let stdout_busy = args.output.as_deref() == Some("-") || args.report.as_deref() == Some("-");
     if !stdout_busy && !diag.quiet {
-        summary(r, &certificate, out).map_err(|e| CliError::Io(format!("stdout: {e}")))?;
+        summary(r, out).map_err(|e| CliError::Io(format!("stdout: {e}")))?;
     }
     Ok(())
 }

@@ -267,6 +267,19 @@ impl Axis {
     }
 }
 
+/// The exact detector's verdict on the output (`symcore::exact::certify_mirror`): whether the
+/// mirror about the reported axis maps the whole output onto itself. It holds when every edge is
+/// paired (or lies across the axis); unpaired edges usually break it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct MirrorCheck {
+    /// The mirror maps every vertex onto a vertex and every edge onto an edge.
+    pub holds: bool,
+    /// Largest distance from a reflected vertex to its image (input units).
+    pub max_residual: f64,
+    /// The tolerance used: 1e-9 of the output's enclosing radius.
+    pub tolerance: f64,
+}
+
 /// How much the output differs from the input (input units).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Quality {
@@ -347,6 +360,8 @@ pub struct SymmetrizeReport {
     pub self_intersections: Vec<[usize; 2]>,
     /// `strict` found crossings and returned the input unchanged.
     pub returned_input: bool,
+    /// Whether the exact detector finds the whole output mirror symmetric about the axis.
+    pub mirror_certificate: MirrorCheck,
     /// Per swept angle (empty for a single given axis: then the one solve is listed).
     pub per_angle: Vec<AngleResult>,
     /// Wall time of the whole run.

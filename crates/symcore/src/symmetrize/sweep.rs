@@ -17,8 +17,8 @@ use super::hypotheses::{Match, Problem, RingLayout, build_problem};
 use super::oracle::{Dsu, Oracle};
 use super::solve::{Solution, SolveLimits, SolveStatus, solve};
 use super::{
-    AngleResult, Axis, AxisMode, QpBackend, Quality, Residual, Settings, SymmetrizeReport,
-    Symmetrized,
+    AngleResult, Axis, AxisMode, MirrorCheck, QpBackend, Quality, Residual, Settings,
+    SymmetrizeReport, Symmetrized,
 };
 use crate::clock::Deadline;
 use crate::error::{Error, GeometryError};
@@ -476,6 +476,7 @@ fn finish(
     } else {
         per_angle
     };
+    let mirror_certificate = certify(&shape, &axis, radius);
     let report = SymmetrizeReport {
         parameters: settings.clone(),
         frame_scale: scale,
@@ -495,10 +496,33 @@ fn finish(
         degenerate_edges,
         self_intersections: crossings,
         returned_input,
+        mirror_certificate,
         per_angle,
         time_ms: run_clock.elapsed_ms(),
     };
     Symmetrized { shape, report }
+}
+
+/// The exact detector's independent verdict on the output ([`crate::exact::certify_mirror`])
+/// at 1e-9 of the enclosing radius: far above the solver's round-off, far below any real
+/// asymmetry.
+fn certify(shape: &Shape, axis: &Axis, radius: f64) -> MirrorCheck {
+    let tolerance = 1e-9 * radius.max(f64::MIN_POSITIVE);
+    let point = DVec2::new(axis.point[0], axis.point[1]);
+    let direction = DVec2::new(axis.direction[0], axis.direction[1]);
+    match crate::exact::certify_mirror(shape, point, direction, tolerance) {
+        Ok(c) => MirrorCheck {
+            holds: c.holds,
+            max_residual: c.max_residual,
+            tolerance,
+        },
+        // An output that is no longer a valid shape (contracted edges removed) is not certified.
+        Err(_) => MirrorCheck {
+            holds: false,
+            max_residual: f64::INFINITY,
+            tolerance,
+        },
+    }
 }
 
 /// Drops the start vertex of every edge shorter than `tiny` (rings that would become too
