@@ -56,10 +56,13 @@ function cli(args) {
 /** Keys whose values measure time, not results. */
 const isTimeKey = (k) => /(^|_)time(_|$)|_ms$|_s$/.test(k) && k !== 'time_limit_s';
 
-/** Deep comparison: numbers to 1e-9 relative, timings skipped, `input.path` skipped. */
+/** Deep comparison: numbers to 1e-9 relative (absolute below 1), timings and `input.path` skipped. */
 function compare(got, want, path = '$', diffs = []) {
   if (typeof want === 'number' && typeof got === 'number') {
-    const scale = Math.max(Math.abs(want), Math.abs(got), 1e-300);
+    // 1e-9 relative, and 1e-9 absolute below 1: wasm's libm (sin, cos, …) differs from the
+    // native one in the last bit, which moves round-off-sized values (residuals ~1e-10,
+    // deformations ~1e-11 of already symmetric shapes) by more than 1e-9 of themselves.
+    const scale = Math.max(Math.abs(want), Math.abs(got), 1);
     if (!(got === want || Math.abs(got - want) <= 1e-9 * scale)) diffs.push(`${path}: ${got} vs native ${want}`);
   } else if (Array.isArray(want)) {
     if (!Array.isArray(got) || got.length !== want.length) {
