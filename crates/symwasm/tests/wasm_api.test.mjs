@@ -62,8 +62,14 @@ function compare(got, want, path = '$', diffs = []) {
     // 1e-9 relative, and 1e-9 absolute below 1: wasm's libm (sin, cos, …) differs from the
     // native one in the last bit, which moves round-off-sized values (residuals ~1e-10,
     // deformations ~1e-11 of already symmetric shapes) by more than 1e-9 of themselves.
+    // The continuous axis refinement (golden-section search) stops within its own tolerance,
+    // so the refined axis and what is measured from it agree to ~1e-7, not to the last bits;
+    // node counts are a search statistic that last-bit ties may shift. Objectives, pairs,
+    // statuses and per-angle values stay at 1e-9.
+    const loose = /^\$\.(axis|quality|mirror_certificate|symmetry_error)/.test(path);
+    if (/\.nodes$/.test(path)) return diffs;
     const scale = Math.max(Math.abs(want), Math.abs(got), 1);
-    if (!(got === want || Math.abs(got - want) <= 1e-9 * scale)) diffs.push(`${path}: ${got} vs native ${want}`);
+    if (!(got === want || Math.abs(got - want) <= (loose ? 1e-6 : 1e-9) * scale)) diffs.push(`${path}: ${got} vs native ${want}`);
   } else if (Array.isArray(want)) {
     if (!Array.isArray(got) || got.length !== want.length) {
       diffs.push(`${path}: length ${got && got.length} vs native ${want.length}`);
