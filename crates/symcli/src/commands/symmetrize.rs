@@ -89,6 +89,11 @@ pub struct SymmetrizeArgs {
     /// Worker threads of the sweep (results do not depend on it).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Prove every swept angle optimal (always so with --paper); by default an angle stops
+    /// (status `pruned`) once its bound shows it cannot beat the best one, which gives the
+    /// same axis and answer, faster.
+    #[arg(long)]
+    pub all_angles: bool,
     /// Node relaxation.
     #[arg(long, value_enum, default_value = "oracle")]
     pub qp: QpArg,
@@ -173,6 +178,9 @@ pub fn settings_of(args: &SymmetrizeArgs) -> Result<Settings, CliError> {
     }
     if args.no_refine {
         s.refine = false;
+    }
+    if args.all_angles {
+        s.all_angles = true;
     }
     s.validate()?;
     Ok(s)

@@ -106,7 +106,8 @@ pub struct Settings {
     /// Sweep ranking (default [`Residual::Unbiased`]; paper mode: [`Residual::Paper`]).
     pub residual: Residual,
     /// Reproduce the paper exactly: raw coordinates (no normalisation), f32 frame
-    /// coordinates, the paper's ranking, no refinement (default false).
+    /// coordinates, the paper's ranking, no refinement, every angle proven optimal whatever
+    /// `all_angles` says (default false).
     pub paper: bool,
     /// Refine the best swept axis continuously (default true; off in paper mode).
     pub refine: bool,
@@ -126,6 +127,11 @@ pub struct Settings {
     pub threads: Option<usize>,
     /// Node relaxation (default [`QpBackend::Oracle`]).
     pub qp: QpBackend,
+    /// Prove every swept angle optimal (default false; true in paper mode). Off, the sweep
+    /// solves the most promising angle first and stops every other angle as soon as its
+    /// bound shows it cannot beat that angle (status [`SolveStatus::Pruned`]); the chosen
+    /// axis and its answer are the same either way.
+    pub all_angles: bool,
 }
 
 impl Default for Settings {
@@ -146,17 +152,20 @@ impl Default for Settings {
             remove_degenerate: false,
             threads: None,
             qp: QpBackend::Oracle,
+            all_angles: false,
         }
     }
 }
 
 impl Settings {
-    /// The paper's exact setting: raw coordinates, f32 frame, Eq. 8 ranking, no refinement.
+    /// The paper's exact setting: raw coordinates, f32 frame, Eq. 8 ranking, no refinement,
+    /// every angle proven optimal.
     pub fn paper() -> Self {
         Self {
             paper: true,
             refine: false,
             residual: Residual::Paper,
+            all_angles: true,
             ..Self::default()
         }
     }
@@ -310,7 +319,8 @@ pub struct AngleResult {
     pub residual: f64,
     /// Selected pairs.
     pub selected: usize,
-    /// Solve status.
+    /// Solve status: `pruned` when the angle was proven unable to beat the chosen one (then
+    /// `objective` is the best found and `bound` the proven lower bound).
     pub status: SolveStatus,
     /// Proven lower bound on the Eq. 8 optimum.
     pub bound: f64,
@@ -341,7 +351,9 @@ pub struct SymmetrizeReport {
     pub bound: f64,
     /// `(objective − bound) / |objective|`.
     pub gap: f64,
-    /// Optimal, or which limit stopped the search (the worst over all solved axes).
+    /// `optimal` when the answer is proven best over the swept angles, else which limit
+    /// stopped a search that could still have beaten it (with `all_angles`: the worst over
+    /// all solved axes). Never `pruned`.
     pub status: SolveStatus,
     /// Candidate pairs at the chosen axis.
     pub candidates: usize,
@@ -364,6 +376,8 @@ pub struct SymmetrizeReport {
     pub mirror_certificate: MirrorCheck,
     /// Per swept angle (empty for a single given axis: then the one solve is listed).
     pub per_angle: Vec<AngleResult>,
+    /// Branch-and-bound nodes of the whole run (sweep and refinement re-solves).
+    pub nodes: u64,
     /// Wall time of the whole run.
     pub time_ms: f64,
 }

@@ -27,6 +27,10 @@ pub enum SolveStatus {
     TimeLimit,
     /// The node limit stopped the search; the result is the best found, with a bound.
     NodeLimit,
+    /// The search proved that no selection has an Eq. 8 value below
+    /// [`SolveLimits::cutoff`] (within the gap tolerance): the result is the best found (at
+    /// or above the cutoff) and the bound is proven.
+    Pruned,
 }
 
 /// Limits and tolerances of one solve.
@@ -40,6 +44,11 @@ pub struct SolveLimits {
     pub abs_gap: f64,
     /// Relative gap at which a node is closed.
     pub rel_gap: f64,
+    /// Objective cutoff (default +∞: off): only selections with an Eq. 8 value below it are
+    /// wanted, so it is the initial incumbent value when the start heuristic finds nothing
+    /// better; a search that finds nothing below it ends [`SolveStatus::Pruned`]. The sweep
+    /// derives it from the best key found at another angle.
+    pub cutoff: f64,
 }
 
 impl Default for SolveLimits {
@@ -49,6 +58,7 @@ impl Default for SolveLimits {
             deadline: Deadline::unlimited(),
             abs_gap: 1e-9,
             rel_gap: 1e-10,
+            cutoff: f64::INFINITY,
         }
     }
 }
@@ -248,7 +258,7 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
         o: Oracle::new(problem),
         limits: *limits,
         nodes: 0,
-        inc_val,
+        inc_val: inc_val.min(limits.cutoff),
         inc_sel,
         open_bound: f64::INFINITY,
         stop: None,
@@ -261,9 +271,17 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
     let (x, y) = fin.positions();
     let deformation = fin.energy();
     let objective = fin.value();
+    // Nothing below the cutoff: every closed node's bound is at least `cutoff − tol`.
+    let cut = !(s.inc_val < limits.cutoff);
+    let floor = if cut {
+        (limits.cutoff - s.tol()).min(objective)
+    } else {
+        objective
+    };
     let (bound, status) = match s.stop {
+        None if cut => (floor, SolveStatus::Pruned),
         None => (objective, SolveStatus::Optimal),
-        Some(st) => (s.open_bound.min(objective), st),
+        Some(st) => (s.open_bound.min(floor), st),
     };
     Solution {
         selected: s.inc_sel,

@@ -5,6 +5,22 @@
 //! - **Determinism.** Every axis is solved independently with a deterministic node limit;
 //!   results are collected in angle order and the best is the first minimum (ties go to the
 //!   smaller angle), whatever the thread count.
+//! - **Cross-angle pruning** (default; off with [`Settings::all_angles`], in paper mode, for a
+//!   single axis and with the dense QP). Only the best angle matters, and the ranking key
+//!   differs from an axis's Eq. 8 objective by a per-axis constant (`λ·candidates` for the
+//!   unbiased key, 0 for the paper's), so a key threshold is an objective cutoff at every
+//!   axis. (1) A first pass runs the solver's start heuristic and root node at every axis;
+//!   (2) the axis with the smallest first-pass key is solved in full, and its key `K` is the
+//!   threshold; (3) every other axis is solved with the cutoff that stands for `K` plus a
+//!   margin (twice the gap tolerance and 1e-9 relative): an axis that cannot rank below it
+//!   ends as soon as its bound shows so ([`SolveStatus::Pruned`], reporting its best found
+//!   and its proven bound), often at the root. An axis that can get below the cutoff ends
+//!   with exactly a full solve's answer (the cutoff changes the search only when it is below
+//!   the start incumbent; then the axis is re-solved without it), so the chosen angle, its
+//!   pairs and objective are those of a sweep that proves every angle. `K` comes from a
+//!   deterministic pass, not from racing threads: reports, node counts included, do not
+//!   depend on the thread count. The refinement's re-solves use the same cutoff with the
+//!   best key found so far.
 //! - **Refinement.** With the best axis's matches fixed, the deformation energy is a
 //!   function of the axis angle θ and offset c: for fixed θ it is a quadratic in c (closed
 //!   form), and θ is found by a grid over ±one sweep step and golden-section search. The
@@ -78,18 +94,29 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
-    fn solve_at(&self, frame: Frame) -> Solved {
-        let clock = Deadline::unlimited();
+    fn problem_at(&self, frame: Frame) -> Problem {
         let fpts: Vec<DVec2> = self.pts.iter().map(|&p| frame.to_frame(p)).collect();
-        let problem = build_problem(
+        build_problem(
             &self.layout,
             &fpts,
             self.settings.lambda,
             self.settings.hv_deg,
-        );
+        )
+    }
+
+    fn solve_at(&self, frame: Frame) -> Solved {
+        let clock = Deadline::unlimited();
+        let problem = self.problem_at(frame);
+        let mut s = self.solve_problem(frame, problem, &self.limits);
+        s.time_ms = clock.elapsed_ms();
+        s
+    }
+
+    fn solve_problem(&self, frame: Frame, problem: Problem, limits: &SolveLimits) -> Solved {
+        let clock = Deadline::unlimited();
         let sol = match self.settings.qp {
-            QpBackend::Oracle => solve(&problem, &self.limits),
-            QpBackend::Dense => match solve_dense(&problem, &self.limits) {
+            QpBackend::Oracle => solve(&problem, limits),
+            QpBackend::Dense => match solve_dense(&problem, limits) {
                 Some(mut d) => {
                     // Exact positions of the selection (the QP's equalities hold to ~1e-9).
                     let mut o = Oracle::new(&problem);
@@ -99,7 +126,7 @@ impl Ctx<'_> {
                     (d.x, d.y) = o.positions();
                     d
                 }
-                None => solve(&problem, &self.limits),
+                None => solve(&problem, limits),
             },
         };
         Solved {
@@ -109,30 +136,138 @@ impl Ctx<'_> {
             time_ms: clock.elapsed_ms(),
         }
     }
+
+    /// The first pass at an axis: the solver's start heuristic and the root node only (its
+    /// incumbent, and its root bound unless the root already closes the search).
+    fn first_pass(&self, frame: Frame) -> Solved {
+        let clock = Deadline::unlimited();
+        let problem = self.problem_at(frame);
+        let limits = SolveLimits {
+            node_limit: 1,
+            ..self.limits
+        };
+        let mut s = self.solve_problem(frame, problem, &limits);
+        s.time_ms = clock.elapsed_ms();
+        s
+    }
+
+    /// The Eq. 8 value at `problem` that a ranking key `key` stands for (the key differs from
+    /// Eq. 8 by a per-axis constant).
+    fn objective_of_key(&self, problem: &Problem, key: f64) -> f64 {
+        key + key_offset(problem, self.settings.residual)
+    }
+
+    /// The objective cutoff at `problem` above which a selection cannot rank below
+    /// `threshold` (a key), with a margin that covers the gap tolerance and round-off.
+    fn cutoff(&self, problem: &Problem, threshold: f64) -> f64 {
+        let offset = key_offset(problem, self.settings.residual);
+        let scale = threshold.abs() + offset.abs();
+        let tol = self.limits.abs_gap.max(self.limits.rel_gap * scale);
+        self.objective_of_key(problem, threshold)
+            + 2.0 * tol
+            + 1e-9 * (scale + self.settings.lambda)
+    }
+
+    /// Finishes an axis after its [`Ctx::first_pass`] when only a key below `threshold`
+    /// matters: the search starts from the cutoff that stands for `threshold`, so it closes
+    /// nodes that cannot get there, and an axis whose root bound is already beyond it is done
+    /// ([`SolveStatus::Pruned`]). An axis that can get there ends with the same answer as a
+    /// solve without the cutoff (it is re-solved without it if the cutoff shaped its search).
+    fn finish_below(&self, first: Solved, threshold: f64) -> Solved {
+        let mut first = first;
+        if first.sol.status == SolveStatus::Optimal {
+            return first;
+        }
+        let cutoff = self.cutoff(&first.problem, threshold);
+        let tol = self.limits.abs_gap.max(self.limits.rel_gap * cutoff.abs());
+        if first.sol.bound >= cutoff - tol {
+            first.sol.status = SolveStatus::Pruned;
+            return first;
+        }
+        let (pass_nodes, pass_ms, pass_value) = (first.sol.nodes, first.time_ms, first.sol.objective);
+        let limits = SolveLimits {
+            cutoff,
+            ..self.limits
+        };
+        let mut s = self.solve_problem(first.frame, first.problem, &limits);
+        if s.sol.objective < cutoff && pass_value >= cutoff {
+            // Something beats the cutoff, which was below the start incumbent and so shaped
+            // the search: solve again without it, so that the answer (near-ties included) is
+            // exactly a full solve's.
+            let nodes = s.sol.nodes;
+            let ms = s.time_ms;
+            s = self.solve_problem(s.frame, s.problem, &self.limits);
+            s.sol.nodes += nodes;
+            s.time_ms += ms;
+        }
+        s.sol.nodes += pass_nodes;
+        s.time_ms += pass_ms;
+        s
+    }
+
+    /// Solves an axis without a cutoff after its [`Ctx::first_pass`].
+    fn finish_full(&self, first: Solved) -> Solved {
+        if first.sol.status == SolveStatus::Optimal {
+            return first;
+        }
+        let (pass_nodes, pass_ms) = (first.sol.nodes, first.time_ms);
+        let mut s = self.solve_problem(first.frame, first.problem, &self.limits);
+        s.sol.nodes += pass_nodes;
+        s.time_ms += pass_ms;
+        s
+    }
 }
 
-/// Maps `f` over `0..n` in parallel (rayon) or sequentially; the output order is `0..n`.
-fn map_indexed<T: Send>(
-    n: usize,
+/// Ranking key − Eq. 8 value of every selection at `problem`'s axis, negated: Eq. 8 =
+/// key + offset (`λ·candidates` for the unbiased key, 0 for the paper's).
+fn key_offset(problem: &Problem, residual: Residual) -> f64 {
+    match residual {
+        Residual::Paper => 0.0,
+        Residual::Unbiased => problem.lambda * problem.candidates.len() as f64,
+    }
+}
+
+/// Maps `f(index, item)` over `items` in parallel (rayon) or sequentially; the output is in
+/// the items' order.
+fn map_vec<T: Send, U: Send>(
+    items: Vec<T>,
     threads: Option<usize>,
-    f: &(dyn Fn(usize) -> T + Sync),
-) -> Vec<T> {
+    f: &(dyn Fn(usize, T) -> U + Sync),
+) -> Vec<U> {
     #[cfg(feature = "parallel")]
-    {
+    if threads != Some(1) {
         use rayon::prelude::*;
-        let par = || (0..n).into_par_iter().map(f).collect::<Vec<T>>();
-        match threads {
-            Some(1) => {}
-            Some(t) => {
-                if let Ok(pool) = rayon::ThreadPoolBuilder::new().num_threads(t).build() {
-                    return pool.install(par);
-                }
-            }
-            None => return par(),
-        }
+        let par = move || {
+            items
+                .into_par_iter()
+                .enumerate()
+                .map(|(i, t)| f(i, t))
+                .collect::<Vec<U>>()
+        };
+        let pool =
+            threads.and_then(|t| rayon::ThreadPoolBuilder::new().num_threads(t).build().ok());
+        return match pool {
+            Some(pool) => pool.install(par),
+            None => par(),
+        };
     }
     let _ = threads;
-    (0..n).map(f).collect()
+    items
+        .into_iter()
+        .enumerate()
+        .map(|(i, t)| f(i, t))
+        .collect()
+}
+
+/// Index of the first minimum (ties go to the smaller index; NaN never wins).
+fn first_min(keys: impl Iterator<Item = f64>) -> Option<usize> {
+    let mut best: Option<(usize, f64)> = None;
+    for (i, k) in keys.enumerate() {
+        if best.is_none_or(|(_, b)| k < b) {
+            best = Some((i, k));
+        }
+    }
+    best.map(|(i, _)| i)
 }
 
 /// [`super::symmetrize`] with a progress callback `progress(done, total)` over the axes.
@@ -168,6 +303,7 @@ pub fn symmetrize_with_progress(
             deadline,
             abs_gap: 1e-9,
             rel_gap: settings.rel_gap,
+            cutoff: f64::INFINITY,
         },
     };
     let frame_at = |center: DVec2, angle: f64| Frame {
@@ -192,24 +328,76 @@ pub fn symmetrize_with_progress(
     };
     let total = frames.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let solved: Vec<Solved> = map_indexed(total, settings.threads, &|i| {
-        let s = ctx.solve_at(frames[i]);
+    let tick = || {
         let d = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
         progress(d, total);
-        s
-    });
-    let mut best_idx = 0;
-    for (i, s) in solved.iter().enumerate() {
-        if s.key(settings.residual) < solved[best_idx].key(settings.residual) {
-            best_idx = i;
+    };
+    let residual = settings.residual;
+    // Cross-angle pruning (see the module docs); every angle is proven in the paper's mode,
+    // with `all_angles`, for a single axis and on the dense path (which has no cutoff).
+    let prune = settings.axis == AxisMode::Sweep
+        && !settings.all_angles
+        && !settings.paper
+        && settings.qp == QpBackend::Oracle
+        && total > 1;
+    let solved: Vec<Solved> = if prune {
+        let first = map_vec(frames, settings.threads, &|_, f| ctx.first_pass(f));
+        let lead = first_min(first.iter().map(|s| s.key(residual))).ok_or(GeometryError::Empty)?;
+        let mut slots: Vec<Option<Solved>> = first.into_iter().map(Some).collect();
+        let lead_first = slots[lead].take().ok_or(GeometryError::Empty)?;
+        let lead_solved = ctx.finish_full(lead_first);
+        tick();
+        let threshold = lead_solved.key(residual);
+        let rest = map_vec(slots, settings.threads, &|_, slot| {
+            slot.map(|first| {
+                let s = ctx.finish_below(first, threshold);
+                tick();
+                s
+            })
+        });
+        let mut lead_solved = Some(lead_solved);
+        rest.into_iter()
+            .map(|s| s.or_else(|| lead_solved.take()))
+            .collect::<Option<Vec<Solved>>>()
+            .ok_or(GeometryError::Empty)?
+    } else {
+        map_vec(frames, settings.threads, &|_, f| {
+            let s = ctx.solve_at(f);
+            tick();
+            s
+        })
+    };
+    let best_idx = first_min(solved.iter().map(|s| {
+        if s.sol.status == SolveStatus::Pruned {
+            f64::INFINITY
+        } else {
+            s.key(residual)
         }
-    }
+    }))
+    .ok_or(GeometryError::Empty)?;
     let per_angle: Vec<AngleResult> = solved.iter().map(Solved::angle_result).collect();
-    let mut status = solved
-        .iter()
-        .map(|s| s.sol.status)
-        .find(|&st| st != SolveStatus::Optimal)
-        .unwrap_or(SolveStatus::Optimal);
+    let mut nodes: u64 = per_angle.iter().map(|a| a.nodes).sum();
+    let mut status = if prune {
+        // Proven best over the sweep unless a search that a limit stopped could still beat
+        // the chosen angle (or is the chosen angle).
+        let best_key = solved[best_idx].key(residual);
+        solved
+            .iter()
+            .enumerate()
+            .filter(|&(i, s)| {
+                let open = !matches!(s.sol.status, SolveStatus::Optimal | SolveStatus::Pruned);
+                open && (i == best_idx || s.sol.bound < ctx.cutoff(&s.problem, best_key))
+            })
+            .map(|(_, s)| s.sol.status)
+            .next()
+            .unwrap_or(SolveStatus::Optimal)
+    } else {
+        solved
+            .iter()
+            .map(|s| s.sol.status)
+            .find(|&st| st != SolveStatus::Optimal)
+            .unwrap_or(SolveStatus::Optimal)
+    };
     let mut best = solved
         .into_iter()
         .nth(best_idx)
@@ -223,15 +411,25 @@ pub fn symmetrize_with_progress(
                 break;
             }
             let (center, angle) = refine_axis(&pts, &best.problem.w, &matches, best.frame, step);
-            let cand = ctx.solve_at(frame_at(center, angle));
-            if cand.sol.status != SolveStatus::Optimal && status == SolveStatus::Optimal {
-                status = cand.sol.status;
-            }
             // Only a real improvement: the key is dominated by λ·|selected|, so a relative
             // slack would accept a worse deformation, and moving an axis for a round-off gain
             // would move an already symmetric shape.
             let slack = 1e-12 * (best.sol.deformation.abs() + settings.lambda);
-            let better = cand.key(settings.residual) < best.key(settings.residual) - slack;
+            let threshold = best.key(residual) - slack;
+            let frame = frame_at(center, angle);
+            let cand = if prune {
+                ctx.finish_below(ctx.first_pass(frame), threshold)
+            } else {
+                ctx.solve_at(frame)
+            };
+            nodes += cand.sol.nodes;
+            if cand.sol.status == SolveStatus::Pruned {
+                break;
+            }
+            if cand.sol.status != SolveStatus::Optimal && status == SolveStatus::Optimal {
+                status = cand.sol.status;
+            }
+            let better = cand.key(residual) < threshold;
             let moved = (cand.frame.angle - best.frame.angle).abs() > 1e-12
                 || cand.frame.center.distance(best.frame.center) > 1e-12 * circle.radius;
             if !better {
@@ -249,6 +447,7 @@ pub fn symmetrize_with_progress(
         &pts,
         best,
         per_angle,
+        nodes,
         status,
         refined,
         scale,
@@ -372,6 +571,7 @@ fn finish(
     pts: &[DVec2],
     best: Solved,
     per_angle: Vec<AngleResult>,
+    nodes: u64,
     status: SolveStatus,
     refined: bool,
     scale: f64,
@@ -498,6 +698,7 @@ fn finish(
         returned_input,
         mirror_certificate,
         per_angle,
+        nodes,
         time_ms: run_clock.elapsed_ms(),
     };
     Symmetrized { shape, report }
