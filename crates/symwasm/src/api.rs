@@ -173,7 +173,8 @@ pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
 /// - `step`: sweep step in degrees (default 10);
 /// - `hv`: H/V constraints within this many degrees, `true` for 10, `false`/absent for off;
 /// - `residual`: `"unbiased"` (default) or `"paper"`;
-/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `noRefine`, `strict`, `removeDegenerate`.
+/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `noRefine`, `strict`, `removeDegenerate`,
+///   `allAngles` (prove every swept angle, as `--all-angles`).
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(default, deny_unknown_fields, rename_all = "camelCase")]
 pub struct SymmetrizeOptions {
@@ -199,6 +200,8 @@ pub struct SymmetrizeOptions {
     pub strict: bool,
     /// Remove edges contracted to a point.
     pub remove_degenerate: bool,
+    /// Prove every swept angle optimal (`--all-angles`; always so in paper mode).
+    pub all_angles: bool,
 }
 
 /// The H/V angle `hv: true` stands for.
@@ -229,6 +232,9 @@ impl SymmetrizeOptions {
         }
         if self.no_refine {
             s.refine = false;
+        }
+        if self.all_angles {
+            s.all_angles = true;
         }
         s.residual = match self
             .residual
@@ -768,6 +774,9 @@ mod tests {
             parse_options(r#"{"residual": "paper", "noRefine": true}"#).unwrap();
         let rs = r.settings().unwrap();
         assert_eq!((rs.residual, rs.refine), (Residual::Paper, false));
+        let all: SymmetrizeOptions = parse_options(r#"{"allAngles": true}"#).unwrap();
+        assert!(all.settings().unwrap().all_angles);
+        assert!(!SymmetrizeOptions::default().settings().unwrap().all_angles);
         let paper: SymmetrizeOptions = parse_options(r#"{"paper": true}"#).unwrap();
         assert_eq!(paper.settings().unwrap(), Settings::paper());
         for bad in [

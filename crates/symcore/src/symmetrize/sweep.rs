@@ -19,8 +19,8 @@
 //!   the start incumbent; then the axis is re-solved without it), so the chosen angle, its
 //!   pairs and objective are those of a sweep that proves every angle. `K` comes from a
 //!   deterministic pass, not from racing threads: reports, node counts included, do not
-//!   depend on the thread count. The refinement's re-solves use the same cutoff with the
-//!   best key found so far.
+//!   depend on the thread count. (The refinement's re-solves run without a cutoff: they
+//!   nearly always beat the best key, so one saves nothing.)
 //! - **Refinement.** With the best axis's matches fixed, the deformation energy is a
 //!   function of the axis angle θ and offset c: for fixed θ it is a quadratic in c (closed
 //!   form), and θ is found by a grid over ±one sweep step and golden-section search. The
@@ -415,21 +415,14 @@ pub fn symmetrize_with_progress(
             // slack would accept a worse deformation, and moving an axis for a round-off gain
             // would move an already symmetric shape.
             let slack = 1e-12 * (best.sol.deformation.abs() + settings.lambda);
-            let threshold = best.key(residual) - slack;
-            let frame = frame_at(center, angle);
-            let cand = if prune {
-                ctx.finish_below(ctx.first_pass(frame), threshold)
-            } else {
-                ctx.solve_at(frame)
-            };
+            // No cutoff here: the re-solve almost always beats the best key (that is what the
+            // refined axis is for), so a cutoff saves nothing (measured: +1 node per round).
+            let cand = ctx.solve_at(frame_at(center, angle));
             nodes += cand.sol.nodes;
-            if cand.sol.status == SolveStatus::Pruned {
-                break;
-            }
             if cand.sol.status != SolveStatus::Optimal && status == SolveStatus::Optimal {
                 status = cand.sol.status;
             }
-            let better = cand.key(residual) < threshold;
+            let better = cand.key(residual) < best.key(residual) - slack;
             let moved = (cand.frame.angle - best.frame.angle).abs() > 1e-12
                 || cand.frame.center.distance(best.frame.center) > 1e-12 * circle.radius;
             if !better {

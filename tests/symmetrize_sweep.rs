@@ -1,0 +1,308 @@
+//! The sweep's cross-angle pruning (`symcore::symmetrize::sweep`): it never changes the
+//! chosen axis, pairs or objective against a sweep that proves every angle
+//! (`Settings::all_angles`), its reports do not depend on the thread count, and it makes
+//! exactly symmetric shapes fast (our D24 gear) while staying idempotent on them.
+
+use glam::DVec2;
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+use symcore::Shape;
+use symcore::formats::{Format, read_shape};
+use symcore::symmetrize::{
+    AngleResult, Residual, Settings, SolveStatus, SymmetrizeReport, Symmetrized, symmetrize,
+};
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+fn asset(name: &str) -> Shape {
+    let path = format!("{ROOT}/assets/{name}");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    read_shape(&text, Format::from_path(&path).unwrap()).unwrap()
+}
+
+fn shared(name: &str) -> Shape {
+    let path = format!("{ROOT}/../shared/data/paper/{name}.obj");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    symcore::formats::obj::read(&text).unwrap()
+}
+
+/// A noisy polygon with `2h` edges, mirror symmetric about the axis at `alpha` (radians)
+/// before the noise.
+fn planted(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
+    let mut rng = SmallRng::seed_from_u64(seed);
+    let half: Vec<DVec2> = (0..=h)
+        .map(|k| {
+            let phi = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / h as f64;
+            let r = if k == 0 || k == h {
+                1.0
+            } else {
+                rng.random_range(0.6..1.0)
+            };
+            r * DVec2::new(phi.cos(), phi.sin())
+        })
+        .collect();
+    let mut pts = half.clone();
+    pts.extend(half[1..h].iter().rev().map(|p| DVec2::new(-p.x, p.y)));
+    let (s, c) = alpha.sin_cos();
+    Shape::polygon(
+        pts.into_iter()
+            .map(|p| {
+                let q = DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
+                let n = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+                40.0 * q + noise * n
+            })
+            .collect(),
+    )
+}
+
+fn run(shape: &Shape, s: &Settings) -> Symmetrized {
+    symmetrize(shape, s).unwrap()
+}
+
+/// The ranking key of an angle's Eq. 8 value `v`.
+fn key_of(a: &AngleResult, v: f64, s: &Settings) -> f64 {
+    match s.residual {
+        Residual::Unbiased => v - s.lambda * a.candidates as f64,
+        Residual::Paper => v,
+    }
+}
+
+/// Checks a pruned sweep against a proven one; returns (pruned angles, nodes, nodes).
+fn same_answer(name: &str, shape: &Shape, s: &Settings) -> (usize, u64, u64) {
+    let pruned = run(shape, s);
+    let full = run(
+        shape,
+        &Settings {
+            all_angles: true,
+            ..s.clone()
+        },
+    );
+    let (p, f): (&SymmetrizeReport, &SymmetrizeReport) = (&pruned.report, &full.report);
+    assert_eq!(p.axis, f.axis, "{name}: axis");
+    assert_eq!(p.pairs, f.pairs, "{name}: pairs");
+    assert_eq!(p.objective.to_bits(), f.objective.to_bits(), "{name}: objective");
+    assert_eq!(p.deformation.to_bits(), f.deformation.to_bits(), "{name}");
+    assert_eq!(p.bound.to_bits(), f.bound.to_bits(), "{name}: bound");
+    assert_eq!((p.status, p.refined), (f.status, f.refined), "{name}");
+    assert_eq!(p.status, SolveStatus::Optimal, "{name}");
+    for (v, w) in pruned.shape.vertices().zip(full.shape.vertices()) {
+        assert_eq!(v, w, "{name}: output");
+    }
+    // The best key over the sweep (all angles proven).
+    let best = f
+        .per_angle
+        .iter()
+        .map(|a| key_of(a, a.objective, s))
+        .fold(f64::INFINITY, f64::min);
+    let mut count = 0;
+    assert_eq!(p.per_angle.len(), f.per_angle.len());
+    for (a, b) in p.per_angle.iter().zip(&f.per_angle) {
+        let at = format!("{name} at {}°", a.angle_deg);
+        assert_eq!(b.status, SolveStatus::Optimal, "{at}: the proven sweep");
+        assert_eq!((a.angle_deg, a.candidates), (b.angle_deg, b.candidates));
+        if a.status == SolveStatus::Pruned {
+            count += 1;
+            // A proven bound, which shows the angle cannot rank first.
+            assert!(a.bound <= b.objective + 1e-9 * b.objective.abs(), "{at}");
+            assert!(key_of(a, a.bound, s) > best, "{at}");
+            assert!(a.objective >= b.objective - 1e-9 * b.objective.abs(), "{at}");
+        } else {
+            // Solved to optimality: exactly the proven sweep's answer.
+            assert_eq!(a.status, SolveStatus::Optimal, "{at}");
+            assert_eq!(a.objective.to_bits(), b.objective.to_bits(), "{at}");
+            assert_eq!(a.deformation.to_bits(), b.deformation.to_bits(), "{at}");
+            assert_eq!(a.selected, b.selected, "{at}");
+        }
+    }
+    (count, p.nodes, f.nodes)
+}
+
+#[test]
+fn pruning_never_changes_the_answer() {
+    let mut shapes: Vec<(String, Shape)> = [
+        "butterfly.obj",
+        "letter_a.obj",
+        "chair.svg",
+        "star5.wkt",
+        "leaf.txt",
+    ]
+    .iter()
+    .map(|n| (n.to_string(), asset(n)))
+    .collect();
+    for n in ["bird", "butterfly", "self_intersection"] {
+        shapes.push((format!("paper/{n}"), shared(n)));
+    }
+    let mut rng = SmallRng::seed_from_u64(8);
+    for seed in 0..4 {
+        let alpha: f64 = rng.random_range(0.0..180.0);
+        shapes.push((
+            format!("planted {seed} at {alpha:.1}°"),
+            planted(5, 70 + seed, alpha.to_radians(), 2.0),
+        ));
+    }
+    let (mut pruned, mut nodes, mut full_nodes) = (0, 0, 0);
+    for (name, shape) in &shapes {
+        for s in [
+            Settings::default(),
+            Settings {
+                residual: Residual::Paper,
+                ..Settings::default()
+            },
+            Settings {
+                refine: false,
+                lambda: 80.0,
+                ..Settings::default()
+            },
+        ] {
+            let (p, n, f) = same_answer(name, shape, &s);
+            pruned += p;
+            nodes += n;
+            full_nodes += f;
+        }
+    }
+    // Pruning happens, and it saves work.
+    assert!(pruned > 3 * shapes.len(), "{pruned} pruned angles");
+    assert!(2 * nodes < full_nodes, "{nodes} vs {full_nodes} nodes");
+}
+
+#[test]
+fn paper_mode_and_all_angles_prove_every_angle() {
+    let shape = shared("bird");
+    for s in [
+        Settings::paper(),
+        Settings {
+            all_angles: true,
+            ..Settings::default()
+        },
+        // The paper's raw mode proves every angle even if a caller clears the flag.
+        Settings {
+            all_angles: false,
+            ..Settings::paper()
+        },
+    ] {
+        let r = run(&shape, &s).report;
+        assert!(
+            r.per_angle.iter().all(|a| a.status == SolveStatus::Optimal),
+            "{s:?}"
+        );
+    }
+    let r = run(&shape, &Settings::default()).report;
+    assert!(r.per_angle.iter().any(|a| a.status == SolveStatus::Pruned));
+    assert_eq!(r.status, SolveStatus::Optimal);
+}
+
+#[test]
+fn thread_count_does_not_change_the_report() {
+    // leaf.txt has an angle whose search the cutoff shapes (it is re-solved without it).
+    for shape in [shared("church"), asset("leaf.txt"), asset("house_facade.geojson")] {
+        let report = |t| {
+            let s = Settings {
+                threads: Some(t),
+                ..Settings::default()
+            };
+            let mut r = run(&shape, &s).report;
+            r.time_ms = 0.0;
+            r.parameters.threads = None;
+            for a in &mut r.per_angle {
+                a.time_ms = 0.0;
+            }
+            r
+        };
+        let one = report(1);
+        assert!(
+            one.per_angle
+                .iter()
+                .any(|a| a.status == SolveStatus::Pruned)
+        );
+        for t in [2, 3] {
+            // Everything, per-angle statuses, bounds and node counts included.
+            assert_eq!(report(t), one, "{t} threads");
+        }
+    }
+}
+
+#[test]
+fn exactly_symmetric_gear_is_fast_and_a_fixed_point() {
+    // Our D24 gear: 18,188 nodes to prove every angle (> 60 s in debug builds), ~630 pruned;
+    // the node limit only keeps a regression from hanging the test.
+    let gear = asset("gear24.obj");
+    let s = Settings {
+        node_limit: 20_000,
+        ..Settings::default()
+    };
+    let out = run(&gear, &s);
+    let r = &out.report;
+    assert_eq!(r.status, SolveStatus::Optimal);
+    assert!(r.nodes < 5_000, "{} nodes", r.nodes);
+    assert_eq!(r.axis.angle_deg, 0.0);
+    // Every edge that has a mirror partner is paired; the two that cross the axis are their
+    // own mirror images.
+    assert_eq!(r.pairs.len(), 59);
+    assert_eq!(r.unpaired.len(), 2);
+    assert!(r.mirror_certificate.holds);
+    assert!(r.deformation.abs() < 1e-9, "{}", r.deformation);
+    for (a, b) in out.shape.vertices().zip(gear.vertices()) {
+        assert!(a.distance(b) < 1e-9, "moved {b} to {a}");
+    }
+    // The mirror axes among the swept angles (every 30°) are solved, the others pruned.
+    for a in &r.per_angle {
+        let on_axis = (a.angle_deg.round() as i64) % 30 == 0;
+        let want = if on_axis {
+            SolveStatus::Optimal
+        } else {
+            SolveStatus::Pruned
+        };
+        assert_eq!(a.status, want, "{}°", a.angle_deg);
+    }
+    // Idempotence: once more changes nothing (the axis may be another of the tied mirror
+    // axes: the output differs from the input by round-off).
+    let again = run(&out.shape, &s).report;
+    assert_eq!(again.status, SolveStatus::Optimal);
+    assert_eq!(again.pairs.len(), 59);
+    assert!(again.deformation.abs() < 1e-9 && again.quality.max_displacement < 1e-9);
+}
+
+#[test]
+fn solve_cutoff_prunes_exactly_below_the_optimum() {
+    use symcore::symmetrize::hypotheses::{RingLayout, build_problem};
+    use symcore::symmetrize::solve::{SolveLimits, solve};
+    let shape = planted(5, 3, 0.2, 2.0);
+    let pts: Vec<DVec2> = shape.vertices().collect();
+    for angle in [0.2f64, 0.9, 1.6] {
+        let (s, c) = angle.sin_cos();
+        // Frame with the candidate axis at x = 0: rotate by −angle.
+        let fpts: Vec<DVec2> = pts
+            .iter()
+            .map(|p| DVec2::new(c * p.x + s * p.y, -s * p.x + c * p.y))
+            .collect();
+        let pr = build_problem(&RingLayout::of(&shape), &fpts, 300.0, None);
+        let full = solve(&pr, &SolveLimits::default());
+        assert_eq!(full.status, SolveStatus::Optimal);
+        // A cutoff above the optimum changes nothing.
+        let above = solve(
+            &pr,
+            &SolveLimits {
+                cutoff: full.objective + 1.0,
+                ..SolveLimits::default()
+            },
+        );
+        assert_eq!(above.status, SolveStatus::Optimal);
+        assert_eq!(above.selected, full.selected);
+        assert_eq!(above.objective.to_bits(), full.objective.to_bits());
+        // A cutoff at or below it: nothing beats it, with a proven bound.
+        for cutoff in [full.objective, full.objective - 1.0, full.objective - 1e4] {
+            let below = solve(
+                &pr,
+                &SolveLimits {
+                    cutoff,
+                    ..SolveLimits::default()
+                },
+            );
+            assert_eq!(below.status, SolveStatus::Pruned, "{angle} {cutoff}");
+            assert!(below.bound <= full.objective + 1e-9, "{angle} {cutoff}");
+            assert!(below.bound >= cutoff.min(full.objective) - 1e-6 - 1e-10 * cutoff.abs());
+            assert!(below.objective >= full.objective - 1e-9);
+            assert!(below.nodes <= full.nodes);
+        }
+    }
+}
