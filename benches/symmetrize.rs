@@ -2,7 +2,10 @@
 //! reference solver times in `../shared/anchors/miqp/reference.jsonl`):
 //! - `sweep/<shape>`: the full 18-angle sweep of each shared shape;
 //! - `gear192_0deg`: the 192-edge gear at 0° (the paper: 56 minutes with Gurobi);
-//! - `scaling/<edges>`: generated noisy symmetric shapes of 50…1000 edges at their axis.
+//! - `scaling/<edges>`: generated noisy symmetric shapes of 50…1000 edges at their axis;
+//! - `default_sweep/<asset>`: the default mode's sweep (normalised, refined, cross-angle
+//!   pruning) of our assets, one thread — what the browser page runs (goal for the butterfly:
+//!   well under 200 ms in wasm).
 //!
 //! `cargo bench --bench symmetrize -- --quick`
 
@@ -93,6 +96,21 @@ fn bench(c: &mut Criterion) {
         };
         g.bench_function(format!("{}", 2 * h), |b| {
             b.iter(|| symmetrize(black_box(&shape), &s).unwrap())
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("default_sweep");
+    let one = Settings {
+        threads: Some(1),
+        ..Settings::default()
+    };
+    for name in ["butterfly.obj", "gear24.obj", "arch_window.svg", "house_facade.geojson"] {
+        let path = format!("{}/assets/{name}", env!("CARGO_MANIFEST_DIR"));
+        let text = std::fs::read_to_string(&path).unwrap();
+        let format = symcore::formats::Format::from_path(&path).unwrap();
+        let shape = symcore::formats::read_shape(&text, format).unwrap();
+        g.bench_function(name, |b| {
+            b.iter(|| symmetrize(black_box(&shape), &one).unwrap())
         });
     }
     g.finish();

@@ -43,9 +43,10 @@ function samples() {
   return out;
 }
 
-/** Samples whose symmetrization is proven optimal fast with the default settings. */
-const SYMMETRIZE_QUICK =
-  /^assets\/(butterfly|letter_a|chair|star5|leaf|house_facade)\.|^paper\/(self_intersection|bird|butterfly|church|tower|leaves)\.obj$/;
+/** Samples whose default symmetrization is not proven fast (the others all are, since the
+ * sweep prunes the angles that cannot win: gear24 and arch_window took minutes in the debug
+ * CLI before). */
+const SYMMETRIZE_SLOW = /^paper\/Great_bell\.obj$/;
 
 function cli(args) {
   const r = spawnSync(symBin, args, { encoding: 'utf8', maxBuffer: 1 << 26 });
@@ -162,11 +163,11 @@ for (const s of all) {
     assert.equal(sym.writeShape(shape, 'txt'), sym.convert(text, s.format, 'txt'));
   });
 
-  // Every sample, with the defaults where the sweep is proven in well under a second; the others
-  // (gear24, arch_window and the larger paper shapes) would run to the default node limit for
-  // minutes in the debug CLI, so they compare at a small node limit (deterministic, status
-  // node_limit) — the same numbers either way.
-  const quick = SYMMETRIZE_QUICK.test(s.name);
+  // Every sample, with the defaults where the sweep is proven in well under a second; the
+  // other (Great_bell, whose best angle alone takes ~500,000 nodes) would run for minutes in
+  // the debug CLI, so it compares at a small node limit (deterministic, status node_limit) —
+  // the same numbers either way. Per-angle statuses (`pruned` included) must agree too.
+  const quick = !SYMMETRIZE_SLOW.test(s.name);
   const options = quick ? {} : { nodeLimit: 2000 };
   test(`symmetrize(${s.name}) equals sym symmetrize --report -`, { skip: !hasSym }, (t) => {
     const args = ['symmetrize', s.path, '--from', s.format, '--report', '-'];
@@ -270,6 +271,21 @@ test('symmetrize in paper mode reaches the proven optima of the reference (butte
     assert.equal(got.pairs.length, r.n_selected, `${r.shape} at ${r.theta_deg}°: pairs`);
     assert.equal(got.status, 'optimal');
   }
+});
+
+test('symmetrize allAngles equals sym symmetrize --all-angles, and pruning keeps the answer', { skip: !hasSym }, () => {
+  const path = join(root, 'assets', 'butterfly.obj');
+  const text = readFileSync(path, 'utf8');
+  const args = ['symmetrize', path, '--from', 'obj', '--report', '-', '--all-angles'];
+  const r = againstCli('butterfly --all-angles', () => sym.symmetrize(text, 'obj', { allAngles: true }), args);
+  assert.deepEqual(compare(r.got, r.want), []);
+  assert.equal(r.got.parameters.all_angles, true);
+  assert.ok(r.got.per_angle.every((a) => a.status === 'optimal'));
+  const pruned = sym.symmetrize(text, 'obj', {});
+  assert.equal(pruned.parameters.all_angles, false);
+  assert.ok(pruned.per_angle.some((a) => a.status === 'pruned'));
+  assert.ok(pruned.nodes < r.got.nodes, `${pruned.nodes} vs ${r.got.nodes} nodes`);
+  for (const k of ['axis', 'pairs', 'objective', 'deformation', 'status']) assert.deepEqual(pruned[k], r.got[k], k);
 });
 
 test('symmetrize options: defaults, axis modes, errors', { skip: !hasSym }, () => {
