@@ -104,7 +104,12 @@ fn bench(c: &mut Criterion) {
         threads: Some(1),
         ..Settings::default()
     };
-    for name in ["butterfly.obj", "gear24.obj", "arch_window.svg", "house_facade.geojson"] {
+    for name in [
+        "butterfly.obj",
+        "gear24.obj",
+        "arch_window.svg",
+        "house_facade.geojson",
+    ] {
         let path = format!("{}/assets/{name}", env!("CARGO_MANIFEST_DIR"));
         let text = std::fs::read_to_string(&path).unwrap();
         let format = symcore::formats::Format::from_path(&path).unwrap();

@@ -125,3 +125,34 @@ fn bad_options_and_input_are_typed_errors() {
         Err(CliError::Input(_) | CliError::Geometry(_))
     ));
 }
+
+#[test]
+fn all_angles_flag_proves_every_angle_with_the_same_answer() {
+    let input = format!("{ASSETS}butterfly.obj");
+    let report = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec!["symmetrize", input.as_str(), "--report", "-"];
+        args.extend_from_slice(extra);
+        let text = sym(&args).unwrap_or_else(|e| panic!("{e}"));
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}"))
+    };
+    let (pruned, all) = (report(&[]), report(&["--all-angles"]));
+    let statuses = |v: &serde_json::Value| -> Vec<String> {
+        v["per_angle"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|a| a["status"].as_str().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(pruned["parameters"]["all_angles"], false);
+    assert_eq!(all["parameters"]["all_angles"], true);
+    assert!(statuses(&pruned).iter().any(|s| s == "pruned"));
+    assert!(statuses(&all).iter().all(|s| s == "optimal"));
+    for k in ["status", "axis", "pairs", "objective", "deformation"] {
+        assert_eq!(pruned[k], all[k], "{k}");
+    }
+    assert!(pruned["nodes"].as_u64().unwrap() < all["nodes"].as_u64().unwrap());
+    // --paper proves every angle (the node limit only keeps this test short).
+    let paper = report(&["--paper", "--node-limit", "50"]);
+    assert_eq!(paper["parameters"]["all_angles"], true);
+}

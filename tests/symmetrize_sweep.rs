@@ -80,7 +80,11 @@ fn same_answer(name: &str, shape: &Shape, s: &Settings) -> (usize, u64, u64) {
     let (p, f): (&SymmetrizeReport, &SymmetrizeReport) = (&pruned.report, &full.report);
     assert_eq!(p.axis, f.axis, "{name}: axis");
     assert_eq!(p.pairs, f.pairs, "{name}: pairs");
-    assert_eq!(p.objective.to_bits(), f.objective.to_bits(), "{name}: objective");
+    assert_eq!(
+        p.objective.to_bits(),
+        f.objective.to_bits(),
+        "{name}: objective"
+    );
     assert_eq!(p.deformation.to_bits(), f.deformation.to_bits(), "{name}");
     assert_eq!(p.bound.to_bits(), f.bound.to_bits(), "{name}: bound");
     assert_eq!((p.status, p.refined), (f.status, f.refined), "{name}");
@@ -105,7 +109,10 @@ fn same_answer(name: &str, shape: &Shape, s: &Settings) -> (usize, u64, u64) {
             // A proven bound, which shows the angle cannot rank first.
             assert!(a.bound <= b.objective + 1e-9 * b.objective.abs(), "{at}");
             assert!(key_of(a, a.bound, s) > best, "{at}");
-            assert!(a.objective >= b.objective - 1e-9 * b.objective.abs(), "{at}");
+            assert!(
+                a.objective >= b.objective - 1e-9 * b.objective.abs(),
+                "{at}"
+            );
         } else {
             // Solved to optimality: exactly the proven sweep's answer.
             assert_eq!(a.status, SolveStatus::Optimal, "{at}");
@@ -194,7 +201,11 @@ fn paper_mode_and_all_angles_prove_every_angle() {
 #[test]
 fn thread_count_does_not_change_the_report() {
     // leaf.txt has an angle whose search the cutoff shapes (it is re-solved without it).
-    for shape in [shared("church"), asset("leaf.txt"), asset("house_facade.geojson")] {
+    for shape in [
+        shared("church"),
+        asset("leaf.txt"),
+        asset("house_facade.geojson"),
+    ] {
         let report = |t| {
             let s = Settings {
                 threads: Some(t),

@@ -272,7 +272,7 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
     let deformation = fin.energy();
     let objective = fin.value();
     // Nothing below the cutoff: every closed node's bound is at least `cutoff − tol`.
-    let cut = !(s.inc_val < limits.cutoff);
+    let cut = s.inc_val >= limits.cutoff;
     let floor = if cut {
         (limits.cutoff - s.tol()).min(objective)
     } else {

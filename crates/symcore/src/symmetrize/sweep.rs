@@ -184,7 +184,8 @@ impl Ctx<'_> {
             first.sol.status = SolveStatus::Pruned;
             return first;
         }
-        let (pass_nodes, pass_ms, pass_value) = (first.sol.nodes, first.time_ms, first.sol.objective);
+        let (pass_nodes, pass_ms, pass_value) =
+            (first.sol.nodes, first.time_ms, first.sol.objective);
         let limits = SolveLimits {
             cutoff,
             ..self.limits
