@@ -83,6 +83,10 @@ fn butterfly_report_shape_and_picture_agree() {
         summary.contains("exact detector: the whole output is mirror symmetric"),
         "{summary}"
     );
+    assert!(
+        summary.contains("sweep: 18 angles, ") && summary.contains(" pruned (cannot beat"),
+        "{summary}"
+    );
 }
 
 #[test]

@@ -255,16 +255,23 @@ fn exactly_symmetric_gear_is_fast_and_a_fixed_point() {
     for (a, b) in out.shape.vertices().zip(gear.vertices()) {
         assert!(a.distance(b) < 1e-9, "moved {b} to {a}");
     }
-    // The mirror axes among the swept angles (every 30°) are solved, the others pruned.
+    // The mirror axes among the swept angles (every 30°) are solved, the others pruned (or
+    // closed at their root, if the bound proves their start selection optimal).
     for a in &r.per_angle {
         let on_axis = (a.angle_deg.round() as i64) % 30 == 0;
-        let want = if on_axis {
-            SolveStatus::Optimal
+        if on_axis {
+            assert_eq!(a.status, SolveStatus::Optimal, "{}°", a.angle_deg);
         } else {
-            SolveStatus::Pruned
-        };
-        assert_eq!(a.status, want, "{}°", a.angle_deg);
+            assert!(
+                a.status == SolveStatus::Pruned
+                    || (a.status == SolveStatus::Optimal && a.nodes == 1),
+                "{}°: {:?}",
+                a.angle_deg,
+                a.status
+            );
+        }
     }
+    assert!(r.per_angle.iter().any(|a| a.status == SolveStatus::Pruned));
     // Idempotence: once more changes nothing (the axis may be another of the tied mirror
     // axes: the output differs from the input by round-off).
     let again = run(&out.shape, &s).report;

@@ -8,7 +8,7 @@ use std::io::{IsTerminal, Write};
 use symcore::render::{self, Layout, Legend, RenderOptions, SymmetrizationScene};
 use symcore::report::{InputSummary, Report};
 use symcore::symmetrize::{
-    AxisMode, QpBackend, Residual, Settings, SymmetrizeReport, Symmetrized,
+    AxisMode, QpBackend, Residual, Settings, SolveStatus, SymmetrizeReport, Symmetrized,
     symmetrize_with_progress,
 };
 
@@ -291,6 +291,17 @@ fn summary(r: &SymmetrizeReport, out: &mut dyn Write) -> std::io::Result<()> {
         },
         r.mirror_certificate.max_residual
     )?;
+    if r.per_angle.len() > 1 {
+        let count = |st: SolveStatus| r.per_angle.iter().filter(|a| a.status == st).count();
+        writeln!(
+            out,
+            "sweep: {} angles, {} proven optimal, {} pruned (cannot beat the chosen one); {} nodes",
+            r.per_angle.len(),
+            count(SolveStatus::Optimal),
+            count(SolveStatus::Pruned),
+            r.nodes
+        )?;
+    }
     writeln!(out, "time: {:.1} ms", r.time_ms)
 }
 
