@@ -160,6 +160,10 @@ fn pruning_never_changes_the_answer() {
                 lambda: 80.0,
                 ..Settings::default()
             },
+            Settings {
+                hv_deg: Some(10.0),
+                ..Settings::default()
+            },
         ] {
             let (p, n, f) = same_answer(name, shape, &s);
             pruned += p;
