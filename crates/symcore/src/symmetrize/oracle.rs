@@ -259,7 +259,6 @@ pub struct Oracle<'a> {
     pub selected: usize,
     edge_cands: Vec<Vec<usize>>,
     // scratch
-    alive: Vec<bool>,
     gain: Vec<f64>,
     dual: Vec<f64>,
     rx: Vec<(usize, bool)>,
@@ -267,6 +266,19 @@ pub struct Oracle<'a> {
     cx: Vec<u32>,
     cy: Vec<u32>,
     top: Vec<(f64, usize, f64)>,
+    /// Unclamped optimistic gain `λ − s'_p` of the last bound's open candidates.
+    slack: Vec<f64>,
+    /// Stamp of the last bound evaluation, and per edge / candidate the stamp it was last
+    /// touched with (so a bound over a subset of candidates resets only what it uses).
+    stamp: u32,
+    e_stamp: Vec<u32>,
+    g_stamp: Vec<u32>,
+    /// Alive edges of the last bound evaluation.
+    elist: Vec<usize>,
+    /// Scratch union-find over super-vertex ids (`x` roots `r`, `y` roots `n + r`).
+    cpar: Vec<u32>,
+    /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
+    cslot: Vec<u32>,
 }
 
 /// What a bound evaluation found.
@@ -303,7 +315,6 @@ impl<'a> Oracle<'a> {
             edge_used: vec![false; m],
             selected: 0,
             edge_cands: problem.edge_candidates(),
-            alive: vec![false; m],
             gain: vec![0.0; k],
             dual: vec![0.0; m],
             rx: vec![(0, false); n],
@@ -311,6 +322,13 @@ impl<'a> Oracle<'a> {
             cx: vec![0; n],
             cy: vec![0; n],
             top: vec![(0.0, usize::MAX, 0.0); m],
+            slack: vec![0.0; k],
+            stamp: 0,
+            e_stamp: vec![0; m],
+            g_stamp: vec![0; k],
+            elist: Vec::new(),
+            cpar: (0..2 * n as u32).collect(),
+            cslot: vec![u32::MAX; 2 * n],
         }
     }
 
@@ -388,76 +406,101 @@ impl<'a> Oracle<'a> {
 
     /// The lower bound of the module docs on every completion of the current selection.
     pub fn bound(&mut self) -> NodeBound {
+        let all: Vec<usize> = (0..self.problem.candidates.len()).collect();
+        self.bound_on(&all)
+    }
+
+    /// Whether candidate `p` is free and both its edges are unused.
+    fn open_now(&self, p: usize) -> bool {
+        let c = &self.problem.candidates[p];
+        self.state[p] == CandState::Free
+            && !self.edge_used[c.edges[0]]
+            && !self.edge_used[c.edges[1]]
+    }
+
+    /// [`Oracle::bound`] over the completions that select only candidates of `cands` (the
+    /// others stay unselected). The relief (the matching dual `Σ y_e`) is over the alive
+    /// edges of `cands`; [`Oracle::reduced_cost`] and [`Oracle::components`] read this
+    /// evaluation's scratch.
+    pub fn bound_on(&mut self, cands: &[usize]) -> NodeBound {
         let pr = self.problem;
         let lambda = pr.lambda;
-        let n = pr.vertex_count();
-        // Alive edges: unused and with an open candidate.
-        self.alive.iter_mut().for_each(|a| *a = false);
-        for (p, c) in pr.candidates.iter().enumerate() {
-            if self.state[p] == CandState::Free
-                && !self.edge_used[c.edges[0]]
-                && !self.edge_used[c.edges[1]]
-            {
-                self.alive[c.edges[0]] = true;
-                self.alive[c.edges[1]] = true;
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.e_stamp.iter_mut().for_each(|s| *s = 0);
+            self.g_stamp.iter_mut().for_each(|s| *s = 0);
+            self.stamp = 1;
+        }
+        let stamp = self.stamp;
+        // Super-vertices of the vertices `cands` touch (counts reset).
+        for &p in cands {
+            for e in pr.candidates[p].edges {
+                let (s, t) = pr.edge_vertices[e];
+                for v in [s, t] {
+                    self.rx[v] = self.dx.find(v);
+                    self.ry[v] = self.dy.find(v).0;
+                    self.cx[self.rx[v].0] = 0;
+                    self.cy[self.ry[v]] = 0;
+                }
             }
         }
-        // Super-vertices: the current components, per coordinate.
-        for v in 0..n {
-            self.rx[v] = self.dx.find(v);
-            self.ry[v] = self.dy.find(v).0;
-        }
-        self.cx.iter_mut().for_each(|c| *c = 0);
-        self.cy.iter_mut().for_each(|c| *c = 0);
-        for (e, &(s, t)) in pr.edge_vertices.iter().enumerate() {
-            if !self.alive[e] {
+        // Alive edges: unused and with an open candidate of `cands`; counted once each.
+        self.elist.clear();
+        for &p in cands {
+            if !self.open_now(p) {
                 continue;
             }
-            let (a, b) = (self.rx[s].0, self.rx[t].0);
-            self.cx[a] += 1;
-            if b != a {
-                self.cx[b] += 1;
-            }
-            let (a, b) = (self.ry[s], self.ry[t]);
-            self.cy[a] += 1;
-            if b != a {
-                self.cy[b] += 1;
+            for e in pr.candidates[p].edges {
+                if self.e_stamp[e] == stamp {
+                    continue;
+                }
+                self.e_stamp[e] = stamp;
+                self.elist.push(e);
+                let (s, t) = pr.edge_vertices[e];
+                let (a, b) = (self.rx[s].0, self.rx[t].0);
+                self.cx[a] += 1;
+                if b != a {
+                    self.cx[b] += 1;
+                }
+                let (a, b) = (self.ry[s], self.ry[t]);
+                self.cy[a] += 1;
+                if b != a {
+                    self.cy[b] += 1;
+                }
             }
         }
         let mut best: Option<(f64, usize)> = None;
-        for (p, c) in pr.candidates.iter().enumerate() {
-            let open = self.state[p] == CandState::Free
-                && !self.edge_used[c.edges[0]]
-                && !self.edge_used[c.edges[1]];
-            if !open {
+        for &p in cands {
+            self.g_stamp[p] = stamp;
+            if !self.open_now(p) {
                 self.gain[p] = 0.0;
+                self.slack[p] = f64::NEG_INFINITY;
                 continue;
             }
-            let s = self.quotient_cost(c);
+            let s = self.quotient_cost(&pr.candidates[p]);
+            self.slack[p] = lambda - s;
             let g = (lambda - s).max(0.0);
             self.gain[p] = g;
             if g > 0.0 && best.is_none_or(|(bg, _)| g > bg) {
                 best = Some((g, p));
             }
         }
+        let gain_of = |g_stamp: &[u32], gain: &[f64], p: usize| {
+            if g_stamp[p] == stamp { gain[p] } else { 0.0 }
+        };
         // Dual of the matching: y_i + y_j ≥ g_p.
-        for e in 0..pr.edge_count() {
+        for &e in &self.elist {
             let mut m: f64 = 0.0;
-            if self.alive[e] {
-                for &p in &self.edge_cands[e] {
-                    m = m.max(self.gain[p]);
-                }
+            for &p in &self.edge_cands[e] {
+                m = m.max(gain_of(&self.g_stamp, &self.gain, p));
             }
             self.dual[e] = 0.5 * m;
         }
         for _sweep in 0..2 {
-            for e in 0..pr.edge_count() {
-                if !self.alive[e] {
-                    continue;
-                }
+            for &e in &self.elist {
                 let mut need: f64 = 0.0;
                 for &p in &self.edge_cands[e] {
-                    let g = self.gain[p];
+                    let g = gain_of(&self.g_stamp, &self.gain, p);
                     if g > 0.0 {
                         let c = pr.candidates[p];
                         let other = if c.edges[0] == e {
@@ -471,18 +514,19 @@ impl<'a> Oracle<'a> {
                 self.dual[e] = need;
             }
         }
-        let relief: f64 = self.dual.iter().sum();
+        let relief: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
         // Regret branching: the pair whose gain most exceeds the best alternatives of its two
         // edges (`top[e]` = best gain on `e`, its pair, second-best gain).
-        let top = &mut self.top;
-        top.iter_mut().for_each(|t| *t = (0.0, usize::MAX, 0.0));
-        for (p, c) in pr.candidates.iter().enumerate() {
+        for &e in &self.elist {
+            self.top[e] = (0.0, usize::MAX, 0.0);
+        }
+        for &p in cands {
             let g = self.gain[p];
             if g <= 0.0 {
                 continue;
             }
-            for e in c.edges {
-                let t = &mut top[e];
+            for e in pr.candidates[p].edges {
+                let t = &mut self.top[e];
                 if g > t.0 {
                     *t = (g, p, t.0);
                 } else if g > t.2 {
@@ -490,12 +534,14 @@ impl<'a> Oracle<'a> {
                 }
             }
         }
+        let top = &self.top;
         let mut pick: Option<(f64, usize)> = None;
-        for (p, c) in pr.candidates.iter().enumerate() {
+        for &p in cands {
             let g = self.gain[p];
             if g <= 0.0 {
                 continue;
             }
+            let c = &pr.candidates[p];
             let alt = |e: usize| if top[e].1 == p { top[e].2 } else { top[e].0 };
             let score = 1.5 * g - alt(c.edges[0]) - alt(c.edges[1]);
             if pick.is_none_or(|(b, _)| score > b) {
@@ -506,6 +552,86 @@ impl<'a> Oracle<'a> {
             bound: self.value() - relief,
             branch: pick.or(best).map(|(_, p)| p),
         }
+    }
+
+    /// After [`Oracle::bound_on`]: a lower bound on how much more than that bound every
+    /// completion selecting the open candidate `p` costs, `y_{e₀} + y_{e₁} − (λ − s'_p) ≥ 0`
+    /// (the dual stays feasible for the matchings that avoid `p`'s edges, whose dual
+    /// variables drop out). `+∞` for candidates that were not open.
+    pub fn reduced_cost(&self, p: usize) -> f64 {
+        let c = &self.problem.candidates[p];
+        let s = self.slack[p];
+        if s == f64::NEG_INFINITY {
+            return f64::INFINITY;
+        }
+        (self.dual[c.edges[0]] + self.dual[c.edges[1]] - s).max(0.0)
+    }
+
+    /// After [`Oracle::bound_on`]`(cands)`: the open candidates of `cands` (state
+    /// [`CandState::Free`], both edges unused) grouped into independent subproblems, each
+    /// with its relief (`Σ y_e` over its alive edges). Two candidates are in one group when
+    /// they are linked by a chain of candidates sharing a super-vertex (a current component,
+    /// in `x` or `y`), so the energy of a completion is the sum over groups of what each
+    /// group's selected candidates add: the subproblems can be solved one by one. Groups
+    /// and their members are in ascending order of their smallest candidate.
+    pub fn components(&mut self, cands: &[usize]) -> Vec<(Vec<usize>, f64)> {
+        let pr = self.problem;
+        let n = pr.vertex_count();
+        let ids = |o: &Self, p: usize| {
+            let c = &pr.candidates[p];
+            let (s0, t0) = pr.edge_vertices[c.edges[0]];
+            let (s1, t1) = pr.edge_vertices[c.edges[1]];
+            let mut out = [0usize; 8];
+            for (k, v) in [s0, t0, s1, t1].into_iter().enumerate() {
+                out[2 * k] = o.rx[v].0;
+                out[2 * k + 1] = n + o.ry[v];
+            }
+            out
+        };
+        fn find(par: &mut [u32], mut v: usize) -> usize {
+            while par[v] as usize != v {
+                let g = par[par[v] as usize];
+                par[v] = g;
+                v = g as usize;
+            }
+            v
+        }
+        let open: Vec<usize> = cands.iter().copied().filter(|&p| self.open_now(p)).collect();
+        for &p in &open {
+            for id in ids(self, p) {
+                self.cpar[id] = id as u32;
+                self.cslot[id] = u32::MAX;
+            }
+        }
+        for &p in &open {
+            let l = ids(self, p);
+            let r0 = find(&mut self.cpar, l[0]);
+            for &id in &l[1..] {
+                let r = find(&mut self.cpar, id);
+                if r != r0 {
+                    self.cpar[r] = r0 as u32;
+                }
+            }
+        }
+        // Group by root, in order of first appearance (deterministic).
+        let mut groups: Vec<(Vec<usize>, f64)> = Vec::new();
+        for &p in &open {
+            let id0 = ids(self, p)[0];
+            let r = find(&mut self.cpar, id0);
+            if self.cslot[r] == u32::MAX {
+                self.cslot[r] = groups.len() as u32;
+                groups.push((Vec::new(), 0.0));
+            }
+            groups[self.cslot[r] as usize].0.push(p);
+        }
+        for &e in &self.elist {
+            let (s, _) = pr.edge_vertices[e];
+            let r = find(&mut self.cpar, self.rx[s].0);
+            if let Some(g) = groups.get_mut(self.cslot[r] as usize) {
+                g.1 += self.dual[e];
+            }
+        }
+        groups
     }
 
     /// `s''_p`: least energy increase of one pair's matches on the quotient problem whose

@@ -78,52 +78,120 @@ struct Search<'a> {
     o: Oracle<'a>,
     limits: SolveLimits,
     nodes: u64,
-    inc_val: f64,
-    inc_sel: Vec<usize>,
-    open_bound: f64,
     stop: Option<SolveStatus>,
+    /// The candidates selected on the way from the root to the current node.
+    path: Vec<usize>,
+}
+
+/// What the search of one subproblem found.
+struct Sub {
+    /// The best completion below the cutoff: its Eq. 8 value (the other subproblems'
+    /// candidates unselected) and the candidates it selects beyond the subproblem's root.
+    best: Option<(f64, Vec<usize>)>,
+    /// A lower bound on the subproblem's optimum, or on the cutoff (minus the tolerance)
+    /// when the optimum is above it.
+    lower: f64,
 }
 
 impl Search<'_> {
-    fn tol(&self) -> f64 {
+    fn tol(&self, cutoff: f64) -> f64 {
         self.limits
             .abs_gap
-            .max(self.limits.rel_gap * self.inc_val.abs())
+            .max(self.limits.rel_gap * cutoff.abs())
     }
 
-    fn offer(&mut self) {
-        let v = self.o.value();
-        if v < self.inc_val {
-            self.inc_val = v;
-            self.inc_sel = self.o.selection();
-        }
-    }
-
-    fn node(&mut self) {
+    /// Depth-first search of the completions of the current state that select only
+    /// candidates of `cands`, for one with Eq. 8 value below `cutoff`.
+    fn search(&mut self, mut cands: Vec<usize>, mut cutoff: f64) -> Sub {
+        let entry = self.path.len();
         let mut zeroed = Vec::new();
+        let mut best: Option<(f64, Vec<usize>)> = None;
+        let mut lower = f64::INFINITY;
         loop {
             self.nodes += 1;
-            let nb = self.o.bound();
-            self.offer();
-            if nb.bound >= self.inc_val - self.tol() {
+            let mut nb = self.o.bound_on(&cands);
+            let v = self.o.value();
+            if v < cutoff {
+                cutoff = v;
+                best = Some((v, self.path[entry..].to_vec()));
+            }
+            let tol = self.tol(cutoff);
+            if nb.bound >= cutoff - tol {
+                lower = lower.min(nb.bound);
                 break;
             }
-            let Some(p) = nb.branch else { break };
+            // Reduced-cost fixing: a candidate whose every completion costs at least the
+            // cutoff is excluded below this node; with fewer alive edges the bound rises.
+            let mut fixed = false;
+            for &p in &cands {
+                if self.o.state[p] == CandState::Free
+                    && nb.bound + self.o.reduced_cost(p) >= cutoff - tol
+                    && self.o.is_open(p)
+                {
+                    self.o.state[p] = CandState::Zero;
+                    zeroed.push(p);
+                    fixed = true;
+                }
+            }
+            if fixed {
+                nb = self.o.bound_on(&cands);
+                if nb.bound >= cutoff - tol {
+                    lower = lower.min(nb.bound);
+                    break;
+                }
+            }
+            if nb.branch.is_none() {
+                lower = lower.min(nb.bound);
+                break;
+            }
             if self.nodes >= self.limits.node_limit {
                 self.stop.get_or_insert(SolveStatus::NodeLimit);
             } else if self.nodes & 63 == 0 && self.limits.deadline.expired() {
                 self.stop.get_or_insert(SolveStatus::TimeLimit);
             }
             if self.stop.is_some() {
-                self.open_bound = self.open_bound.min(nb.bound);
+                lower = lower.min(nb.bound);
                 break;
             }
+            // Independent subproblems (groups with no relief can only add energy: skipped).
+            let groups: Vec<(Vec<usize>, f64)> = self
+                .o
+                .components(&cands)
+                .into_iter()
+                .filter(|g| g.1 > 0.0)
+                .collect();
+            if groups.len() > 1 {
+                let (found, low) = self.decomposed(groups, v, cutoff, entry);
+                lower = lower.min(low);
+                if let Some((val, sel)) = found {
+                    cutoff = val;
+                    best = Some((val, sel));
+                }
+                break;
+            }
+            cands = match groups.into_iter().next() {
+                Some((g, _)) => g,
+                None => Vec::new(),
+            };
+            let Some(p) = nb.branch.filter(|p| cands.contains(p)) else {
+                lower = lower.min(nb.bound);
+                break;
+            };
             let mark = self.o.mark();
             self.o.select(p);
-            self.node();
+            self.path.push(p);
+            let sub = self.search(cands.clone(), cutoff);
+            self.path.pop();
             self.o.deselect(p, mark);
+            lower = lower.min(sub.lower);
+            if let Some((val, sel)) = sub.best {
+                cutoff = val;
+                let mut all = self.path[entry..].to_vec();
+                all.push(p);
+                all.extend(sel);
+                best = Some((val, all));
+            }
             if self.stop.is_some() {
-                self.open_bound = self.open_bound.min(nb.bound);
                 break;
             }
             self.o.state[p] = CandState::Zero;
@@ -131,6 +199,57 @@ impl Search<'_> {
         }
         for p in zeroed {
             self.o.state[p] = CandState::Free;
+        }
+        let tol = self.tol(cutoff);
+        Sub {
+            best,
+            lower: lower.min(cutoff - tol),
+        }
+    }
+
+    /// Solves independent groups one by one (smallest first) from a node of value `base`:
+    /// the optimum is `base` plus the sum of each group's best change. Group `g` is searched
+    /// with the cutoff left by the others' exact changes (solved) or optimistic ones
+    /// (`−relief`, not yet solved); when one finds nothing below it, neither can the node.
+    /// Returns the best completion below `cutoff`, if any (its selection beyond `path[..entry]`),
+    /// and a lower bound on the node.
+    fn decomposed(
+        &mut self,
+        mut groups: Vec<(Vec<usize>, f64)>,
+        base: f64,
+        cutoff: f64,
+        entry: usize,
+    ) -> (Option<(f64, Vec<usize>)>, f64) {
+        groups.sort_by_key(|g| g.0.len());
+        let mut delta: Vec<f64> = groups.iter().map(|g| -g.1).collect();
+        let mut sel = Vec::new();
+        for (i, (cands, _)) in groups.iter().enumerate() {
+            let others: f64 = delta
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(_, d)| d)
+                .sum();
+            let sub = self.search(cands.clone(), cutoff - others);
+            let low = others + sub.lower;
+            match sub.best {
+                Some((val, s)) if self.stop.is_none() => {
+                    delta[i] = val - base;
+                    sel.extend(s);
+                }
+                _ => {
+                    // Nothing below the cutoff (or stopped): `sub.lower` bounds group `i`.
+                    return (None, low);
+                }
+            }
+        }
+        let total = base + delta.iter().sum::<f64>();
+        if total < cutoff {
+            let mut all = self.path[entry..].to_vec();
+            all.extend(sel);
+            (Some((total, all)), total)
+        } else {
+            (None, total)
         }
     }
 }
@@ -248,14 +367,18 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
         o: Oracle::new(problem),
         limits: *limits,
         nodes: 0,
-        inc_val,
-        inc_sel,
-        open_bound: f64::INFINITY,
         stop: None,
+        path: Vec::new(),
     };
-    s.node();
+    let all: Vec<usize> = (0..problem.candidates.len()).collect();
+    let root = s.search(all, inc_val);
+    let mut inc_sel = match root.best {
+        Some((_, sel)) => sel,
+        None => inc_sel,
+    };
+    inc_sel.sort_unstable();
     let mut fin = Oracle::new(problem);
-    for &p in &s.inc_sel {
+    for &p in &inc_sel {
         fin.select(p);
     }
     let (x, y) = fin.positions();
@@ -263,10 +386,10 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
     let objective = fin.value();
     let (bound, status) = match s.stop {
         None => (objective, SolveStatus::Optimal),
-        Some(st) => (s.open_bound.min(objective), st),
+        Some(st) => (root.lower.min(objective), st),
     };
     Solution {
-        selected: s.inc_sel,
+        selected: inc_sel,
         objective,
         deformation,
         bound,
