@@ -277,6 +277,11 @@ pub struct Oracle<'a> {
     elist: Vec<usize>,
     /// Scratch union-find over super-vertex ids (`x` roots `r`, `y` roots `n + r`).
     cpar: Vec<u32>,
+    /// Per edge, its index in `elist` (LP dual), and the LP's weight matrix.
+    eidx: Vec<u32>,
+    wmat: Vec<f64>,
+    /// Per edge, whether the greedy matching used it.
+    gused: Vec<bool>,
     /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
     cslot: Vec<u32>,
 }
@@ -329,6 +334,9 @@ impl<'a> Oracle<'a> {
             elist: Vec::new(),
             cpar: (0..2 * n as u32).collect(),
             cslot: vec![u32::MAX; 2 * n],
+            eidx: vec![0; m],
+            gused: vec![false; m],
+            wmat: Vec::new(),
         }
     }
 
@@ -407,7 +415,7 @@ impl<'a> Oracle<'a> {
     /// The lower bound of the module docs on every completion of the current selection.
     pub fn bound(&mut self) -> NodeBound {
         let all: Vec<usize> = (0..self.problem.candidates.len()).collect();
-        self.bound_on(&all)
+        self.bound_on(&all, f64::INFINITY)
     }
 
     /// Whether candidate `p` is free and both its edges are unused.
@@ -422,7 +430,13 @@ impl<'a> Oracle<'a> {
     /// others stay unselected). The relief (the matching dual `Σ y_e`) is over the alive
     /// edges of `cands`; [`Oracle::reduced_cost`] and [`Oracle::components`] read this
     /// evaluation's scratch.
-    pub fn bound_on(&mut self, cands: &[usize]) -> NodeBound {
+    ///
+    /// The dual is first tightened by coordinate descent; unless that already puts the bound
+    /// at or above `cutoff`, it is replaced by an optimal dual of the fractional matching LP
+    /// (half the maximum assignment on the bipartite double cover of the alive edges:
+    /// `y_e = (u_e + v_e) / 2` from the assignment's potentials, feasible because the double
+    /// cover has both orientations of every pair and a zero-weight self-assignment per edge).
+    pub fn bound_on(&mut self, cands: &[usize], cutoff: f64) -> NodeBound {
         let pr = self.problem;
         let lambda = pr.lambda;
         self.stamp = self.stamp.wrapping_add(1);
@@ -514,7 +528,13 @@ impl<'a> Oracle<'a> {
                 self.dual[e] = need;
             }
         }
-        let relief: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
+        let mut relief: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
+        // The LP only matters when it can reach the cutoff: its relief is at least a matching's.
+        if self.value() - relief < cutoff
+            && (cutoff == f64::INFINITY || self.value() - self.greedy_matching(cands) >= cutoff)
+        {
+            relief = relief.min(self.lp_dual(cands));
+        }
         // Regret branching: the pair whose gain most exceeds the best alternatives of its two
         // edges (`top[e]` = best gain on `e`, its pair, second-best gain).
         for &e in &self.elist {
@@ -552,6 +572,115 @@ impl<'a> Oracle<'a> {
             bound: self.value() - relief,
             branch: pick.or(best).map(|(_, p)| p),
         }
+    }
+
+    /// Replaces `dual` on the alive edges by an optimal dual of the fractional matching LP
+    /// (made exactly feasible against round-off) when it is smaller, and returns its sum.
+    fn lp_dual(&mut self, cands: &[usize]) -> f64 {
+        let pr = self.problem;
+        let m = self.elist.len();
+        for (i, &e) in self.elist.iter().enumerate() {
+            self.eidx[e] = i as u32;
+        }
+        // The LP splits over the connected components of the positive-gain pairs.
+        let mut par: Vec<usize> = (0..m).collect();
+        fn find(par: &mut [usize], mut v: usize) -> usize {
+            while par[v] != v {
+                par[v] = par[par[v]];
+                v = par[v];
+            }
+            v
+        }
+        let ends = |o: &Self, p: usize| {
+            let c = &pr.candidates[p];
+            (o.eidx[c.edges[0]] as usize, o.eidx[c.edges[1]] as usize)
+        };
+        for &p in cands {
+            if self.gain[p] > 0.0 {
+                let (a, b) = ends(self, p);
+                let (ra, rb) = (find(&mut par, a), find(&mut par, b));
+                if ra != rb {
+                    par[ra.max(rb)] = ra.min(rb);
+                }
+            }
+        }
+        let mut local = vec![0usize; m];
+        let mut members: Vec<Vec<usize>> = Vec::new();
+        let mut slot = vec![usize::MAX; m];
+        for i in 0..m {
+            let r = find(&mut par, i);
+            if slot[r] == usize::MAX {
+                slot[r] = members.len();
+                members.push(Vec::new());
+            }
+            local[i] = members[slot[r]].len();
+            members[slot[r]].push(i);
+        }
+        let mut pairs: Vec<Vec<usize>> = vec![Vec::new(); members.len()];
+        for &p in cands {
+            if self.gain[p] > 0.0 {
+                let (a, _) = ends(self, p);
+                pairs[slot[find(&mut par, a)]].push(p);
+            }
+        }
+        let mut total = 0.0;
+        for (k, mem) in members.iter().enumerate() {
+            let old: f64 = mem.iter().map(|&i| self.dual[self.elist[i]]).sum();
+            if mem.len() < 2 || pairs[k].is_empty() {
+                total += old;
+                continue;
+            }
+            let n = mem.len();
+            self.wmat.clear();
+            self.wmat.resize(n * n, 0.0);
+            for &p in &pairs[k] {
+                let (a, b) = ends(self, p);
+                let (a, b) = (local[a], local[b]);
+                let g = self.gain[p];
+                self.wmat[a * n + b] = self.wmat[a * n + b].max(g);
+                self.wmat[b * n + a] = self.wmat[b * n + a].max(g);
+            }
+            let (_, (u, v)) = assignment_max(n, &self.wmat);
+            let mut y: Vec<f64> = (0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)).collect();
+            // Exact feasibility: raise one end of any pair the round-off left short.
+            for &p in &pairs[k] {
+                let (a, b) = ends(self, p);
+                let (a, b) = (local[a], local[b]);
+                let short = self.gain[p] - y[a] - y[b];
+                if short > 0.0 {
+                    y[a] += short;
+                }
+            }
+            let sum: f64 = y.iter().sum();
+            if sum < old {
+                for (j, &i) in mem.iter().enumerate() {
+                    self.dual[self.elist[i]] = y[j];
+                }
+                total += sum;
+            } else {
+                total += old;
+            }
+        }
+        total
+    }
+
+    /// A matching's gain (greedy by gain): the LP's relief is at least this.
+    fn greedy_matching(&mut self, cands: &[usize]) -> f64 {
+        let mut ps: Vec<usize> = cands.iter().copied().filter(|&p| self.gain[p] > 0.0).collect();
+        ps.sort_by(|&a, &b| self.gain[b].total_cmp(&self.gain[a]).then(a.cmp(&b)));
+        for &e in &self.elist {
+            self.gused[e] = false;
+        }
+        let mut total = 0.0;
+        for p in ps {
+            let c = &self.problem.candidates[p];
+            if !self.gused[c.edges[0]] && !self.gused[c.edges[1]] {
+                self.gused[c.edges[0]] = true;
+                self.gused[c.edges[1]] = true;
+                total += self.gain[p];
+            }
+        }
+        total
     }
 
     /// After [`Oracle::bound_on`]: a lower bound on how much more than that bound every
@@ -741,6 +870,74 @@ impl<'a> Oracle<'a> {
     }
 }
 
+/// Maximum-weight assignment on an `n × n` weight matrix (row-major, weights ≥ 0): the value
+/// and the dual potentials `(u, v)` with `u_i + v_j ≥ w_ij` and `Σu + Σv` = the value
+/// (Hungarian algorithm with shortest augmenting paths, `O(n³)`).
+pub fn assignment_max(n: usize, w: &[f64]) -> (f64, (Vec<f64>, Vec<f64>)) {
+    // Minimise cost c = −w; 1-based arrays as in the classic formulation.
+    let mut u = vec![0.0f64; n + 1];
+    let mut v = vec![0.0f64; n + 1];
+    let mut p = vec![0usize; n + 1];
+    let mut way = vec![0usize; n + 1];
+    let mut minv = vec![f64::INFINITY; n + 1];
+    let mut used = vec![false; n + 1];
+    for i in 1..=n {
+        p[0] = i;
+        let mut j0 = 0usize;
+        minv.iter_mut().for_each(|m| *m = f64::INFINITY);
+        used.iter_mut().for_each(|u| *u = false);
+        loop {
+            used[j0] = true;
+            let i0 = p[j0];
+            let mut delta = f64::INFINITY;
+            let mut j1 = 0usize;
+            let row = &w[(i0 - 1) * n..i0 * n];
+            let ui = u[i0];
+            for j in 1..=n {
+                if !used[j] {
+                    let cur = -row[j - 1] - ui - v[j];
+                    if cur < minv[j] {
+                        minv[j] = cur;
+                        way[j] = j0;
+                    }
+                    if minv[j] < delta {
+                        delta = minv[j];
+                        j1 = j;
+                    }
+                }
+            }
+            for j in 0..=n {
+                if used[j] {
+                    u[p[j]] += delta;
+                    v[j] -= delta;
+                } else {
+                    minv[j] -= delta;
+                }
+            }
+            j0 = j1;
+            if p[j0] == 0 {
+                break;
+            }
+        }
+        loop {
+            let j1 = way[j0];
+            p[j0] = p[j1];
+            j0 = j1;
+            if j0 == 0 {
+                break;
+            }
+        }
+    }
+    let mut value = 0.0;
+    for j in 1..=n {
+        value += w[(p[j] - 1) * n + (j - 1)];
+    }
+    // Duals of the max problem: u'_i = −u_i, v'_j = −v_j satisfy u' + v' ≥ w.
+    let uu = u[1..].iter().map(|x| -x).collect();
+    let vv = v[1..].iter().map(|x| -x).collect();
+    (value, (uu, vv))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -772,6 +969,45 @@ mod tests {
                 })
                 .collect(),
         )
+    }
+
+    #[test]
+    fn assignment_matches_brute_force_and_duals_certify_it() {
+        fn perms(k: usize, used: &mut Vec<bool>, n: usize, w: &[f64]) -> f64 {
+            if k == n {
+                return 0.0;
+            }
+            let mut best = f64::NEG_INFINITY;
+            for j in 0..n {
+                if !used[j] {
+                    used[j] = true;
+                    best = best.max(w[k * n + j] + perms(k + 1, used, n, w));
+                    used[j] = false;
+                }
+            }
+            best
+        }
+        for n in 1..=6 {
+            for seed in 0..5u32 {
+                let w: Vec<f64> = (0..n * n)
+                    .map(|i| {
+                        let x = ((i as f64 + 1.0) * (seed as f64 + 1.3) * 12.9898).sin() * 43758.5;
+                        let f = x - x.floor();
+                        if f < 0.4 { 0.0 } else { 100.0 * f }
+                    })
+                    .collect();
+                let (value, (u, v)) = assignment_max(n, &w);
+                let brute = perms(0, &mut vec![false; n], n, &w);
+                assert!((value - brute).abs() < 1e-9, "n {n}: {value} vs {brute}");
+                let dual: f64 = u.iter().sum::<f64>() + v.iter().sum::<f64>();
+                assert!((dual - value).abs() < 1e-9);
+                for i in 0..n {
+                    for j in 0..n {
+                        assert!(u[i] + v[j] >= w[i * n + j] - 1e-9);
+                    }
+                }
+            }
+        }
     }
 
     #[test]

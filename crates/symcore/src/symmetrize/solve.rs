@@ -109,7 +109,7 @@ impl Search<'_> {
         let mut lower = f64::INFINITY;
         loop {
             self.nodes += 1;
-            let mut nb = self.o.bound_on(&cands);
+            let mut nb = self.o.bound_on(&cands, cutoff - self.tol(cutoff));
             let v = self.o.value();
             if v < cutoff {
                 cutoff = v;
@@ -134,7 +134,7 @@ impl Search<'_> {
                 }
             }
             if fixed {
-                nb = self.o.bound_on(&cands);
+                nb = self.o.bound_on(&cands, cutoff - self.tol(cutoff));
                 if nb.bound >= cutoff - tol {
                     lower = lower.min(nb.bound);
                     break;
@@ -192,6 +192,8 @@ impl Search<'_> {
                 best = Some((val, all));
             }
             if self.stop.is_some() {
+                // The `z = 0` side of this node is unexplored: its bound covers it.
+                lower = lower.min(nb.bound);
                 break;
             }
             self.o.state[p] = CandState::Zero;
@@ -397,5 +399,90 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
         nodes: s.nodes,
         x,
         y,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::{Ring, Shape};
+    use crate::symmetrize::hypotheses::{RingLayout, build_problem};
+    use glam::DVec2;
+
+    /// Least Eq. 8 value over every feasible selection (brute force).
+    fn brute(o: &mut Oracle<'_>, from: usize) -> f64 {
+        let mut best = o.value();
+        for p in from..o.problem.candidates.len() {
+            if o.is_open(p) {
+                let mark = o.mark();
+                o.select(p);
+                best = best.min(brute(o, p + 1));
+                o.deselect(p, mark);
+            }
+        }
+        best
+    }
+
+    /// A noisy ring of `n` vertices around `(0, cy)`.
+    fn ring(n: usize, seed: f64, cy: f64) -> Ring {
+        Ring::closed(
+            (0..n)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * k as f64 / n as f64;
+                    let r = 10.0 * (1.0 + 0.15 * (seed * (k as f64 + 1.0)).sin());
+                    DVec2::new(
+                        r * a.cos() + (seed * 7.0 + k as f64).cos(),
+                        cy + r * a.sin(),
+                    )
+                })
+                .collect(),
+        )
+    }
+
+    /// The search (independent groups, reduced-cost fixing, LP dual) reaches the brute-force
+    /// optimum, on single rings and on two rings stacked far apart (two independent groups
+    /// from the root); under a node limit its bound stays below the optimum.
+    #[test]
+    fn solve_matches_brute_force() {
+        let mut cases = 0;
+        for (n, seed) in [(6, 0.3), (7, 1.7), (8, 2.9), (9, 4.1), (10, 5.3)] {
+            for two in [false, true] {
+                let mut rings = vec![ring(n, seed, 0.0)];
+                if two {
+                    rings.push(ring(5, seed + 1.0, 100.0));
+                }
+                let s = Shape::new(rings);
+                let pts: Vec<DVec2> = s.vertices().collect();
+                for lambda in [3.0, 30.0, 300.0] {
+                    let pr = build_problem(&RingLayout::of(&s), &pts, lambda, None);
+                    let opt = brute(&mut Oracle::new(&pr), 0);
+                    let sol = solve(&pr, &SolveLimits::default());
+                    let tol = 1e-9 * opt.abs().max(1.0);
+                    assert_eq!(sol.status, SolveStatus::Optimal);
+                    assert!(
+                        (sol.objective - opt).abs() <= tol,
+                        "n {n} two {two} λ {lambda}: {} vs {opt}",
+                        sol.objective
+                    );
+                    let mut check = Oracle::new(&pr);
+                    for &p in &sol.selected {
+                        assert!(check.is_open(p));
+                        check.select(p);
+                    }
+                    assert!((check.value() - sol.objective).abs() <= tol);
+                    for limit in [1, 2, 5] {
+                        let lim = SolveLimits {
+                            node_limit: limit,
+                            ..SolveLimits::default()
+                        };
+                        let part = solve(&pr, &lim);
+                        assert!(part.bound <= opt + tol, "limit {limit}: {}", part.bound);
+                        assert!(part.objective >= opt - tol);
+                    }
+                    cases += 1;
+                }
+            }
+        }
+        assert_eq!(cases, 30);
     }
 }
