@@ -4,8 +4,11 @@
 //! at 0° and a scaling curve on generated noisy symmetric shapes.
 //!
 //! ```text
-//! cargo run --release --example symmetrize_vs_reference
+//! cargo run --release --example symmetrize_vs_reference [SHAPE...]
+//! cargo run --release --example symmetrize_vs_reference -- --scaling [NODE_LIMIT]
 //! ```
+//!
+//! `--scaling` runs only the scaling curve (default node limit 1,000,000 per size).
 
 use glam::DVec2;
 use rand::rngs::SmallRng;
@@ -56,6 +59,12 @@ struct Ref {
 }
 
 fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().is_some_and(|a| a == "--scaling") {
+        let limit = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(1_000_000);
+        scaling(limit);
+        return;
+    }
     let text = std::fs::read_to_string(format!("{SHARED}anchors/miqp/reference.jsonl")).unwrap();
     let mut refs: BTreeMap<(String, i64), Ref> = BTreeMap::new();
     for line in text.lines().filter(|l| !l.trim().is_empty()) {
@@ -74,7 +83,7 @@ fn main() {
         }
     }
     // Optional arguments: the shapes to time (default: all).
-    let mut shapes: Vec<String> = std::env::args().skip(1).collect();
+    let mut shapes: Vec<String> = args;
     if shapes.is_empty() {
         shapes = refs.keys().map(|k| k.0.clone()).collect();
         shapes.dedup();
@@ -139,6 +148,12 @@ fn main() {
         "\ngear192 at 0°: {:?}, objective {:.6}, {} pairs, {} nodes, {:.1} ms (SCIP: 7.9% gap after 300 s; paper: 56 min with Gurobi)",
         a.status, a.objective, a.selected, a.nodes, a.time_ms
     );
+    scaling(10_000_000);
+}
+
+/// The scaling curve: generated noisy symmetric shapes of 50…1000 edges, solved at their axis
+/// (default normalised mode, one thread) with a node limit.
+fn scaling(node_limit: u64) {
     println!("\n| edges | candidates | status | gap | nodes | time, ms |");
     println!("|---|---|---|---|---|---|");
     for h in [25, 50, 100, 250, 500] {
@@ -146,6 +161,7 @@ fn main() {
         let s = Settings {
             axis: AxisMode::Angle { angle_deg: 0.0 },
             threads: Some(1),
+            node_limit,
             ..Settings::default()
         };
         let out = symmetrize(&shape, &s).unwrap();

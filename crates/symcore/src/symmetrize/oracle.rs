@@ -273,6 +273,7 @@ pub struct Oracle<'a> {
     stamp: u32,
     e_stamp: Vec<u32>,
     g_stamp: Vec<u32>,
+    v_stamp: Vec<u32>,
     /// Alive edges of the last bound evaluation.
     elist: Vec<usize>,
     /// Scratch union-find over super-vertex ids (`x` roots `r`, `y` roots `n + r`).
@@ -331,6 +332,7 @@ impl<'a> Oracle<'a> {
             stamp: 0,
             e_stamp: vec![0; m],
             g_stamp: vec![0; k],
+            v_stamp: vec![0; n],
             elist: Vec::new(),
             cpar: (0..2 * n as u32).collect(),
             cslot: vec![u32::MAX; 2 * n],
@@ -443,6 +445,7 @@ impl<'a> Oracle<'a> {
         if self.stamp == 0 {
             self.e_stamp.iter_mut().for_each(|s| *s = 0);
             self.g_stamp.iter_mut().for_each(|s| *s = 0);
+            self.v_stamp.iter_mut().for_each(|s| *s = 0);
             self.stamp = 1;
         }
         let stamp = self.stamp;
@@ -451,6 +454,10 @@ impl<'a> Oracle<'a> {
             for e in pr.candidates[p].edges {
                 let (s, t) = pr.edge_vertices[e];
                 for v in [s, t] {
+                    if self.v_stamp[v] == stamp {
+                        continue;
+                    }
+                    self.v_stamp[v] = stamp;
                     self.rx[v] = self.dx.find(v);
                     self.ry[v] = self.dy.find(v).0;
                     self.cx[self.rx[v].0] = 0;

@@ -104,12 +104,19 @@ impl Search<'_> {
     /// candidates of `cands`, for one with Eq. 8 value below `cutoff`.
     fn search(&mut self, mut cands: Vec<usize>, mut cutoff: f64) -> Sub {
         let entry = self.path.len();
+        let first_node = self.nodes + 1;
+        // This node's own bound: its descendants' bounds may be weaker (the LP is skipped
+        // where it cannot prune), and the larger of two valid bounds is valid.
+        let mut own = f64::NEG_INFINITY;
         let mut zeroed = Vec::new();
         let mut best: Option<(f64, Vec<usize>)> = None;
         let mut lower = f64::INFINITY;
         loop {
             self.nodes += 1;
             let mut nb = self.o.bound_on(&cands, cutoff - self.tol(cutoff));
+            if self.nodes == first_node {
+                own = nb.bound;
+            }
             let v = self.o.value();
             if v < cutoff {
                 cutoff = v;
@@ -205,7 +212,7 @@ impl Search<'_> {
         let tol = self.tol(cutoff);
         Sub {
             best,
-            lower: lower.min(cutoff - tol),
+            lower: lower.max(own).min(cutoff - tol),
         }
     }
 
