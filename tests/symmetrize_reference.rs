@@ -44,25 +44,34 @@ fn reference() -> Reference {
 }
 
 /// The shapes every CI run checks (debug build, a few seconds): every angle is proven optimal
-/// by us; where a reference solver proved an optimum it must match. tree, sofa, Great_bell,
-/// the buildings and gear192 are not yet proven within the node limit (docs/symmetrize.md).
+/// by us; where a reference solver proved an optimum it must match.
 #[test]
 fn paper_mode_matches_reference_optima() {
-    check(&[
-        "self_intersection",
-        "bird",
-        "butterfly",
-        "church",
-        "tower",
-        "leaves",
-    ]);
+    check(
+        &[
+            "self_intersection",
+            "bird",
+            "butterfly",
+            "church",
+            "tower",
+            "leaves",
+        ],
+        70,
+    );
 }
 
-// The shapes not yet proven (tree, sofa, Great_bell, design1, the buildings, gear192) are
-// compared, with per-angle tables, by `cargo run --release --example symmetrize_vs_reference
-// -- SHAPE...`; they join the list above once they are proven within the node limit.
+/// The larger shapes proven within the default node limit in seconds (the reference solvers
+/// proved few of their angles: Gurobi 3 of tree's, SCIP 2 of building_2_windows').
+#[test]
+fn paper_mode_matches_reference_optima_larger_shapes() {
+    check(&["tree", "building_2_windows", "design1"], 5);
+}
 
-fn check(names: &[&str]) {
+// sofa, Great_bell and building are proven too but take tens of seconds to minutes (sofa: 2.2M
+// nodes), and gear192 at 0° is not proven (docs/symmetrize.md); they are compared, with
+// per-angle tables, by `cargo run --release --example symmetrize_vs_reference -- SHAPE...`.
+
+fn check(names: &[&str], min_proven: usize) {
     let reference = reference();
     let shapes: Vec<String> = names.iter().map(|s| s.to_string()).collect();
     let (mut proven, mut beaten) = (0, 0);
@@ -120,5 +129,5 @@ fn check(names: &[&str]) {
     }
     // Every angle of every listed shape is checked, most against a proven reference optimum.
     assert_eq!(proven + beaten, 18 * names.len());
-    assert!(proven >= 70, "{proven} proven");
+    assert!(proven >= min_proven, "{proven} proven");
 }
