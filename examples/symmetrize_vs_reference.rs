@@ -8,6 +8,7 @@
 //! cargo run --release --example symmetrize_vs_reference -- --scaling [NODE_LIMIT]
 //! ```
 //!
+//! With shapes given, only those (and the gear if `gear192` is among them) are run;
 //! `--scaling` runs only the scaling curve (default node limit 1,000,000 per size).
 
 use glam::DVec2;
@@ -83,6 +84,7 @@ fn main() {
         }
     }
     // Optional arguments: the shapes to time (default: all).
+    let explicit = !args.is_empty();
     let mut shapes: Vec<String> = args;
     if shapes.is_empty() {
         shapes = refs.keys().map(|k| k.0.clone()).collect();
@@ -137,18 +139,24 @@ fn main() {
             scip_sum * 1e3 / sweep.max(1e-3)
         );
     }
+    if explicit && !shapes.iter().any(|s| s == "gear192") {
+        return;
+    }
     let gear = load(&format!("{SHARED}anchors/miqp/gear192.obj"));
     let s = Settings {
         axis: AxisMode::Angle { angle_deg: 0.0 },
+        node_limit: 1_000_000,
         ..single.clone()
     };
     let out = symmetrize(&gear, &s).unwrap();
     let a = &out.report.per_angle[0];
     println!(
-        "\ngear192 at 0°: {:?}, objective {:.6}, {} pairs, {} nodes, {:.1} ms (SCIP: 7.9% gap after 300 s; paper: 56 min with Gurobi)",
-        a.status, a.objective, a.selected, a.nodes, a.time_ms
+        "\ngear192 at 0° (node limit 1,000,000): {:?}, objective {:.6}, bound {:.6}, {} pairs, {} nodes, {:.1} ms (SCIP: 7.9% gap after 300 s; paper: 56 min with Gurobi)",
+        a.status, a.objective, a.bound, a.selected, a.nodes, a.time_ms
     );
-    scaling(10_000_000);
+    if !explicit {
+        scaling(10_000_000);
+    }
 }
 
 /// The scaling curve: generated noisy symmetric shapes of 50…1000 edges, solved at their axis

@@ -74,6 +74,9 @@ pub struct Solution {
     pub y: Vec<f64>,
 }
 
+/// Rounds of reduced-cost fixing and re-bounding per node.
+const FIX_ROUNDS: usize = 3;
+
 struct Search<'a> {
     o: Oracle<'a>,
     limits: SolveLimits,
@@ -129,23 +132,31 @@ impl Search<'_> {
             }
             // Reduced-cost fixing: a candidate whose every completion costs at least the
             // cutoff is excluded below this node; with fewer alive edges the bound rises.
-            let mut fixed = false;
-            for &p in &cands {
-                if self.o.state[p] == CandState::Free
-                    && nb.bound + self.o.reduced_cost(p) >= cutoff - tol
-                    && self.o.is_open(p)
-                {
-                    self.o.state[p] = CandState::Zero;
-                    zeroed.push(p);
-                    fixed = true;
+            let mut pruned = false;
+            for _round in 0..FIX_ROUNDS {
+                let mut fixed = false;
+                for &p in &cands {
+                    if self.o.state[p] == CandState::Free
+                        && nb.bound + self.o.reduced_cost(p) >= cutoff - tol
+                        && self.o.is_open(p)
+                    {
+                        self.o.state[p] = CandState::Zero;
+                        zeroed.push(p);
+                        fixed = true;
+                    }
                 }
-            }
-            if fixed {
-                nb = self.o.bound_on(&cands, cutoff - self.tol(cutoff));
-                if nb.bound >= cutoff - tol {
-                    lower = lower.min(nb.bound);
+                if !fixed {
                     break;
                 }
+                nb = self.o.bound_on(&cands, cutoff - tol);
+                if nb.bound >= cutoff - tol {
+                    pruned = true;
+                    break;
+                }
+            }
+            if pruned {
+                lower = lower.min(nb.bound);
+                break;
             }
             if nb.branch.is_none() {
                 lower = lower.min(nb.bound);
