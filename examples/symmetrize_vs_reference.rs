@@ -62,7 +62,10 @@ struct Ref {
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.first().is_some_and(|a| a == "--scaling") {
-        let limit = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(1_000_000);
+        let limit = args
+            .get(1)
+            .and_then(|a| a.parse().ok())
+            .unwrap_or(1_000_000);
         scaling(limit);
         return;
     }

@@ -32,9 +32,18 @@
 //! Hence `bound = E(F1) + λ(P − |F1|) − max_{T compatible} Σ_{p∈T} (λ − s'_p)`, and the max is a
 //! maximum-weight matching on the polygon edges (pair = graph edge), bounded above by any
 //! dual `y_e ≥ 0` with `y_i + y_j ≥ (λ − s'_p)⁺` for every open pair: we start from
-//! `y_e = ½ max_{p∋e} (λ − s'_p)⁺` and tighten by coordinate descent. `brute_force` tests
-//! check `bound ≤` the optimum of every completion on small instances
+//! `y_e = ½ max_{p∋e} (λ − s'_p)⁺` and tighten by coordinate descent; when that does not
+//! reach the caller's cutoff, an optimal dual of the fractional matching LP replaces it (half
+//! the maximum assignment on the bipartite double cover, [`assignment_max`]). `brute_force`
+//! tests check `bound ≤` the optimum of every completion on small instances
 //! (`tests::bound_is_below_every_completion_by_brute_force`).
+//!
+//! # Reduced costs and independent groups
+//! The dual also bounds completions that select a given open pair `p`: they cost at least
+//! `bound + y_{e₀} + y_{e₁} − (λ − s'_p)` ([`Oracle::reduced_cost`]). And the open pairs fall
+//! into groups that touch disjoint sets of components ([`Oracle::components`]): the energy of
+//! a completion is the sum of what each group's pairs add, so the search solves groups
+//! separately ([`super::solve`]).
 
 use super::hypotheses::{Candidate, Problem};
 
@@ -614,13 +623,13 @@ impl<'a> Oracle<'a> {
         let mut local = vec![0usize; m];
         let mut members: Vec<Vec<usize>> = Vec::new();
         let mut slot = vec![usize::MAX; m];
-        for i in 0..m {
+        for (i, l) in local.iter_mut().enumerate() {
             let r = find(&mut par, i);
             if slot[r] == usize::MAX {
                 slot[r] = members.len();
                 members.push(Vec::new());
             }
-            local[i] = members[slot[r]].len();
+            *l = members[slot[r]].len();
             members[slot[r]].push(i);
         }
         let mut pairs: Vec<Vec<usize>> = vec![Vec::new(); members.len()];
@@ -673,7 +682,11 @@ impl<'a> Oracle<'a> {
 
     /// A matching's gain (greedy by gain): the LP's relief is at least this.
     fn greedy_matching(&mut self, cands: &[usize]) -> f64 {
-        let mut ps: Vec<usize> = cands.iter().copied().filter(|&p| self.gain[p] > 0.0).collect();
+        let mut ps: Vec<usize> = cands
+            .iter()
+            .copied()
+            .filter(|&p| self.gain[p] > 0.0)
+            .collect();
         ps.sort_by(|&a, &b| self.gain[b].total_cmp(&self.gain[a]).then(a.cmp(&b)));
         for &e in &self.elist {
             self.gused[e] = false;
@@ -732,7 +745,11 @@ impl<'a> Oracle<'a> {
             }
             v
         }
-        let open: Vec<usize> = cands.iter().copied().filter(|&p| self.open_now(p)).collect();
+        let open: Vec<usize> = cands
+            .iter()
+            .copied()
+            .filter(|&p| self.open_now(p))
+            .collect();
         for &p in &open {
             for id in ids(self, p) {
                 self.cpar[id] = id as u32;

@@ -9,6 +9,12 @@
 //! greedy dive, so good incumbents come early), then
 //! `z = 0` in the same frame. A greedy-by-marginal-gain start with 1-swap local search gives
 //! the first incumbent.
+//!
+//! Two exact reductions per node (see [`super::oracle`]): pairs whose reduced cost shows they
+//! cannot lead below the cutoff are excluded in the subtree (up to three rounds of fixing and
+//! re-bounding), and when the open pairs split into independent groups, each group is solved
+//! by its own search with the cutoff the others leave (their exact changes once solved, their
+//! optimistic `−relief` before); a group with nothing below its cutoff closes the node.
 
 use super::hypotheses::Problem;
 use super::oracle::{CandState, Oracle};
@@ -98,9 +104,7 @@ struct Sub {
 
 impl Search<'_> {
     fn tol(&self, cutoff: f64) -> f64 {
-        self.limits
-            .abs_gap
-            .max(self.limits.rel_gap * cutoff.abs())
+        self.limits.abs_gap.max(self.limits.rel_gap * cutoff.abs())
     }
 
     /// Depth-first search of the completions of the current state that select only
