@@ -32,9 +32,18 @@
 //! Hence `bound = E(F1) + λ(P − |F1|) − max_{T compatible} Σ_{p∈T} (λ − s'_p)`, and the max is a
 //! maximum-weight matching on the polygon edges (pair = graph edge), bounded above by any
 //! dual `y_e ≥ 0` with `y_i + y_j ≥ (λ − s'_p)⁺` for every open pair: we start from
-//! `y_e = ½ max_{p∋e} (λ − s'_p)⁺` and tighten by coordinate descent. `brute_force` tests
-//! check `bound ≤` the optimum of every completion on small instances
+//! `y_e = ½ max_{p∋e} (λ − s'_p)⁺` and tighten by coordinate descent; when that does not
+//! reach the caller's cutoff, an optimal dual of the fractional matching LP replaces it (half
+//! the maximum assignment on the bipartite double cover, [`assignment_max`]). `brute_force`
+//! tests check `bound ≤` the optimum of every completion on small instances
 //! (`tests::bound_is_below_every_completion_by_brute_force`).
+//!
+//! # Reduced costs and independent groups
+//! The dual also bounds completions that select a given open pair `p`: they cost at least
+//! `bound + y_{e₀} + y_{e₁} − (λ − s'_p)` ([`Oracle::reduced_cost`]). And the open pairs fall
+//! into groups that touch disjoint sets of components ([`Oracle::components`]): the energy of
+//! a completion is the sum of what each group's pairs add, so the search solves groups
+//! separately ([`super::solve`]).
 
 use super::hypotheses::{Candidate, Problem};
 
@@ -259,7 +268,6 @@ pub struct Oracle<'a> {
     pub selected: usize,
     edge_cands: Vec<Vec<usize>>,
     // scratch
-    alive: Vec<bool>,
     gain: Vec<f64>,
     dual: Vec<f64>,
     rx: Vec<(usize, bool)>,
@@ -267,6 +275,25 @@ pub struct Oracle<'a> {
     cx: Vec<u32>,
     cy: Vec<u32>,
     top: Vec<(f64, usize, f64)>,
+    /// Unclamped optimistic gain `λ − s'_p` of the last bound's open candidates.
+    slack: Vec<f64>,
+    /// Stamp of the last bound evaluation, and per edge / candidate the stamp it was last
+    /// touched with (so a bound over a subset of candidates resets only what it uses).
+    stamp: u32,
+    e_stamp: Vec<u32>,
+    g_stamp: Vec<u32>,
+    v_stamp: Vec<u32>,
+    /// Alive edges of the last bound evaluation.
+    elist: Vec<usize>,
+    /// Scratch union-find over super-vertex ids (`x` roots `r`, `y` roots `n + r`).
+    cpar: Vec<u32>,
+    /// Per edge, its index in `elist` (LP dual), and the LP's weight matrix.
+    eidx: Vec<u32>,
+    wmat: Vec<f64>,
+    /// Per edge, whether the greedy matching used it.
+    gused: Vec<bool>,
+    /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
+    cslot: Vec<u32>,
 }
 
 /// What a bound evaluation found.
@@ -303,7 +330,6 @@ impl<'a> Oracle<'a> {
             edge_used: vec![false; m],
             selected: 0,
             edge_cands: problem.edge_candidates(),
-            alive: vec![false; m],
             gain: vec![0.0; k],
             dual: vec![0.0; m],
             rx: vec![(0, false); n],
@@ -311,6 +337,17 @@ impl<'a> Oracle<'a> {
             cx: vec![0; n],
             cy: vec![0; n],
             top: vec![(0.0, usize::MAX, 0.0); m],
+            slack: vec![0.0; k],
+            stamp: 0,
+            e_stamp: vec![0; m],
+            g_stamp: vec![0; k],
+            v_stamp: vec![0; n],
+            elist: Vec::new(),
+            cpar: (0..2 * n as u32).collect(),
+            cslot: vec![u32::MAX; 2 * n],
+            eidx: vec![0; m],
+            gused: vec![false; m],
+            wmat: Vec::new(),
         }
     }
 
@@ -388,76 +425,112 @@ impl<'a> Oracle<'a> {
 
     /// The lower bound of the module docs on every completion of the current selection.
     pub fn bound(&mut self) -> NodeBound {
+        let all: Vec<usize> = (0..self.problem.candidates.len()).collect();
+        self.bound_on(&all, f64::INFINITY)
+    }
+
+    /// Whether candidate `p` is free and both its edges are unused.
+    fn open_now(&self, p: usize) -> bool {
+        let c = &self.problem.candidates[p];
+        self.state[p] == CandState::Free
+            && !self.edge_used[c.edges[0]]
+            && !self.edge_used[c.edges[1]]
+    }
+
+    /// [`Oracle::bound`] over the completions that select only candidates of `cands` (the
+    /// others stay unselected). The relief (the matching dual `Σ y_e`) is over the alive
+    /// edges of `cands`; [`Oracle::reduced_cost`] and [`Oracle::components`] read this
+    /// evaluation's scratch.
+    ///
+    /// The dual is first tightened by coordinate descent; unless that already puts the bound
+    /// at or above `cutoff`, it is replaced by an optimal dual of the fractional matching LP
+    /// (half the maximum assignment on the bipartite double cover of the alive edges:
+    /// `y_e = (u_e + v_e) / 2` from the assignment's potentials, feasible because the double
+    /// cover has both orientations of every pair and a zero-weight self-assignment per edge).
+    pub fn bound_on(&mut self, cands: &[usize], cutoff: f64) -> NodeBound {
         let pr = self.problem;
         let lambda = pr.lambda;
-        let n = pr.vertex_count();
-        // Alive edges: unused and with an open candidate.
-        self.alive.iter_mut().for_each(|a| *a = false);
-        for (p, c) in pr.candidates.iter().enumerate() {
-            if self.state[p] == CandState::Free
-                && !self.edge_used[c.edges[0]]
-                && !self.edge_used[c.edges[1]]
-            {
-                self.alive[c.edges[0]] = true;
-                self.alive[c.edges[1]] = true;
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.e_stamp.iter_mut().for_each(|s| *s = 0);
+            self.g_stamp.iter_mut().for_each(|s| *s = 0);
+            self.v_stamp.iter_mut().for_each(|s| *s = 0);
+            self.stamp = 1;
+        }
+        let stamp = self.stamp;
+        // Super-vertices of the vertices `cands` touch (counts reset).
+        for &p in cands {
+            for e in pr.candidates[p].edges {
+                let (s, t) = pr.edge_vertices[e];
+                for v in [s, t] {
+                    if self.v_stamp[v] == stamp {
+                        continue;
+                    }
+                    self.v_stamp[v] = stamp;
+                    self.rx[v] = self.dx.find(v);
+                    self.ry[v] = self.dy.find(v).0;
+                    self.cx[self.rx[v].0] = 0;
+                    self.cy[self.ry[v]] = 0;
+                }
             }
         }
-        // Super-vertices: the current components, per coordinate.
-        for v in 0..n {
-            self.rx[v] = self.dx.find(v);
-            self.ry[v] = self.dy.find(v).0;
-        }
-        self.cx.iter_mut().for_each(|c| *c = 0);
-        self.cy.iter_mut().for_each(|c| *c = 0);
-        for (e, &(s, t)) in pr.edge_vertices.iter().enumerate() {
-            if !self.alive[e] {
+        // Alive edges: unused and with an open candidate of `cands`; counted once each.
+        self.elist.clear();
+        for &p in cands {
+            if !self.open_now(p) {
                 continue;
             }
-            let (a, b) = (self.rx[s].0, self.rx[t].0);
-            self.cx[a] += 1;
-            if b != a {
-                self.cx[b] += 1;
-            }
-            let (a, b) = (self.ry[s], self.ry[t]);
-            self.cy[a] += 1;
-            if b != a {
-                self.cy[b] += 1;
+            for e in pr.candidates[p].edges {
+                if self.e_stamp[e] == stamp {
+                    continue;
+                }
+                self.e_stamp[e] = stamp;
+                self.elist.push(e);
+                let (s, t) = pr.edge_vertices[e];
+                let (a, b) = (self.rx[s].0, self.rx[t].0);
+                self.cx[a] += 1;
+                if b != a {
+                    self.cx[b] += 1;
+                }
+                let (a, b) = (self.ry[s], self.ry[t]);
+                self.cy[a] += 1;
+                if b != a {
+                    self.cy[b] += 1;
+                }
             }
         }
         let mut best: Option<(f64, usize)> = None;
-        for (p, c) in pr.candidates.iter().enumerate() {
-            let open = self.state[p] == CandState::Free
-                && !self.edge_used[c.edges[0]]
-                && !self.edge_used[c.edges[1]];
-            if !open {
+        for &p in cands {
+            self.g_stamp[p] = stamp;
+            if !self.open_now(p) {
                 self.gain[p] = 0.0;
+                self.slack[p] = f64::NEG_INFINITY;
                 continue;
             }
-            let s = self.quotient_cost(c);
+            let s = self.quotient_cost(&pr.candidates[p]);
+            self.slack[p] = lambda - s;
             let g = (lambda - s).max(0.0);
             self.gain[p] = g;
             if g > 0.0 && best.is_none_or(|(bg, _)| g > bg) {
                 best = Some((g, p));
             }
         }
+        let gain_of = |g_stamp: &[u32], gain: &[f64], p: usize| {
+            if g_stamp[p] == stamp { gain[p] } else { 0.0 }
+        };
         // Dual of the matching: y_i + y_j ≥ g_p.
-        for e in 0..pr.edge_count() {
+        for &e in &self.elist {
             let mut m: f64 = 0.0;
-            if self.alive[e] {
-                for &p in &self.edge_cands[e] {
-                    m = m.max(self.gain[p]);
-                }
+            for &p in &self.edge_cands[e] {
+                m = m.max(gain_of(&self.g_stamp, &self.gain, p));
             }
             self.dual[e] = 0.5 * m;
         }
         for _sweep in 0..2 {
-            for e in 0..pr.edge_count() {
-                if !self.alive[e] {
-                    continue;
-                }
+            for &e in &self.elist {
                 let mut need: f64 = 0.0;
                 for &p in &self.edge_cands[e] {
-                    let g = self.gain[p];
+                    let g = gain_of(&self.g_stamp, &self.gain, p);
                     if g > 0.0 {
                         let c = pr.candidates[p];
                         let other = if c.edges[0] == e {
@@ -471,18 +544,25 @@ impl<'a> Oracle<'a> {
                 self.dual[e] = need;
             }
         }
-        let relief: f64 = self.dual.iter().sum();
+        let mut relief: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
+        // The LP only matters when it can reach the cutoff: its relief is at least a matching's.
+        if self.value() - relief < cutoff
+            && (cutoff == f64::INFINITY || self.value() - self.greedy_matching(cands) >= cutoff)
+        {
+            relief = relief.min(self.lp_dual(cands));
+        }
         // Regret branching: the pair whose gain most exceeds the best alternatives of its two
         // edges (`top[e]` = best gain on `e`, its pair, second-best gain).
-        let top = &mut self.top;
-        top.iter_mut().for_each(|t| *t = (0.0, usize::MAX, 0.0));
-        for (p, c) in pr.candidates.iter().enumerate() {
+        for &e in &self.elist {
+            self.top[e] = (0.0, usize::MAX, 0.0);
+        }
+        for &p in cands {
             let g = self.gain[p];
             if g <= 0.0 {
                 continue;
             }
-            for e in c.edges {
-                let t = &mut top[e];
+            for e in pr.candidates[p].edges {
+                let t = &mut self.top[e];
                 if g > t.0 {
                     *t = (g, p, t.0);
                 } else if g > t.2 {
@@ -490,12 +570,14 @@ impl<'a> Oracle<'a> {
                 }
             }
         }
+        let top = &self.top;
         let mut pick: Option<(f64, usize)> = None;
-        for (p, c) in pr.candidates.iter().enumerate() {
+        for &p in cands {
             let g = self.gain[p];
             if g <= 0.0 {
                 continue;
             }
+            let c = &pr.candidates[p];
             let alt = |e: usize| if top[e].1 == p { top[e].2 } else { top[e].0 };
             let score = 1.5 * g - alt(c.edges[0]) - alt(c.edges[1]);
             if pick.is_none_or(|(b, _)| score > b) {
@@ -506,6 +588,203 @@ impl<'a> Oracle<'a> {
             bound: self.value() - relief,
             branch: pick.or(best).map(|(_, p)| p),
         }
+    }
+
+    /// Replaces `dual` on the alive edges by an optimal dual of the fractional matching LP
+    /// (made exactly feasible against round-off) when it is smaller, and returns its sum.
+    fn lp_dual(&mut self, cands: &[usize]) -> f64 {
+        let pr = self.problem;
+        let m = self.elist.len();
+        for (i, &e) in self.elist.iter().enumerate() {
+            self.eidx[e] = i as u32;
+        }
+        // The LP splits over the connected components of the positive-gain pairs.
+        let mut par: Vec<usize> = (0..m).collect();
+        fn find(par: &mut [usize], mut v: usize) -> usize {
+            while par[v] != v {
+                par[v] = par[par[v]];
+                v = par[v];
+            }
+            v
+        }
+        let ends = |o: &Self, p: usize| {
+            let c = &pr.candidates[p];
+            (o.eidx[c.edges[0]] as usize, o.eidx[c.edges[1]] as usize)
+        };
+        for &p in cands {
+            if self.gain[p] > 0.0 {
+                let (a, b) = ends(self, p);
+                let (ra, rb) = (find(&mut par, a), find(&mut par, b));
+                if ra != rb {
+                    par[ra.max(rb)] = ra.min(rb);
+                }
+            }
+        }
+        let mut local = vec![0usize; m];
+        let mut members: Vec<Vec<usize>> = Vec::new();
+        let mut slot = vec![usize::MAX; m];
+        for (i, l) in local.iter_mut().enumerate() {
+            let r = find(&mut par, i);
+            if slot[r] == usize::MAX {
+                slot[r] = members.len();
+                members.push(Vec::new());
+            }
+            *l = members[slot[r]].len();
+            members[slot[r]].push(i);
+        }
+        let mut pairs: Vec<Vec<usize>> = vec![Vec::new(); members.len()];
+        for &p in cands {
+            if self.gain[p] > 0.0 {
+                let (a, _) = ends(self, p);
+                pairs[slot[find(&mut par, a)]].push(p);
+            }
+        }
+        let mut total = 0.0;
+        for (k, mem) in members.iter().enumerate() {
+            let old: f64 = mem.iter().map(|&i| self.dual[self.elist[i]]).sum();
+            if mem.len() < 2 || pairs[k].is_empty() {
+                total += old;
+                continue;
+            }
+            let n = mem.len();
+            self.wmat.clear();
+            self.wmat.resize(n * n, 0.0);
+            for &p in &pairs[k] {
+                let (a, b) = ends(self, p);
+                let (a, b) = (local[a], local[b]);
+                let g = self.gain[p];
+                self.wmat[a * n + b] = self.wmat[a * n + b].max(g);
+                self.wmat[b * n + a] = self.wmat[b * n + a].max(g);
+            }
+            let (_, (u, v)) = assignment_max(n, &self.wmat);
+            let mut y: Vec<f64> = (0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)).collect();
+            // Exact feasibility: raise one end of any pair the round-off left short.
+            for &p in &pairs[k] {
+                let (a, b) = ends(self, p);
+                let (a, b) = (local[a], local[b]);
+                let short = self.gain[p] - y[a] - y[b];
+                if short > 0.0 {
+                    y[a] += short;
+                }
+            }
+            let sum: f64 = y.iter().sum();
+            if sum < old {
+                for (j, &i) in mem.iter().enumerate() {
+                    self.dual[self.elist[i]] = y[j];
+                }
+                total += sum;
+            } else {
+                total += old;
+            }
+        }
+        total
+    }
+
+    /// A matching's gain (greedy by gain): the LP's relief is at least this.
+    fn greedy_matching(&mut self, cands: &[usize]) -> f64 {
+        let mut ps: Vec<usize> = cands
+            .iter()
+            .copied()
+            .filter(|&p| self.gain[p] > 0.0)
+            .collect();
+        ps.sort_by(|&a, &b| self.gain[b].total_cmp(&self.gain[a]).then(a.cmp(&b)));
+        for &e in &self.elist {
+            self.gused[e] = false;
+        }
+        let mut total = 0.0;
+        for p in ps {
+            let c = &self.problem.candidates[p];
+            if !self.gused[c.edges[0]] && !self.gused[c.edges[1]] {
+                self.gused[c.edges[0]] = true;
+                self.gused[c.edges[1]] = true;
+                total += self.gain[p];
+            }
+        }
+        total
+    }
+
+    /// After [`Oracle::bound_on`]: a lower bound on how much more than that bound every
+    /// completion selecting the open candidate `p` costs, `y_{e₀} + y_{e₁} − (λ − s'_p) ≥ 0`
+    /// (the dual stays feasible for the matchings that avoid `p`'s edges, whose dual
+    /// variables drop out). `+∞` for candidates that were not open.
+    pub fn reduced_cost(&self, p: usize) -> f64 {
+        let c = &self.problem.candidates[p];
+        let s = self.slack[p];
+        if s == f64::NEG_INFINITY {
+            return f64::INFINITY;
+        }
+        (self.dual[c.edges[0]] + self.dual[c.edges[1]] - s).max(0.0)
+    }
+
+    /// After [`Oracle::bound_on`]`(cands)`: the open candidates of `cands` (state
+    /// [`CandState::Free`], both edges unused) grouped into independent subproblems, each
+    /// with its relief (`Σ y_e` over its alive edges). Two candidates are in one group when
+    /// they are linked by a chain of candidates sharing a super-vertex (a current component,
+    /// in `x` or `y`), so the energy of a completion is the sum over groups of what each
+    /// group's selected candidates add: the subproblems can be solved one by one. Groups
+    /// and their members are in ascending order of their smallest candidate.
+    pub fn components(&mut self, cands: &[usize]) -> Vec<(Vec<usize>, f64)> {
+        let pr = self.problem;
+        let n = pr.vertex_count();
+        let ids = |o: &Self, p: usize| {
+            let c = &pr.candidates[p];
+            let (s0, t0) = pr.edge_vertices[c.edges[0]];
+            let (s1, t1) = pr.edge_vertices[c.edges[1]];
+            let mut out = [0usize; 8];
+            for (k, v) in [s0, t0, s1, t1].into_iter().enumerate() {
+                out[2 * k] = o.rx[v].0;
+                out[2 * k + 1] = n + o.ry[v];
+            }
+            out
+        };
+        fn find(par: &mut [u32], mut v: usize) -> usize {
+            while par[v] as usize != v {
+                let g = par[par[v] as usize];
+                par[v] = g;
+                v = g as usize;
+            }
+            v
+        }
+        let open: Vec<usize> = cands
+            .iter()
+            .copied()
+            .filter(|&p| self.open_now(p))
+            .collect();
+        for &p in &open {
+            for id in ids(self, p) {
+                self.cpar[id] = id as u32;
+                self.cslot[id] = u32::MAX;
+            }
+        }
+        for &p in &open {
+            let l = ids(self, p);
+            let r0 = find(&mut self.cpar, l[0]);
+            for &id in &l[1..] {
+                let r = find(&mut self.cpar, id);
+                if r != r0 {
+                    self.cpar[r] = r0 as u32;
+                }
+            }
+        }
+        // Group by root, in order of first appearance (deterministic).
+        let mut groups: Vec<(Vec<usize>, f64)> = Vec::new();
+        for &p in &open {
+            let id0 = ids(self, p)[0];
+            let r = find(&mut self.cpar, id0);
+            if self.cslot[r] == u32::MAX {
+                self.cslot[r] = groups.len() as u32;
+                groups.push((Vec::new(), 0.0));
+            }
+            groups[self.cslot[r] as usize].0.push(p);
+        }
+        for &e in &self.elist {
+            let (s, _) = pr.edge_vertices[e];
+            let r = find(&mut self.cpar, self.rx[s].0);
+            if let Some(g) = groups.get_mut(self.cslot[r] as usize) {
+                g.1 += self.dual[e];
+            }
+        }
+        groups
     }
 
     /// `s''_p`: least energy increase of one pair's matches on the quotient problem whose
@@ -615,6 +894,74 @@ impl<'a> Oracle<'a> {
     }
 }
 
+/// Maximum-weight assignment on an `n × n` weight matrix (row-major, weights ≥ 0): the value
+/// and the dual potentials `(u, v)` with `u_i + v_j ≥ w_ij` and `Σu + Σv` = the value
+/// (Hungarian algorithm with shortest augmenting paths, `O(n³)`).
+pub fn assignment_max(n: usize, w: &[f64]) -> (f64, (Vec<f64>, Vec<f64>)) {
+    // Minimise cost c = −w; 1-based arrays as in the classic formulation.
+    let mut u = vec![0.0f64; n + 1];
+    let mut v = vec![0.0f64; n + 1];
+    let mut p = vec![0usize; n + 1];
+    let mut way = vec![0usize; n + 1];
+    let mut minv = vec![f64::INFINITY; n + 1];
+    let mut used = vec![false; n + 1];
+    for i in 1..=n {
+        p[0] = i;
+        let mut j0 = 0usize;
+        minv.iter_mut().for_each(|m| *m = f64::INFINITY);
+        used.iter_mut().for_each(|u| *u = false);
+        loop {
+            used[j0] = true;
+            let i0 = p[j0];
+            let mut delta = f64::INFINITY;
+            let mut j1 = 0usize;
+            let row = &w[(i0 - 1) * n..i0 * n];
+            let ui = u[i0];
+            for j in 1..=n {
+                if !used[j] {
+                    let cur = -row[j - 1] - ui - v[j];
+                    if cur < minv[j] {
+                        minv[j] = cur;
+                        way[j] = j0;
+                    }
+                    if minv[j] < delta {
+                        delta = minv[j];
+                        j1 = j;
+                    }
+                }
+            }
+            for j in 0..=n {
+                if used[j] {
+                    u[p[j]] += delta;
+                    v[j] -= delta;
+                } else {
+                    minv[j] -= delta;
+                }
+            }
+            j0 = j1;
+            if p[j0] == 0 {
+                break;
+            }
+        }
+        loop {
+            let j1 = way[j0];
+            p[j0] = p[j1];
+            j0 = j1;
+            if j0 == 0 {
+                break;
+            }
+        }
+    }
+    let mut value = 0.0;
+    for j in 1..=n {
+        value += w[(p[j] - 1) * n + (j - 1)];
+    }
+    // Duals of the max problem: u'_i = −u_i, v'_j = −v_j satisfy u' + v' ≥ w.
+    let uu = u[1..].iter().map(|x| -x).collect();
+    let vv = v[1..].iter().map(|x| -x).collect();
+    (value, (uu, vv))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -646,6 +993,45 @@ mod tests {
                 })
                 .collect(),
         )
+    }
+
+    #[test]
+    fn assignment_matches_brute_force_and_duals_certify_it() {
+        fn perms(k: usize, used: &mut Vec<bool>, n: usize, w: &[f64]) -> f64 {
+            if k == n {
+                return 0.0;
+            }
+            let mut best = f64::NEG_INFINITY;
+            for j in 0..n {
+                if !used[j] {
+                    used[j] = true;
+                    best = best.max(w[k * n + j] + perms(k + 1, used, n, w));
+                    used[j] = false;
+                }
+            }
+            best
+        }
+        for n in 1..=6 {
+            for seed in 0..5u32 {
+                let w: Vec<f64> = (0..n * n)
+                    .map(|i| {
+                        let x = ((i as f64 + 1.0) * (seed as f64 + 1.3) * 12.9898).sin() * 43758.5;
+                        let f = x - x.floor();
+                        if f < 0.4 { 0.0 } else { 100.0 * f }
+                    })
+                    .collect();
+                let (value, (u, v)) = assignment_max(n, &w);
+                let brute = perms(0, &mut vec![false; n], n, &w);
+                assert!((value - brute).abs() < 1e-9, "n {n}: {value} vs {brute}");
+                let dual: f64 = u.iter().sum::<f64>() + v.iter().sum::<f64>();
+                assert!((dual - value).abs() < 1e-9);
+                for i in 0..n {
+                    for j in 0..n {
+                        assert!(u[i] + v[j] >= w[i * n + j] - 1e-9);
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -9,6 +9,12 @@
 //! greedy dive, so good incumbents come early), then
 //! `z = 0` in the same frame. A greedy-by-marginal-gain start with 1-swap local search gives
 //! the first incumbent.
+//!
+//! Two exact reductions per node (see [`super::oracle`]): pairs whose reduced cost shows they
+//! cannot lead below the cutoff are excluded in the subtree (up to three rounds of fixing and
+//! re-bounding), and when the open pairs split into independent groups, each group is solved
+//! by its own search with the cutoff the others leave (their exact changes once solved, their
+//! optimistic `−relief` before); a group with nothing below its cutoff closes the node.
 
 use super::hypotheses::Problem;
 use super::oracle::{CandState, Oracle};
@@ -84,56 +90,142 @@ pub struct Solution {
     pub y: Vec<f64>,
 }
 
+/// Rounds of reduced-cost fixing and re-bounding per node.
+const FIX_ROUNDS: usize = 3;
+
 struct Search<'a> {
     o: Oracle<'a>,
     limits: SolveLimits,
     nodes: u64,
-    inc_val: f64,
-    inc_sel: Vec<usize>,
-    open_bound: f64,
     stop: Option<SolveStatus>,
+    /// The candidates selected on the way from the root to the current node.
+    path: Vec<usize>,
+}
+
+/// What the search of one subproblem found.
+struct Sub {
+    /// The best completion below the cutoff: its Eq. 8 value (the other subproblems'
+    /// candidates unselected) and the candidates it selects beyond the subproblem's root.
+    best: Option<(f64, Vec<usize>)>,
+    /// A lower bound on the subproblem's optimum, or on the cutoff (minus the tolerance)
+    /// when the optimum is above it.
+    lower: f64,
 }
 
 impl Search<'_> {
-    fn tol(&self) -> f64 {
-        self.limits
-            .abs_gap
-            .max(self.limits.rel_gap * self.inc_val.abs())
+    fn tol(&self, cutoff: f64) -> f64 {
+        self.limits.abs_gap.max(self.limits.rel_gap * cutoff.abs())
     }
 
-    fn offer(&mut self) {
-        let v = self.o.value();
-        if v < self.inc_val {
-            self.inc_val = v;
-            self.inc_sel = self.o.selection();
-        }
-    }
-
-    fn node(&mut self) {
+    /// Depth-first search of the completions of the current state that select only
+    /// candidates of `cands`, for one with Eq. 8 value below `cutoff`.
+    fn search(&mut self, mut cands: Vec<usize>, mut cutoff: f64) -> Sub {
+        let entry = self.path.len();
+        let first_node = self.nodes + 1;
+        // This node's own bound: its descendants' bounds may be weaker (the LP is skipped
+        // where it cannot prune), and the larger of two valid bounds is valid.
+        let mut own = f64::NEG_INFINITY;
         let mut zeroed = Vec::new();
+        let mut best: Option<(f64, Vec<usize>)> = None;
+        let mut lower = f64::INFINITY;
         loop {
             self.nodes += 1;
-            let nb = self.o.bound();
-            self.offer();
-            if nb.bound >= self.inc_val - self.tol() {
+            let mut nb = self.o.bound_on(&cands, cutoff - self.tol(cutoff));
+            if self.nodes == first_node {
+                own = nb.bound;
+            }
+            let v = self.o.value();
+            if v < cutoff {
+                cutoff = v;
+                best = Some((v, self.path[entry..].to_vec()));
+            }
+            let tol = self.tol(cutoff);
+            if nb.bound >= cutoff - tol {
+                lower = lower.min(nb.bound);
                 break;
             }
-            let Some(p) = nb.branch else { break };
+            // Reduced-cost fixing: a candidate whose every completion costs at least the
+            // cutoff is excluded below this node; with fewer alive edges the bound rises.
+            let mut pruned = false;
+            for _round in 0..FIX_ROUNDS {
+                let mut fixed = false;
+                for &p in &cands {
+                    if self.o.state[p] == CandState::Free
+                        && nb.bound + self.o.reduced_cost(p) >= cutoff - tol
+                        && self.o.is_open(p)
+                    {
+                        self.o.state[p] = CandState::Zero;
+                        zeroed.push(p);
+                        fixed = true;
+                    }
+                }
+                if !fixed {
+                    break;
+                }
+                nb = self.o.bound_on(&cands, cutoff - tol);
+                if nb.bound >= cutoff - tol {
+                    pruned = true;
+                    break;
+                }
+            }
+            if pruned {
+                lower = lower.min(nb.bound);
+                break;
+            }
+            if nb.branch.is_none() {
+                lower = lower.min(nb.bound);
+                break;
+            }
             if self.nodes >= self.limits.node_limit {
                 self.stop.get_or_insert(SolveStatus::NodeLimit);
             } else if self.nodes & 63 == 0 && self.limits.deadline.expired() {
                 self.stop.get_or_insert(SolveStatus::TimeLimit);
             }
             if self.stop.is_some() {
-                self.open_bound = self.open_bound.min(nb.bound);
+                lower = lower.min(nb.bound);
                 break;
             }
+            // Independent subproblems (groups with no relief can only add energy: skipped).
+            let groups: Vec<(Vec<usize>, f64)> = self
+                .o
+                .components(&cands)
+                .into_iter()
+                .filter(|g| g.1 > 0.0)
+                .collect();
+            if groups.len() > 1 {
+                let (found, low) = self.decomposed(groups, v, cutoff, entry);
+                lower = lower.min(low);
+                if let Some((val, sel)) = found {
+                    cutoff = val;
+                    best = Some((val, sel));
+                }
+                break;
+            }
+            cands = match groups.into_iter().next() {
+                Some((g, _)) => g,
+                None => Vec::new(),
+            };
+            let Some(p) = nb.branch.filter(|p| cands.contains(p)) else {
+                lower = lower.min(nb.bound);
+                break;
+            };
             let mark = self.o.mark();
             self.o.select(p);
-            self.node();
+            self.path.push(p);
+            let sub = self.search(cands.clone(), cutoff);
+            self.path.pop();
             self.o.deselect(p, mark);
+            lower = lower.min(sub.lower);
+            if let Some((val, sel)) = sub.best {
+                cutoff = val;
+                let mut all = self.path[entry..].to_vec();
+                all.push(p);
+                all.extend(sel);
+                best = Some((val, all));
+            }
             if self.stop.is_some() {
-                self.open_bound = self.open_bound.min(nb.bound);
+                // The `z = 0` side of this node is unexplored: its bound covers it.
+                lower = lower.min(nb.bound);
                 break;
             }
             self.o.state[p] = CandState::Zero;
@@ -141,6 +233,57 @@ impl Search<'_> {
         }
         for p in zeroed {
             self.o.state[p] = CandState::Free;
+        }
+        let tol = self.tol(cutoff);
+        Sub {
+            best,
+            lower: lower.max(own).min(cutoff - tol),
+        }
+    }
+
+    /// Solves independent groups one by one (smallest first) from a node of value `base`:
+    /// the optimum is `base` plus the sum of each group's best change. Group `g` is searched
+    /// with the cutoff left by the others' exact changes (solved) or optimistic ones
+    /// (`−relief`, not yet solved); when one finds nothing below it, neither can the node.
+    /// Returns the best completion below `cutoff`, if any (its selection beyond `path[..entry]`),
+    /// and a lower bound on the node.
+    fn decomposed(
+        &mut self,
+        mut groups: Vec<(Vec<usize>, f64)>,
+        base: f64,
+        cutoff: f64,
+        entry: usize,
+    ) -> (Option<(f64, Vec<usize>)>, f64) {
+        groups.sort_by_key(|g| g.0.len());
+        let mut delta: Vec<f64> = groups.iter().map(|g| -g.1).collect();
+        let mut sel = Vec::new();
+        for (i, (cands, _)) in groups.iter().enumerate() {
+            let others: f64 = delta
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(_, d)| d)
+                .sum();
+            let sub = self.search(cands.clone(), cutoff - others);
+            let low = others + sub.lower;
+            match sub.best {
+                Some((val, s)) if self.stop.is_none() => {
+                    delta[i] = val - base;
+                    sel.extend(s);
+                }
+                _ => {
+                    // Nothing below the cutoff (or stopped): `sub.lower` bounds group `i`.
+                    return (None, low);
+                }
+            }
+        }
+        let total = base + delta.iter().sum::<f64>();
+        if total < cutoff {
+            let mut all = self.path[entry..].to_vec();
+            all.extend(sel);
+            (Some((total, all)), total)
+        } else {
+            (None, total)
         }
     }
 }
@@ -258,33 +401,39 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
         o: Oracle::new(problem),
         limits: *limits,
         nodes: 0,
-        inc_val: inc_val.min(limits.cutoff),
-        inc_sel,
-        open_bound: f64::INFINITY,
         stop: None,
+        path: Vec::new(),
     };
-    s.node();
+    let all: Vec<usize> = (0..problem.candidates.len()).collect();
+    // The external cutoff (from another axis angle) acts as an incumbent nothing was found for.
+    let root = s.search(all, inc_val.min(limits.cutoff));
+    let found = root.best.is_some();
+    let mut inc_sel = match root.best {
+        Some((_, sel)) => sel,
+        None => inc_sel,
+    };
+    inc_sel.sort_unstable();
     let mut fin = Oracle::new(problem);
-    for &p in &s.inc_sel {
+    for &p in &inc_sel {
         fin.select(p);
     }
     let (x, y) = fin.positions();
     let deformation = fin.energy();
     let objective = fin.value();
     // Nothing below the cutoff: every closed node's bound is at least `cutoff − tol`.
-    let cut = s.inc_val >= limits.cutoff;
+    let cut = !found && inc_val >= limits.cutoff;
     let floor = if cut {
-        (limits.cutoff - s.tol()).min(objective)
+        (limits.cutoff - s.tol(limits.cutoff)).min(objective)
     } else {
         objective
     };
     let (bound, status) = match s.stop {
         None if cut => (floor, SolveStatus::Pruned),
         None => (objective, SolveStatus::Optimal),
-        Some(st) => (s.open_bound.min(floor), st),
+        Some(st) => (root.lower.min(floor), st),
     };
     Solution {
-        selected: s.inc_sel,
+        selected: inc_sel,
         objective,
         deformation,
         bound,
@@ -292,5 +441,90 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
         nodes: s.nodes,
         x,
         y,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::shape::{Ring, Shape};
+    use crate::symmetrize::hypotheses::{RingLayout, build_problem};
+    use glam::DVec2;
+
+    /// Least Eq. 8 value over every feasible selection (brute force).
+    fn brute(o: &mut Oracle<'_>, from: usize) -> f64 {
+        let mut best = o.value();
+        for p in from..o.problem.candidates.len() {
+            if o.is_open(p) {
+                let mark = o.mark();
+                o.select(p);
+                best = best.min(brute(o, p + 1));
+                o.deselect(p, mark);
+            }
+        }
+        best
+    }
+
+    /// A noisy ring of `n` vertices around `(0, cy)`.
+    fn ring(n: usize, seed: f64, cy: f64) -> Ring {
+        Ring::closed(
+            (0..n)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * k as f64 / n as f64;
+                    let r = 10.0 * (1.0 + 0.15 * (seed * (k as f64 + 1.0)).sin());
+                    DVec2::new(
+                        r * a.cos() + (seed * 7.0 + k as f64).cos(),
+                        cy + r * a.sin(),
+                    )
+                })
+                .collect(),
+        )
+    }
+
+    /// The search (independent groups, reduced-cost fixing, LP dual) reaches the brute-force
+    /// optimum, on single rings and on two rings stacked far apart (two independent groups
+    /// from the root); under a node limit its bound stays below the optimum.
+    #[test]
+    fn solve_matches_brute_force() {
+        let mut cases = 0;
+        for (n, seed) in [(6, 0.3), (7, 1.7), (8, 2.9), (9, 4.1), (10, 5.3)] {
+            for two in [false, true] {
+                let mut rings = vec![ring(n, seed, 0.0)];
+                if two {
+                    rings.push(ring(5, seed + 1.0, 100.0));
+                }
+                let s = Shape::new(rings);
+                let pts: Vec<DVec2> = s.vertices().collect();
+                for lambda in [3.0, 30.0, 300.0] {
+                    let pr = build_problem(&RingLayout::of(&s), &pts, lambda, None);
+                    let opt = brute(&mut Oracle::new(&pr), 0);
+                    let sol = solve(&pr, &SolveLimits::default());
+                    let tol = 1e-9 * opt.abs().max(1.0);
+                    assert_eq!(sol.status, SolveStatus::Optimal);
+                    assert!(
+                        (sol.objective - opt).abs() <= tol,
+                        "n {n} two {two} λ {lambda}: {} vs {opt}",
+                        sol.objective
+                    );
+                    let mut check = Oracle::new(&pr);
+                    for &p in &sol.selected {
+                        assert!(check.is_open(p));
+                        check.select(p);
+                    }
+                    assert!((check.value() - sol.objective).abs() <= tol);
+                    for limit in [1, 2, 5] {
+                        let lim = SolveLimits {
+                            node_limit: limit,
+                            ..SolveLimits::default()
+                        };
+                        let part = solve(&pr, &lim);
+                        assert!(part.bound <= opt + tol, "limit {limit}: {}", part.bound);
+                        assert!(part.objective >= opt - tol);
+                    }
+                    cases += 1;
+                }
+            }
+        }
+        assert_eq!(cases, 30);
     }
 }
