@@ -128,60 +128,47 @@ fn table1_sets_with_the_files_eps() {
     }
 }
 
-/// Groupings where the automatic rule (widest closed plateau) picks a wider plateau of
-/// spurious symmetries above the file's window: (set, grouping size). For these the test
-/// checks that the expected count is on the detector's count-versus-tolerance curve inside
-/// the file's window, so only the choice differs.
-const AUTO_MISSES: &[(&str, usize)] = &[
-    ("penta", 4),
-    ("penta_2d", 4),
-    ("icosido2", 31),
-    ("icosido6", 91),
-    ("rect_2d", 4),
-];
-
+/// The automatic tolerance (one value for the whole set, on the most stable joint plateau)
+/// lands inside every listed grouping's window and gives its expected count, whether only
+/// the listed groupings are analysed or all of them (the default limits).
 #[test]
 fn table1_sets_with_the_automatic_tolerance() {
     let mut failed = Vec::new();
     for s in load_sets() {
-        let r = detect(
-            &s.cloud,
-            &ApproxOptions::default().max_groupings(s.expected.len().max(1)),
-        )
-        .unwrap_or_else(|e| panic!("{}: {e}", s.name));
-        for (g, e) in r.groupings.iter().zip(&s.expected) {
-            assert_eq!(g.points, e.0, "{}", s.name);
-            assert!(g.closed, "{}", s.name);
-            if AUTO_MISSES.contains(&(s.name.as_str(), e.0)) {
-                let on_curve = g.sweep.iter().any(|p| {
-                    p.permutations == e.1 && p.tolerance[0] < e.3[1] && p.tolerance[1] > e.3[0]
-                });
-                assert!(
-                    on_curve,
-                    "{} ({}): {} not on the sweep {:?}",
-                    s.name, e.0, e.1, g.sweep
-                );
+        for opts in [
+            ApproxOptions::default().max_groupings(s.expected.len().max(1)),
+            ApproxOptions::default(),
+        ] {
+            let r = detect(&s.cloud, &opts).unwrap_or_else(|e| panic!("{}: {e}", s.name));
+            assert!(r.groupings.len() >= s.expected.len(), "{}", s.name);
+            for (g, e) in r.groupings.iter().zip(&s.expected) {
+                assert_eq!(g.points, e.0, "{}", s.name);
+                assert!(g.closed, "{}", s.name);
                 let plateau = g.eps_plateau.unwrap_or_else(|| panic!("{}", s.name));
-                let right = g.symmetries == e.1 && plateau[0] < e.3[1] && plateau[1] > e.3[0];
                 assert!(
-                    !right,
-                    "{} ({}) now passes: drop it from AUTO_MISSES",
-                    s.name, e.0
+                    plateau[0] <= g.eps && g.eps < plateau[1],
+                    "{}: eps {} off its plateau {plateau:?}",
+                    s.name,
+                    g.eps
                 );
-                continue;
+                if (g.symmetries, g.group.point_group_3d.as_str()) != (e.1, e.2.as_str()) {
+                    failed.push(format!(
+                        "{} ({}): got {} {} at eps {}, expected {} {}",
+                        s.name, e.0, g.symmetries, g.group.point_group_3d, g.eps, e.1, e.2
+                    ));
+                } else if !(e.3[0] <= g.eps && g.eps <= e.3[1]) {
+                    failed.push(format!(
+                        "{} ({}): eps {} outside the window {:?}",
+                        s.name, e.0, g.eps, e.3
+                    ));
+                }
             }
-            let plateau = g.eps_plateau.unwrap_or_else(|| panic!("{}", s.name));
-            if (g.symmetries, g.group.point_group_3d.as_str()) != (e.1, e.2.as_str()) {
-                failed.push(format!(
-                    "{} ({}): got {} {}, expected {} {}",
-                    s.name, e.0, g.symmetries, g.group.point_group_3d, e.1, e.2
-                ));
-            } else if !(plateau[0] < e.3[1] && plateau[1] > e.3[0]) {
-                failed.push(format!(
-                    "{} ({}): plateau {plateau:?} outside the window {:?}",
-                    s.name, e.0, e.3
-                ));
-            }
+            // One tolerance for the whole set.
+            assert!(
+                r.groupings.windows(2).all(|w| w[0].eps == w[1].eps),
+                "{}",
+                s.name
+            );
         }
     }
     assert!(
@@ -357,6 +344,7 @@ fn planted_3d_groups_are_found_under_motion_and_noise() {
                 .any(|p| p.permutations == g.len()),
             "{name}"
         );
+        assert_eq!(auto.groupings[0].symmetries, g.len(), "{name}, auto: {:?}", auto.groupings[0].sweep);
         // ... and a tolerance of ten times the noise finds exactly the group.
         let r = detect(&cloud, &ApproxOptions::default().eps(0.02).max_groupings(1))
             .unwrap_or_else(|e| panic!("{e}"));
@@ -378,12 +366,14 @@ fn planted_3d_groups_are_found_under_motion_and_noise() {
                 ) * spacing
             })
             .collect();
-        let r = detect(
-            &PointCloud::spatial(loud),
-            &ApproxOptions::default().eps(0.05 * spacing),
-        )
-        .unwrap_or_else(|e| panic!("{e}"));
+        let loud = PointCloud::spatial(loud);
+        let r = detect(&loud, &ApproxOptions::default().eps(0.05 * spacing))
+            .unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(r.groupings[0].symmetries, 1, "{name} with loud noise");
+        // ... and the automatic tolerance does not invent one either.
+        let r = detect(&loud, &ApproxOptions::default().max_groupings(1))
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(r.groupings[0].symmetries, 1, "{name} with loud noise, auto");
     }
 }
 
@@ -410,6 +400,15 @@ fn planted_2d_groups_are_found_under_motion_and_noise() {
                     .iter()
                     .any(|p| p.permutations == g.len()),
                 "n={n}"
+            );
+            // The automatic tolerance is never below the noise: the planted group is a
+            // subgroup of what it finds. (It can be more: for n = 2 the two orbits form a
+            // parallelogram 7% off a rhombus, whose D2 is the most stable plateau.)
+            let found = auto.groupings[0].symmetries;
+            assert!(
+                found >= g.len() && found % g.len() == 0,
+                "n={n}, auto: {found} {:?}",
+                auto.groupings[0].sweep
             );
             let r = detect(&cloud, &ApproxOptions::default().eps(0.02).max_groupings(1))
                 .unwrap_or_else(|e| panic!("{e}"));

@@ -376,21 +376,46 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     };
     let groupings = grouping::consistent_groupings(&pts, limits);
     let mut status = Status::Complete;
-    let mut out = Vec::with_capacity(groupings.len());
-    for g in groupings {
+    // Scan every grouping (one search each at the top of its range), then choose the
+    // tolerance (fixed, or one automatic value for the whole set), then finish each.
+    let mut scans = Vec::with_capacity(groupings.len());
+    for g in &groupings {
         if deadline.expired() {
             status = Status::TimeLimit;
             break;
         }
-        let r = analyse(&g, cloud.dim, opts, &deadline);
-        match r.search_status {
+        let s = scan(g, cloud.dim, opts, &deadline);
+        match s.outcome.status {
             SearchStatus::Complete => {}
             SearchStatus::NodeLimit if status == Status::Complete => status = Status::NodeLimit,
             SearchStatus::NodeLimit => {}
             SearchStatus::TimeLimit => status = Status::TimeLimit,
         }
-        out.push(r);
+        scans.push(s);
     }
+    let choice = match opts.eps {
+        Some(_) => None,
+        None => {
+            let mut curves: Vec<tolerance::Curve<'_>> = scans
+                .iter_mut()
+                .map(|s| tolerance::Curve {
+                    perms_by_dev: s
+                        .by_dev
+                        .iter()
+                        .map(|&k| s.outcome.found[k].perm.as_slice())
+                        .collect(),
+                    sweep: &mut s.sweep,
+                    top: s.top,
+                })
+                .collect();
+            tolerance::choose_joint(&mut curves)
+        }
+    };
+    let out: Vec<GroupingResult> = groupings
+        .iter()
+        .zip(scans)
+        .map(|(g, s)| finish(g, s, opts, choice))
+        .collect();
     Ok(ApproxResult {
         dim: match cloud.dim {
             Dim::Two => 2,
@@ -422,12 +447,21 @@ fn working_basis(x: &[DVec3], dim: Dim) -> (DMat3, bool) {
     (DMat3::from_cols(u, v, u.cross(v)), true)
 }
 
-fn analyse(
-    g: &grouping::Grouping,
+/// One grouping after its search: everything needed to choose the tolerance and finish.
+struct Scan {
     dim: Dim,
-    opts: &ApproxOptions,
-    deadline: &Deadline,
-) -> GroupingResult {
+    frame: Frame,
+    basis: DMat3,
+    planar: bool,
+    centroid: DVec3,
+    top: f64,
+    outcome: search::Outcome,
+    /// Indices into `outcome.found` in increasing pair deviation.
+    by_dev: Vec<usize>,
+    sweep: Vec<Plateau>,
+}
+
+fn scan(g: &grouping::Grouping, dim: Dim, opts: &ApproxOptions, deadline: &Deadline) -> Scan {
     let m = g.centroids.len();
     let c = g.centroids.iter().sum::<DVec3>() / m as f64;
     let centred: Vec<DVec3> = g.centroids.iter().map(|p| *p - c).collect();
@@ -457,17 +491,46 @@ fn analyse(
             .then(a.cmp(&b))
     });
     let devs: Vec<f64> = by_dev.iter().map(|&k| outcome.found[k].pair_dev).collect();
-    let perms_by_dev: Vec<&[u32]> = by_dev
-        .iter()
-        .map(|&k| outcome.found[k].perm.as_slice())
-        .collect();
-    let mut sweep = tolerance::plateaus(&devs, top);
-    let (eps, plateau) = match opts.eps {
-        Some(e) => (e, None),
-        None => match tolerance::choose(&mut sweep, &perms_by_dev) {
-            Some((k, _)) => (tolerance::position(&sweep[k]), Some(sweep[k].tolerance)),
-            None => (top, None),
-        },
+    let sweep = tolerance::plateaus(&devs, top);
+    Scan {
+        dim,
+        frame,
+        basis,
+        planar,
+        centroid: c,
+        top,
+        outcome,
+        by_dev,
+        sweep,
+    }
+}
+
+fn finish(
+    g: &grouping::Grouping,
+    s: Scan,
+    opts: &ApproxOptions,
+    choice: Option<tolerance::Choice>,
+) -> GroupingResult {
+    let Scan {
+        dim,
+        frame,
+        basis,
+        planar,
+        centroid: c,
+        top,
+        outcome,
+        by_dev: _,
+        sweep,
+    } = s;
+    let m = g.centroids.len();
+    let eps = match (opts.eps, choice) {
+        (Some(e), _) => e,
+        (None, Some(ch)) => ch.eps,
+        (None, None) => top,
+    };
+    let plateau = match opts.eps {
+        Some(_) => None,
+        None => tolerance::plateau_at(&sweep, eps).map(|k| sweep[k].tolerance),
     };
     // The symmetries at eps, identity first then lexicographic (the search's order).
     let chosen: Vec<usize> = (0..outcome.found.len())
