@@ -378,13 +378,17 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     let mut status = Status::Complete;
     // Scan every grouping (one search each at the top of its range), then choose the
     // tolerance (fixed, or one automatic value for the whole set), then finish each.
+    // The automatic choice never goes above the smallest scan top, so once one grouping has
+    // set it, the others need not search higher.
     let mut scans = Vec::with_capacity(groupings.len());
+    let mut cap = f64::INFINITY;
     for g in &groupings {
         if deadline.expired() {
             status = Status::TimeLimit;
             break;
         }
-        let s = scan(g, cloud.dim, opts, &deadline);
+        let s = scan(g, cloud.dim, opts, cap, &deadline);
+        cap = cap.min(s.top);
         match s.outcome.status {
             SearchStatus::Complete => {}
             SearchStatus::NodeLimit if status == Status::Complete => status = Status::NodeLimit,
@@ -461,7 +465,15 @@ struct Scan {
     sweep: Vec<Plateau>,
 }
 
-fn scan(g: &grouping::Grouping, dim: Dim, opts: &ApproxOptions, deadline: &Deadline) -> Scan {
+/// Searches one grouping at its scan top: the fixed tolerance, or in automatic mode
+/// [`AUTO_TOP_SPACING`] times its point spacing, at most `cap`.
+fn scan(
+    g: &grouping::Grouping,
+    dim: Dim,
+    opts: &ApproxOptions,
+    cap: f64,
+    deadline: &Deadline,
+) -> Scan {
     let m = g.centroids.len();
     let c = g.centroids.iter().sum::<DVec3>() / m as f64;
     let centred: Vec<DVec3> = g.centroids.iter().map(|p| *p - c).collect();
@@ -474,7 +486,9 @@ fn scan(g: &grouping::Grouping, dim: Dim, opts: &ApproxOptions, deadline: &Deadl
         })
         .collect();
     let frame = Frame::new(local, planar);
-    let top = opts.eps.unwrap_or(AUTO_TOP_SPACING * frame.spacing);
+    let top = opts
+        .eps
+        .unwrap_or((AUTO_TOP_SPACING * frame.spacing).min(cap));
     let outcome = search::search(
         &frame,
         top,

@@ -6,9 +6,11 @@
 //! reference points that keeps all their pairwise distances (and their distances to `c`)
 //! within the tolerance τ. Each complete assignment fixes an orthogonal map `Q` about `c`
 //! (in 3D the orthogonal polar factor, proper or improper; in 2D both handednesses are tried);
-//! every point is then sent to the nearest point of its image (spade's Delaunay
-//! nearest-neighbour query in 2D, a uniform grid in 3D), the result must be a bijection
-//! (a small augmenting-path matching repairs near ties), `Q` is refitted by least squares on
+//! every point is then sent to the nearest *admissible* point of its image (one whose
+//! distances to the centroid and to the reference images match within τ; they lie in a
+//! band of the first reference image's sorted distance row, found by binary search, so no
+//! spatial query is needed), the result must be a bijection (a small augmenting-path
+//! matching over a uniform grid's radius query repairs near ties), `Q` is refitted by least squares on
 //! all points and the match redone until it is stable. The permutation is kept if every
 //! pairwise distance is preserved within τ.
 //!
@@ -19,8 +21,8 @@
 use super::linalg::{best_orthogonal, best_orthogonal_2d, outer};
 use crate::clock::Deadline;
 use glam::{DMat3, DVec3};
-use spade::{DelaunayTriangulation, HasPosition, Point2};
 use std::collections::HashSet;
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// The image of a point must lie within this many tolerances of its match: the frame fit
 /// from three or four reference points can be off by a few τ at the far side of the set.
@@ -142,22 +144,8 @@ pub struct Outcome {
     pub status: SearchStatus,
 }
 
-#[derive(Clone, Copy)]
-struct Vtx {
-    p: Point2<f64>,
-    idx: u32,
-}
-
-impl HasPosition for Vtx {
-    type Scalar = f64;
-    fn position(&self) -> Point2<f64> {
-        self.p
-    }
-}
-
-/// Nearest-neighbour and radius queries: a dense uniform grid in compressed-row form (cells
-/// about one point spacing, at most [`GRID_CELLS_PER_POINT`] cells per point), plus spade's
-/// Delaunay nearest neighbour for planar sets.
+/// Radius queries: a dense uniform grid in compressed-row form (cells about one point
+/// spacing, at most [`GRID_CELLS_PER_POINT`] cells per point).
 struct Index {
     cell: f64,
     lo: DVec3,
@@ -165,7 +153,6 @@ struct Index {
     /// `start[c]..start[c + 1]` indexes `items` for cell `c`.
     start: Vec<u32>,
     items: Vec<u32>,
-    delaunay: Option<DelaunayTriangulation<Vtx>>,
 }
 
 /// Upper bound on grid cells per point: sparse sets (points on a sphere) get coarser cells
@@ -214,26 +201,12 @@ impl Index {
             items[fill[c] as usize] = i as u32;
             fill[c] += 1;
         }
-        let delaunay = if planar {
-            let v: Vec<Vtx> = pts
-                .iter()
-                .enumerate()
-                .map(|(i, p)| Vtx {
-                    p: Point2::new(p.x, p.y),
-                    idx: i as u32,
-                })
-                .collect();
-            DelaunayTriangulation::<Vtx>::bulk_load_stable(v).ok()
-        } else {
-            None
-        };
         Self {
             cell,
             lo,
             dims,
             start,
             items,
-            delaunay,
         }
     }
 
@@ -279,28 +252,32 @@ impl Index {
         });
         out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     }
+}
 
-    fn nearest(&self, pts: &[DVec3], y: DVec3, r: f64) -> Option<u32> {
-        if let Some(dt) = &self.delaunay {
-            let h = dt.nearest_neighbor(Point2::new(y.x, y.y))?;
-            let j = h.data().idx;
-            return (pts[j as usize].distance(y) <= r).then_some(j);
+/// A fast, deterministic hash for the permutations already tried (the default SipHash is
+/// a noticeable part of the search on large sets; no adversary chooses these keys).
+#[derive(Default)]
+struct FxHasher(u64);
+
+impl Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut w = [0u8; 8];
+            w[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(w));
         }
-        let k = self.key(y);
-        let mut best: Option<(f64, u32)> = None;
-        for s in 0..=self.reach(r) {
-            self.visit(k, s, true, |j| {
-                let d = pts[j as usize].distance(y);
-                if d <= r && best.is_none_or(|b| (d, j) < b) {
-                    best = Some((d, j));
-                }
-            });
-            // Cells further out are at least s·cell away.
-            if best.is_some_and(|b| b.0 <= s as f64 * self.cell) {
-                break;
-            }
-        }
-        best.map(|b| b.1)
+    }
+
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
     }
 }
 
@@ -325,9 +302,14 @@ struct Searcher<'a> {
     nodes: u64,
     limits: Limits<'a>,
     status: SearchStatus,
-    seen: HashSet<Vec<u32>>,
+    seen: HashSet<Vec<u32>, BuildHasherDefault<FxHasher>>,
     found: Vec<Found>,
     buf: Vec<(f64, u32)>,
+    /// Distances to the centroid.
+    norms: Vec<f64>,
+    /// Scratch buffers of [`Searcher::extend`].
+    perm_buf: Vec<u32>,
+    used_buf: Vec<bool>,
 }
 
 /// Finds every permutation of the frame's points that preserves all pairwise distances
@@ -361,9 +343,12 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         nodes: 0,
         limits,
         status: SearchStatus::Complete,
-        seen: HashSet::new(),
+        seen: HashSet::default(),
         found: Vec::new(),
         buf: Vec::new(),
+        norms: f.pts.iter().map(|p| p.length()).collect(),
+        perm_buf: Vec::new(),
+        used_buf: Vec::new(),
     };
     let mut images = Vec::with_capacity(4);
     s.dfs(&mut images);
@@ -436,25 +421,17 @@ impl Searcher<'_> {
             // Candidates at the right distance from the first image, from its sorted row.
             let j0 = images[0];
             let target = self.f.d(r, self.refs[0]);
-            let m = self.f.pts.len() as u64;
-            if self.rows[j0].is_none() {
-                if !self.tick(m) {
-                    return;
-                }
-                let mut row: Vec<(f64, u32)> = (0..self.f.pts.len())
-                    .map(|k| (self.f.d(j0, k), k as u32))
-                    .collect();
-                row.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                self.rows[j0] = Some(row);
+            if !self.ensure_row(j0) {
+                return;
             }
             let row = self.rows[j0].as_deref().unwrap_or(&[]);
             let lo = row.partition_point(|e| e.0 < target - self.tau);
             let hi = row.partition_point(|e| e.0 <= target + self.tau);
-            let nr = self.f.pts[r].length();
+            let nr = self.norms[r];
             row[lo..hi]
                 .iter()
                 .map(|e| e.1 as usize)
-                .filter(|&j| (self.f.pts[j].length() - nr).abs() <= self.tau)
+                .filter(|&j| (self.norms[j] - nr).abs() <= self.tau)
                 .collect()
         };
         for j in cands {
@@ -474,10 +451,26 @@ impl Searcher<'_> {
         }
     }
 
+    /// Builds the row of `j` (distances to every point, sorted) if needed; `false` when the
+    /// work limit stops it.
+    fn ensure_row(&mut self, j: usize) -> bool {
+        if self.rows[j].is_some() {
+            return true;
+        }
+        let m = self.f.pts.len();
+        if !self.tick(m as u64) {
+            return false;
+        }
+        let mut row: Vec<(f64, u32)> = (0..m).map(|k| (self.f.d(j, k), k as u32)).collect();
+        row.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        self.rows[j] = Some(row);
+        true
+    }
+
     /// Whether `j` can be the image of `i` given the reference images: distances to the
     /// centroid and to every reference point kept within τ.
     fn admissible(&self, i: usize, j: usize, images: &[usize]) -> bool {
-        (self.f.pts[i].length() - self.f.pts[j].length()).abs() <= self.tau
+        (self.norms[i] - self.norms[j]).abs() <= self.tau
             && self
                 .refs
                 .iter()
@@ -585,38 +578,62 @@ impl Searcher<'_> {
         }
     }
 
-    /// Nearest admissible images, repaired into a bijection if needed.
+    /// Nearest admissible images, repaired into a bijection if needed. The admissible images
+    /// of point `i` keep its distance to the first reference point within τ, so they lie in
+    /// a band of the first reference image's sorted row: a binary search finds them, and no
+    /// spatial query is needed.
     fn extend(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
-        let mut perm = vec![0u32; m];
-        let mut used = vec![false; m];
+        let (r0, j0) = (self.refs[0], images[0]);
+        if !self.ensure_row(j0) {
+            return None;
+        }
+        let mut perm = std::mem::take(&mut self.perm_buf);
+        perm.clear();
+        let mut used = std::mem::take(&mut self.used_buf);
+        used.clear();
+        used.resize(m, false);
         let mut clash = false;
-        for (i, slot) in perm.iter_mut().enumerate() {
-            if !self.tick(1) {
-                return None;
+        let mut ok = true;
+        {
+            let row = self.rows[j0].as_deref().unwrap_or(&[]);
+            for i in 0..m {
+                let y = q * self.f.pts[i];
+                let target = self.f.d(i, r0);
+                let lo = row.partition_point(|e| e.0 < target - self.tau);
+                let mut best: Option<(f64, u32)> = None;
+                for &(dj, j) in &row[lo..] {
+                    if dj > target + self.tau {
+                        break;
+                    }
+                    let d = self.f.pts[j as usize].distance(y);
+                    if d <= self.match_r
+                        && best.is_none_or(|b| (d, j) < b)
+                        && self.admissible(i, j as usize, images)
+                    {
+                        best = Some((d, j));
+                    }
+                }
+                let Some((_, j)) = best else {
+                    ok = false;
+                    break;
+                };
+                perm.push(j);
+                if std::mem::replace(&mut used[j as usize], true) {
+                    clash = true;
+                }
             }
-            let y = q * self.f.pts[i];
-            let mut j = self.index.nearest(&self.f.pts, y, self.match_r);
-            if let Some(jj) = j
-                && !self.admissible(i, jj as usize, images)
-            {
-                self.index
-                    .within(&self.f.pts, y, self.match_r, &mut self.buf);
-                j = self
-                    .buf
-                    .iter()
-                    .map(|e| e.1)
-                    .find(|&k| self.admissible(i, k as usize, images));
-            }
-            let j = j?;
-            *slot = j;
-            if std::mem::replace(&mut used[j as usize], true) {
-                clash = true;
-            }
+        }
+        let work = perm.len() as u64 + 1;
+        self.used_buf = used;
+        if !ok || !self.tick(work) {
+            self.perm_buf = perm;
+            return None;
         }
         if !clash {
             return Some(perm);
         }
+        self.perm_buf = perm;
         self.matching(q, images)
     }
 
