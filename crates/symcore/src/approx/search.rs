@@ -316,7 +316,7 @@ struct Searcher<'a> {
 /// within `tau` and comes from an orthogonal map about the centroid.
 pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
     let m = f.pts.len();
-    let refs = reference_points(f);
+    let refs = reference_points(f, tau);
     let match_r = MATCH_RADIUS_TAUS * tau;
     let index = Index::new(&f.pts, f.planar, f.spacing);
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
@@ -361,29 +361,65 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
     }
 }
 
-/// Farthest point, largest triangle, largest tetrahedron (skipping degenerate ones).
-fn reference_points(f: &Frame) -> Vec<usize> {
-    let argmax = |score: &dyn Fn(DVec3) -> f64| {
-        let mut best = (0usize, f64::NEG_INFINITY);
-        for (i, p) in f.pts.iter().enumerate() {
-            let s = score(*p);
-            if s > best.1 {
-                best = (i, s);
-            }
+/// Among the points scoring at least [`REF_SCORE_FRACTION`] of the best score, the one with
+/// the fewest candidate images (`count`), ties to the higher score then the lower index.
+/// Returns it with the best score.
+fn pick(scores: &[f64], count: impl Fn(usize) -> usize) -> (usize, f64) {
+    let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut pick = (usize::MAX, usize::MAX, f64::NEG_INFINITY);
+    for (i, &s) in scores.iter().enumerate() {
+        if s < REF_SCORE_FRACTION * best {
+            continue;
         }
-        best
-    };
-    let (r1, n1) = argmax(&|p| p.length());
+        let c = count(i);
+        if c < pick.0 || (c == pick.0 && s > pick.2) {
+            pick = (c, i, s);
+        }
+    }
+    (pick.1.min(scores.len().saturating_sub(1)), best)
+}
+
+/// A reference point must score (distance from the centroid, triangle area, tetrahedron
+/// volume) at least this fraction of the best: enough for a well-conditioned frame.
+pub const REF_SCORE_FRACTION: f64 = 0.5;
+
+/// The reference points: a far point, a large triangle, and in 3D a large tetrahedron
+/// (skipping degenerate ones). Among the well-conditioned choices ([`REF_SCORE_FRACTION`])
+/// each is the one with the fewest possible images at tolerance `tau` (points at its
+/// distances from the centroid and the earlier references), which keeps the depth-first
+/// search narrow: on a spherical set the farthest point is no better than any other, but a
+/// point whose distance to the first reference is rare has few candidate images.
+fn reference_points(f: &Frame, tau: f64) -> Vec<usize> {
+    let m = f.pts.len();
+    let norm: Vec<f64> = f.pts.iter().map(|p| p.length()).collect();
+    let near = |a: f64, b: f64| (a - b).abs() <= tau;
+    let (r1, n1) = pick(&norm, |i| {
+        (0..m).filter(|&j| near(norm[j], norm[i])).count()
+    });
     let mut refs = vec![r1];
     let a = f.pts[r1];
-    let (r2, area) = argmax(&|p| a.cross(p).length());
+    let areas: Vec<f64> = f.pts.iter().map(|p| a.cross(*p).length()).collect();
+    let (r2, area) = pick(&areas, |i| {
+        (0..m)
+            .filter(|&j| near(norm[j], norm[i]) && near(f.d(j, r1), f.d(i, r1)))
+            .count()
+    });
     if area <= 1e-9 * n1 * n1 {
         return refs;
     }
     refs.push(r2);
     if !f.planar {
-        let b = f.pts[r2];
-        let (r3, vol) = argmax(&|p| a.cross(b).dot(p).abs());
+        let n = a.cross(f.pts[r2]);
+        let vols: Vec<f64> = f.pts.iter().map(|p| n.dot(*p).abs()).collect();
+        let (r3, vol) = pick(&vols, |i| {
+            (0..m)
+                .filter(|&j| {
+                    near(norm[j], norm[i])
+                        && near(f.d(j, r1), f.d(i, r1))
+                        && near(f.d(j, r2), f.d(i, r2))
+                })
+                .count()
+        });
         if vol > 1e-9 * n1 * n1 * n1 {
             refs.push(r3);
         }
