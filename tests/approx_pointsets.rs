@@ -344,7 +344,12 @@ fn planted_3d_groups_are_found_under_motion_and_noise() {
                 .any(|p| p.permutations == g.len()),
             "{name}"
         );
-        assert_eq!(auto.groupings[0].symmetries, g.len(), "{name}, auto: {:?}", auto.groupings[0].sweep);
+        assert_eq!(
+            auto.groupings[0].symmetries,
+            g.len(),
+            "{name}, auto: {:?}",
+            auto.groupings[0].sweep
+        );
         // ... and a tolerance of ten times the noise finds exactly the group.
         let r = detect(&cloud, &ApproxOptions::default().eps(0.02).max_groupings(1))
             .unwrap_or_else(|e| panic!("{e}"));

@@ -95,7 +95,9 @@ pub fn position(lo: f64, hi: f64, tau0: f64) -> f64 {
 
 /// Index of the plateau of `sweep` containing `t` (the last one starting at or below it).
 pub fn plateau_at(sweep: &[Plateau], t: f64) -> Option<usize> {
-    sweep.partition_point(|p| p.tolerance[0] <= t).checked_sub(1)
+    sweep
+        .partition_point(|p| p.tolerance[0] <= t)
+        .checked_sub(1)
 }
 
 fn closed_at(c: &mut Curve<'_>, k: usize) -> bool {
