@@ -9,6 +9,7 @@
 use glam::{DMat3, DVec3};
 use serde::Serialize;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// Angle (radians) within which two rotation axes count as one: fitted maps of noisy sets
 /// are accurate to about the noise over the radius, a few degrees at worst.
@@ -31,11 +32,46 @@ pub struct GroupInfo {
     pub improper: usize,
 }
 
+/// A fast, deterministic hash for permutations (SipHash, the default, dominated closure
+/// checks and the search's table of tried permutations; no adversary chooses these keys).
+#[derive(Default)]
+pub struct FxHasher(u64);
+
+impl Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        let mut chunks = bytes.chunks_exact(8);
+        for c in &mut chunks {
+            let mut w = [0u8; 8];
+            w.copy_from_slice(c);
+            self.write_u64(u64::from_le_bytes(w));
+        }
+        let rest = chunks.remainder();
+        if !rest.is_empty() {
+            let mut w = [0u8; 8];
+            w[..rest.len()].copy_from_slice(rest);
+            self.write_u64(u64::from_le_bytes(w));
+        }
+    }
+
+    fn write_u64(&mut self, x: u64) {
+        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x517c_c1b7_2722_0a95);
+    }
+
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
 /// `table[a * k + b]` = index of `perms[a] ∘ perms[b]` (apply b, then a), or `None` if some
 /// product is not in the set (the set is not a group).
 pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
     let k = perms.len();
-    let index: HashMap<&[u32], usize> = perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
+    let index: HashMap<&[u32], usize, BuildHasherDefault<FxHasher>> =
+        perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
     if index.len() != k {
         return None;
     }
@@ -51,6 +87,58 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
         }
     }
     Some(table)
+}
+
+/// Whether `perms` (distinct, all of one length) form a group, without the whole table:
+/// the subgroup generated so far is closed under left multiplication by its generators,
+/// and every permutation not yet in it becomes a generator. A product outside the set
+/// answers `false` at once. Work `O(k · g · m)` for `k` permutations of `m` points and
+/// `g ≤ log₂ k` generators, against `O(k² m)` for [`compose_table`].
+pub fn is_group(perms: &[&[u32]]) -> bool {
+    let k = perms.len();
+    let Some(m) = perms.first().map(|p| p.len()) else {
+        return false;
+    };
+    let index: HashMap<&[u32], usize, BuildHasherDefault<FxHasher>> =
+        perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
+    if index.len() != k || perms.iter().any(|p| p.len() != m) {
+        return false;
+    }
+    let id: Vec<u32> = (0..m as u32).collect();
+    let Some(&e) = index.get(id.as_slice()) else {
+        return false;
+    };
+    let mut in_h = vec![false; k];
+    in_h[e] = true;
+    let mut h = vec![e];
+    let mut gens: Vec<usize> = Vec::new();
+    let mut buf = vec![0u32; m];
+    for s in 0..k {
+        if in_h[s] {
+            continue;
+        }
+        gens.push(s);
+        // Close again from the start: the new generator must act on every element.
+        let mut i = 0;
+        while i < h.len() {
+            let x = perms[h[i]];
+            for &g in &gens {
+                let pg = perms[g];
+                for (slot, &xi) in buf.iter_mut().zip(x.iter()) {
+                    *slot = pg[xi as usize];
+                }
+                let Some(&y) = index.get(buf.as_slice()) else {
+                    return false;
+                };
+                if !in_h[y] {
+                    in_h[y] = true;
+                    h.push(y);
+                }
+            }
+            i += 1;
+        }
+    }
+    true
 }
 
 /// Kinds of 3D operations.
@@ -315,6 +403,9 @@ mod tests {
         let t = compose_table(&[e, r, r2]);
         assert_eq!(t, Some(vec![0, 1, 2, 1, 2, 0, 2, 0, 1]));
         assert_eq!(compose_table(&[e, r]), None);
+        assert!(is_group(&[e, r, r2]));
+        assert!(!is_group(&[e, r]));
+        assert!(!is_group(&[r, r2]));
         assert_eq!(name_planar(5, 5), ("D5".into(), "D5h".into()));
         assert_eq!(name_planar(1, 1), ("D1".into(), "C2v".into()));
     }

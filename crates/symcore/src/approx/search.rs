@@ -18,11 +18,12 @@
 //! would find, with its *pair deviation* `max |d(pᵢ,pⱼ) − d(p_π(i),p_π(j))|`; the automatic
 //! tolerance ([`super::tolerance`]) reads the whole count-versus-tolerance curve from it.
 
+use super::group::FxHasher;
 use super::linalg::{best_orthogonal, best_orthogonal_2d, outer};
 use crate::clock::Deadline;
 use glam::{DMat3, DVec3};
 use std::collections::HashSet;
-use std::hash::{BuildHasherDefault, Hasher};
+use std::hash::BuildHasherDefault;
 
 /// The image of a point must lie within this many tolerances of its match: the frame fit
 /// from three or four reference points can be off by a few τ at the far side of the set.
@@ -251,33 +252,6 @@ impl Index {
             }
         });
         out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    }
-}
-
-/// A fast, deterministic hash for the permutations already tried (the default SipHash is
-/// a noticeable part of the search on large sets; no adversary chooses these keys).
-#[derive(Default)]
-struct FxHasher(u64);
-
-impl Hasher for FxHasher {
-    fn write(&mut self, bytes: &[u8]) {
-        for chunk in bytes.chunks(8) {
-            let mut w = [0u8; 8];
-            w[..chunk.len()].copy_from_slice(chunk);
-            self.write_u64(u64::from_le_bytes(w));
-        }
-    }
-
-    fn write_u64(&mut self, x: u64) {
-        self.0 = (self.0.rotate_left(5) ^ x).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
-    }
-
-    fn write_usize(&mut self, x: usize) {
-        self.write_u64(x as u64);
-    }
-
-    fn finish(&self) -> u64 {
-        self.0
     }
 }
 

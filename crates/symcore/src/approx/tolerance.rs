@@ -29,7 +29,7 @@
 //! ([`PLATEAU_POSITION`]): away from both steps, and low, which keeps the isometry
 //! de-duplication (maps agreeing within 2τ merge) conservative.
 
-use super::group::compose_table;
+use super::group::is_group;
 use serde::Serialize;
 
 /// Where in the chosen plateau `[lo, hi)` the tolerance is put, as a fraction of its width
@@ -105,7 +105,7 @@ fn closed_at(c: &mut Curve<'_>, k: usize) -> bool {
         return x;
     }
     let n = c.sweep[k].permutations.min(c.perms_by_dev.len());
-    let x = compose_table(&c.perms_by_dev[..n]).is_some();
+    let x = is_group(&c.perms_by_dev[..n]);
     c.sweep[k].closed = Some(x);
     x
 }
