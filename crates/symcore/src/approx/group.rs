@@ -68,13 +68,37 @@ impl Hasher for FxHasher {
 
 /// `table[a * k + b]` = index of `perms[a] ∘ perms[b]` (apply b, then a), or `None` if some
 /// product is not in the set (the set is not a group).
+///
+/// Closure is checked first ([`is_group`]); then each product is identified by its images
+/// of at most [`KEY_POINTS`] points that tell the permutations apart (chosen greedily), so
+/// the table costs `O(k²)` lookups rather than `O(k² m)`. Sets no four points tell apart
+/// compose in full.
 pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
-    let k = perms.len();
-    let index: HashMap<&[u32], usize, BuildHasherDefault<FxHasher>> =
-        perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
-    if index.len() != k {
+    if !is_group(perms) {
         return None;
     }
+    let k = perms.len();
+    if let Some(pts) = distinguishing_points(perms) {
+        let key = |f: &dyn Fn(usize) -> u32| -> u128 {
+            pts.iter()
+                .enumerate()
+                .fold(0u128, |acc, (s, &x)| acc | (u128::from(f(x)) << (32 * s)))
+        };
+        let index: HashMap<u128, usize, BuildHasherDefault<FxHasher>> = perms
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (key(&|x| p[x]), i))
+            .collect();
+        let mut table = vec![0usize; k * k];
+        for (a, pa) in perms.iter().enumerate() {
+            for (b, pb) in perms.iter().enumerate() {
+                table[a * k + b] = *index.get(&key(&|x| pa[pb[x] as usize]))?;
+            }
+        }
+        return Some(table);
+    }
+    let index: HashMap<&[u32], usize, BuildHasherDefault<FxHasher>> =
+        perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
     let m = perms.first().map_or(0, |p| p.len());
     let mut table = vec![0usize; k * k];
     let mut buf = vec![0u32; m];
@@ -87,6 +111,42 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
         }
     }
     Some(table)
+}
+
+/// At most this many points key a permutation in [`compose_table`].
+pub const KEY_POINTS: usize = 4;
+
+/// Up to [`KEY_POINTS`] points whose images tell every permutation apart, each chosen to
+/// split the most; `None` if they do not suffice.
+fn distinguishing_points(perms: &[&[u32]]) -> Option<Vec<usize>> {
+    let k = perms.len();
+    let m = perms.first().map_or(0, |p| p.len());
+    let mut pts: Vec<usize> = Vec::new();
+    let mut keys = vec![0u128; k];
+    let mut seen: HashMap<u128, (), BuildHasherDefault<FxHasher>> = HashMap::default();
+    for s in 0..KEY_POINTS.min(m) {
+        let mut best = (0usize, 0usize);
+        for x in 0..m {
+            seen.clear();
+            for (key, p) in keys.iter().zip(perms) {
+                seen.insert(key | (u128::from(p[x]) << (32 * s)), ());
+            }
+            if seen.len() > best.0 {
+                best = (seen.len(), x);
+            }
+            if best.0 == k {
+                break;
+            }
+        }
+        pts.push(best.1);
+        for (key, p) in keys.iter_mut().zip(perms) {
+            *key |= u128::from(p[best.1]) << (32 * s);
+        }
+        if best.0 == k {
+            return Some(pts);
+        }
+    }
+    None
 }
 
 /// Whether `perms` (distinct, all of one length) form a group, without the whole table:

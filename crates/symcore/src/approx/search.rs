@@ -251,7 +251,7 @@ impl Index {
                 out.push((d, j));
             }
         });
-        out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        out.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     }
 }
 
@@ -294,7 +294,7 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
     let match_r = MATCH_RADIUS_TAUS * tau;
     let index = Index::new(&f.pts, f.planar, f.spacing);
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
-    by_norm.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    by_norm.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let bands = refs
         .iter()
         .map(|&r| {
@@ -472,7 +472,7 @@ impl Searcher<'_> {
             return false;
         }
         let mut row: Vec<(f64, u32)> = (0..m).map(|k| (self.f.d(j, k), k as u32)).collect();
-        row.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        row.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         self.rows[j] = Some(row);
         true
     }
