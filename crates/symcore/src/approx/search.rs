@@ -255,6 +255,35 @@ impl Index {
     }
 }
 
+/// For each point, which reference's distance band (points at its distance from that
+/// reference, within `tau`) is narrowest: the extension reads candidates from that band of
+/// the reference image's row.
+fn narrowest_bands(f: &Frame, refs: &[usize], tau: f64) -> Vec<u8> {
+    let m = f.pts.len();
+    let rows: Vec<Vec<f64>> = refs
+        .iter()
+        .map(|&r| {
+            let mut row: Vec<f64> = (0..m).map(|k| f.d(r, k)).collect();
+            row.sort_unstable_by(f64::total_cmp);
+            row
+        })
+        .collect();
+    (0..m)
+        .map(|i| {
+            let mut best = (usize::MAX, 0u8);
+            for (l, row) in rows.iter().enumerate() {
+                let t = f.d(i, refs[l]);
+                let c =
+                    row.partition_point(|&d| d <= t + tau) - row.partition_point(|&d| d < t - tau);
+                if c < best.0 {
+                    best = (c, l as u8);
+                }
+            }
+            best.1
+        })
+        .collect()
+}
+
 /// Limits for one search.
 #[derive(Clone, Copy, Debug)]
 pub struct Limits<'a> {
@@ -281,6 +310,8 @@ struct Searcher<'a> {
     buf: Vec<(f64, u32)>,
     /// Distances to the centroid.
     norms: Vec<f64>,
+    /// Per point, the reference whose distance band holds the fewest candidates.
+    band_ref: Vec<u8>,
     /// Scratch buffers of [`Searcher::extend`].
     perm_buf: Vec<u32>,
     used_buf: Vec<bool>,
@@ -291,6 +322,7 @@ struct Searcher<'a> {
 pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
     let m = f.pts.len();
     let refs = reference_points(f, tau);
+    let band_ref = narrowest_bands(f, &refs, tau);
     let match_r = MATCH_RADIUS_TAUS * tau;
     let index = Index::new(&f.pts, f.planar, f.spacing);
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
@@ -321,6 +353,7 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         found: Vec::new(),
         buf: Vec::new(),
         norms: f.pts.iter().map(|p| p.length()).collect(),
+        band_ref,
         perm_buf: Vec::new(),
         used_buf: Vec::new(),
     };
@@ -594,9 +627,10 @@ impl Searcher<'_> {
     /// spatial query is needed.
     fn extend(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
-        let (r0, j0) = (self.refs[0], images[0]);
-        if !self.ensure_row(j0) {
-            return None;
+        for &j in images {
+            if !self.ensure_row(j) {
+                return None;
+            }
         }
         let mut perm = std::mem::take(&mut self.perm_buf);
         perm.clear();
@@ -606,10 +640,11 @@ impl Searcher<'_> {
         let mut clash = false;
         let mut ok = true;
         {
-            let row = self.rows[j0].as_deref().unwrap_or(&[]);
             for i in 0..m {
+                let l = self.band_ref[i] as usize;
+                let row = self.rows[images[l]].as_deref().unwrap_or(&[]);
                 let y = q * self.f.pts[i];
-                let target = self.f.d(i, r0);
+                let target = self.f.d(i, self.refs[l]);
                 let lo = row.partition_point(|e| e.0 < target - self.tau);
                 let mut best: Option<(f64, u32)> = None;
                 for &(dj, j) in &row[lo..] {
