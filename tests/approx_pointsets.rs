@@ -411,7 +411,7 @@ fn planted_2d_groups_are_found_under_motion_and_noise() {
             // parallelogram 7% off a rhombus, whose D2 is the most stable plateau.)
             let found = auto.groupings[0].symmetries;
             assert!(
-                found >= g.len() && found % g.len() == 0,
+                found >= g.len() && found.is_multiple_of(g.len()),
                 "n={n}, auto: {found} {:?}",
                 auto.groupings[0].sweep
             );

@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | 1 | [`grouping`] | union-find over the sorted pair distances: the consistent tolerance levels, each a grouping of the points into clusters replaced by their centroids |
 //! | 2 | [`search`] | the symmetries of one grouping: depth-first search over images of the reference points, isometry fit, nearest-neighbour extension |
-//! | τ | [`tolerance`] | the automatic stage-2 tolerance: the widest plateau of the symmetry count where the permutations form a group |
+//! | τ | [`tolerance`] | the automatic stage-2 tolerance, one for the whole set: the most stable joint plateau of the groupings' symmetry counts (soft log scale) on which every grouping's permutations form a group |
 //! | | [`group`] | closure, multiplication table, 2D and Schoenflies names |
 //! | | [`rectify`] | the exactly symmetric set nearest a grouping (orbit averaging) |
 //! | | [`linalg`] | 3×3 Jacobi eigen solver and best-fit orthogonal maps |
@@ -58,7 +58,9 @@ use tolerance::Plateau;
 
 /// In automatic mode the search runs up to this fraction of the grouping's median
 /// nearest-neighbour distance; beyond about half the spacing every point is within τ of
-/// two others and the count stops meaning anything.
+/// two others and the count stops meaning anything. The tolerance chosen is below the
+/// smallest of these tops over the groupings, so each grouping searches only up to the
+/// smallest top found before it.
 pub const AUTO_TOP_SPACING: f64 = 0.5;
 
 /// A 3D set whose thickness (smallest principal axis) is below this fraction of its size
@@ -266,7 +268,9 @@ pub struct GroupingResult {
     pub eps: f64,
     /// `"auto"` or `"fixed"`.
     pub eps_source: &'static str,
-    /// The plateau of the count the automatic tolerance lies on (`None` when fixed).
+    /// The plateau of this grouping's count that the automatic tolerance lies on: the range
+    /// over which its count holds (`None` when fixed). The tolerance itself is shared by all
+    /// groupings of the set.
     pub eps_plateau: Option<[f64; 2]>,
     /// The clusters, as sorted indices into the input.
     pub classes: Vec<Vec<usize>>,
