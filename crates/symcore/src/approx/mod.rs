@@ -5,7 +5,7 @@
 //! |---|---|---|
 //! | 1 | [`grouping`] | union-find over the sorted pair distances: the consistent tolerance levels, each a grouping of the points into clusters replaced by their centroids |
 //! | 2 | [`search`] | the symmetries of one grouping: depth-first search over images of the reference points, isometry fit, nearest-neighbour extension |
-//! | τ | [`tolerance`] | the automatic stage-2 tolerance: the widest plateau of the symmetry count where the permutations form a group |
+//! | τ | [`tolerance`] | the automatic stage-2 tolerance, one for the whole set: the most stable joint plateau of the groupings' symmetry counts (soft log scale) on which every grouping's permutations form a group |
 //! | | [`group`] | closure, multiplication table, 2D and Schoenflies names |
 //! | | [`rectify`] | the exactly symmetric set nearest a grouping (orbit averaging) |
 //! | | [`linalg`] | 3×3 Jacobi eigen solver and best-fit orthogonal maps |
@@ -58,7 +58,9 @@ use tolerance::Plateau;
 
 /// In automatic mode the search runs up to this fraction of the grouping's median
 /// nearest-neighbour distance; beyond about half the spacing every point is within τ of
-/// two others and the count stops meaning anything.
+/// two others and the count stops meaning anything. The tolerance chosen is below the
+/// smallest of these tops over the groupings, so each grouping searches only up to the
+/// smallest top found before it.
 pub const AUTO_TOP_SPACING: f64 = 0.5;
 
 /// A 3D set whose thickness (smallest principal axis) is below this fraction of its size
@@ -266,7 +268,9 @@ pub struct GroupingResult {
     pub eps: f64,
     /// `"auto"` or `"fixed"`.
     pub eps_source: &'static str,
-    /// The plateau of the count the automatic tolerance lies on (`None` when fixed).
+    /// The plateau of this grouping's count that the automatic tolerance lies on: the range
+    /// over which its count holds (`None` when fixed). The tolerance itself is shared by all
+    /// groupings of the set.
     pub eps_plateau: Option<[f64; 2]>,
     /// The clusters, as sorted indices into the input.
     pub classes: Vec<Vec<usize>>,
@@ -376,21 +380,50 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     };
     let groupings = grouping::consistent_groupings(&pts, limits);
     let mut status = Status::Complete;
-    let mut out = Vec::with_capacity(groupings.len());
-    for g in groupings {
+    // Scan every grouping (one search each at the top of its range), then choose the
+    // tolerance (fixed, or one automatic value for the whole set), then finish each.
+    // The automatic choice never goes above the smallest scan top, so once one grouping has
+    // set it, the others need not search higher.
+    let mut scans = Vec::with_capacity(groupings.len());
+    let mut cap = f64::INFINITY;
+    for g in &groupings {
         if deadline.expired() {
             status = Status::TimeLimit;
             break;
         }
-        let r = analyse(&g, cloud.dim, opts, &deadline);
-        match r.search_status {
+        let s = scan(g, cloud.dim, opts, cap, &deadline);
+        cap = cap.min(s.top);
+        match s.outcome.status {
             SearchStatus::Complete => {}
             SearchStatus::NodeLimit if status == Status::Complete => status = Status::NodeLimit,
             SearchStatus::NodeLimit => {}
             SearchStatus::TimeLimit => status = Status::TimeLimit,
         }
-        out.push(r);
+        scans.push(s);
     }
+    let choice = match opts.eps {
+        Some(_) => None,
+        None => {
+            let mut curves: Vec<tolerance::Curve<'_>> = scans
+                .iter_mut()
+                .map(|s| tolerance::Curve {
+                    perms_by_dev: s
+                        .by_dev
+                        .iter()
+                        .map(|&k| s.outcome.found[k].perm.as_slice())
+                        .collect(),
+                    sweep: &mut s.sweep,
+                    top: s.top,
+                })
+                .collect();
+            tolerance::choose_joint(&mut curves)
+        }
+    };
+    let out: Vec<GroupingResult> = groupings
+        .iter()
+        .zip(scans)
+        .map(|(g, s)| finish(g, s, opts, choice))
+        .collect();
     Ok(ApproxResult {
         dim: match cloud.dim {
             Dim::Two => 2,
@@ -422,12 +455,29 @@ fn working_basis(x: &[DVec3], dim: Dim) -> (DMat3, bool) {
     (DMat3::from_cols(u, v, u.cross(v)), true)
 }
 
-fn analyse(
+/// One grouping after its search: everything needed to choose the tolerance and finish.
+struct Scan {
+    dim: Dim,
+    frame: Frame,
+    basis: DMat3,
+    planar: bool,
+    centroid: DVec3,
+    top: f64,
+    outcome: search::Outcome,
+    /// Indices into `outcome.found` in increasing pair deviation.
+    by_dev: Vec<usize>,
+    sweep: Vec<Plateau>,
+}
+
+/// Searches one grouping at its scan top: the fixed tolerance, or in automatic mode
+/// [`AUTO_TOP_SPACING`] times its point spacing, at most `cap`.
+fn scan(
     g: &grouping::Grouping,
     dim: Dim,
     opts: &ApproxOptions,
+    cap: f64,
     deadline: &Deadline,
-) -> GroupingResult {
+) -> Scan {
     let m = g.centroids.len();
     let c = g.centroids.iter().sum::<DVec3>() / m as f64;
     let centred: Vec<DVec3> = g.centroids.iter().map(|p| *p - c).collect();
@@ -440,7 +490,9 @@ fn analyse(
         })
         .collect();
     let frame = Frame::new(local, planar);
-    let top = opts.eps.unwrap_or(AUTO_TOP_SPACING * frame.spacing);
+    let top = opts
+        .eps
+        .unwrap_or((AUTO_TOP_SPACING * frame.spacing).min(cap));
     let outcome = search::search(
         &frame,
         top,
@@ -457,17 +509,46 @@ fn analyse(
             .then(a.cmp(&b))
     });
     let devs: Vec<f64> = by_dev.iter().map(|&k| outcome.found[k].pair_dev).collect();
-    let perms_by_dev: Vec<&[u32]> = by_dev
-        .iter()
-        .map(|&k| outcome.found[k].perm.as_slice())
-        .collect();
-    let mut sweep = tolerance::plateaus(&devs, top);
-    let (eps, plateau) = match opts.eps {
-        Some(e) => (e, None),
-        None => match tolerance::choose(&mut sweep, &perms_by_dev) {
-            Some((k, _)) => (tolerance::position(&sweep[k]), Some(sweep[k].tolerance)),
-            None => (top, None),
-        },
+    let sweep = tolerance::plateaus(&devs, top);
+    Scan {
+        dim,
+        frame,
+        basis,
+        planar,
+        centroid: c,
+        top,
+        outcome,
+        by_dev,
+        sweep,
+    }
+}
+
+fn finish(
+    g: &grouping::Grouping,
+    s: Scan,
+    opts: &ApproxOptions,
+    choice: Option<tolerance::Choice>,
+) -> GroupingResult {
+    let Scan {
+        dim,
+        frame,
+        basis,
+        planar,
+        centroid: c,
+        top,
+        outcome,
+        by_dev: _,
+        sweep,
+    } = s;
+    let m = g.centroids.len();
+    let eps = match (opts.eps, choice) {
+        (Some(e), _) => e,
+        (None, Some(ch)) => ch.eps,
+        (None, None) => top,
+    };
+    let plateau = match opts.eps {
+        Some(_) => None,
+        None => tolerance::plateau_at(&sweep, eps).map(|k| sweep[k].tolerance),
     };
     // The symmetries at eps, identity first then lexicographic (the search's order).
     let chosen: Vec<usize> = (0..outcome.found.len())

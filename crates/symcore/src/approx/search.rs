@@ -6,9 +6,11 @@
 //! reference points that keeps all their pairwise distances (and their distances to `c`)
 //! within the tolerance τ. Each complete assignment fixes an orthogonal map `Q` about `c`
 //! (in 3D the orthogonal polar factor, proper or improper; in 2D both handednesses are tried);
-//! every point is then sent to the nearest point of its image (spade's Delaunay
-//! nearest-neighbour query in 2D, a uniform grid in 3D), the result must be a bijection
-//! (a small augmenting-path matching repairs near ties), `Q` is refitted by least squares on
+//! every point is then sent to the nearest *admissible* point of its image (one whose
+//! distances to the centroid and to the reference images match within τ; they lie in a
+//! band of the first reference image's sorted distance row, found by binary search, so no
+//! spatial query is needed), the result must be a bijection (a small augmenting-path
+//! matching over a uniform grid's radius query repairs near ties), `Q` is refitted by least squares on
 //! all points and the match redone until it is stable. The permutation is kept if every
 //! pairwise distance is preserved within τ.
 //!
@@ -16,11 +18,12 @@
 //! would find, with its *pair deviation* `max |d(pᵢ,pⱼ) − d(p_π(i),p_π(j))|`; the automatic
 //! tolerance ([`super::tolerance`]) reads the whole count-versus-tolerance curve from it.
 
+use super::group::FxHasher;
 use super::linalg::{best_orthogonal, best_orthogonal_2d, outer};
 use crate::clock::Deadline;
 use glam::{DMat3, DVec3};
-use spade::{DelaunayTriangulation, HasPosition, Point2};
 use std::collections::HashSet;
+use std::hash::BuildHasherDefault;
 
 /// The image of a point must lie within this many tolerances of its match: the frame fit
 /// from three or four reference points can be off by a few τ at the far side of the set.
@@ -142,22 +145,8 @@ pub struct Outcome {
     pub status: SearchStatus,
 }
 
-#[derive(Clone, Copy)]
-struct Vtx {
-    p: Point2<f64>,
-    idx: u32,
-}
-
-impl HasPosition for Vtx {
-    type Scalar = f64;
-    fn position(&self) -> Point2<f64> {
-        self.p
-    }
-}
-
-/// Nearest-neighbour and radius queries: a dense uniform grid in compressed-row form (cells
-/// about one point spacing, at most [`GRID_CELLS_PER_POINT`] cells per point), plus spade's
-/// Delaunay nearest neighbour for planar sets.
+/// Radius queries: a dense uniform grid in compressed-row form (cells about one point
+/// spacing, at most [`GRID_CELLS_PER_POINT`] cells per point).
 struct Index {
     cell: f64,
     lo: DVec3,
@@ -165,7 +154,6 @@ struct Index {
     /// `start[c]..start[c + 1]` indexes `items` for cell `c`.
     start: Vec<u32>,
     items: Vec<u32>,
-    delaunay: Option<DelaunayTriangulation<Vtx>>,
 }
 
 /// Upper bound on grid cells per point: sparse sets (points on a sphere) get coarser cells
@@ -214,26 +202,12 @@ impl Index {
             items[fill[c] as usize] = i as u32;
             fill[c] += 1;
         }
-        let delaunay = if planar {
-            let v: Vec<Vtx> = pts
-                .iter()
-                .enumerate()
-                .map(|(i, p)| Vtx {
-                    p: Point2::new(p.x, p.y),
-                    idx: i as u32,
-                })
-                .collect();
-            DelaunayTriangulation::<Vtx>::bulk_load_stable(v).ok()
-        } else {
-            None
-        };
         Self {
             cell,
             lo,
             dims,
             start,
             items,
-            delaunay,
         }
     }
 
@@ -277,31 +251,37 @@ impl Index {
                 out.push((d, j));
             }
         });
-        out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        out.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     }
+}
 
-    fn nearest(&self, pts: &[DVec3], y: DVec3, r: f64) -> Option<u32> {
-        if let Some(dt) = &self.delaunay {
-            let h = dt.nearest_neighbor(Point2::new(y.x, y.y))?;
-            let j = h.data().idx;
-            return (pts[j as usize].distance(y) <= r).then_some(j);
-        }
-        let k = self.key(y);
-        let mut best: Option<(f64, u32)> = None;
-        for s in 0..=self.reach(r) {
-            self.visit(k, s, true, |j| {
-                let d = pts[j as usize].distance(y);
-                if d <= r && best.is_none_or(|b| (d, j) < b) {
-                    best = Some((d, j));
+/// For each point, which reference's distance band (points at its distance from that
+/// reference, within `tau`) is narrowest: the extension reads candidates from that band of
+/// the reference image's row.
+fn narrowest_bands(f: &Frame, refs: &[usize], tau: f64) -> Vec<u8> {
+    let m = f.pts.len();
+    let rows: Vec<Vec<f64>> = refs
+        .iter()
+        .map(|&r| {
+            let mut row: Vec<f64> = (0..m).map(|k| f.d(r, k)).collect();
+            row.sort_unstable_by(f64::total_cmp);
+            row
+        })
+        .collect();
+    (0..m)
+        .map(|i| {
+            let mut best = (usize::MAX, 0u8);
+            for (l, row) in rows.iter().enumerate() {
+                let t = f.d(i, refs[l]);
+                let c =
+                    row.partition_point(|&d| d <= t + tau) - row.partition_point(|&d| d < t - tau);
+                if c < best.0 {
+                    best = (c, l as u8);
                 }
-            });
-            // Cells further out are at least s·cell away.
-            if best.is_some_and(|b| b.0 <= s as f64 * self.cell) {
-                break;
             }
-        }
-        best.map(|b| b.1)
-    }
+            best.1
+        })
+        .collect()
 }
 
 /// Limits for one search.
@@ -325,20 +305,28 @@ struct Searcher<'a> {
     nodes: u64,
     limits: Limits<'a>,
     status: SearchStatus,
-    seen: HashSet<Vec<u32>>,
+    seen: HashSet<Vec<u32>, BuildHasherDefault<FxHasher>>,
     found: Vec<Found>,
     buf: Vec<(f64, u32)>,
+    /// Distances to the centroid.
+    norms: Vec<f64>,
+    /// Per point, the reference whose distance band holds the fewest candidates.
+    band_ref: Vec<u8>,
+    /// Scratch buffers of [`Searcher::extend`].
+    perm_buf: Vec<u32>,
+    used_buf: Vec<bool>,
 }
 
 /// Finds every permutation of the frame's points that preserves all pairwise distances
 /// within `tau` and comes from an orthogonal map about the centroid.
 pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
     let m = f.pts.len();
-    let refs = reference_points(f);
+    let refs = reference_points(f, tau);
+    let band_ref = narrowest_bands(f, &refs, tau);
     let match_r = MATCH_RADIUS_TAUS * tau;
     let index = Index::new(&f.pts, f.planar, f.spacing);
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
-    by_norm.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    by_norm.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let bands = refs
         .iter()
         .map(|&r| {
@@ -361,9 +349,13 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         nodes: 0,
         limits,
         status: SearchStatus::Complete,
-        seen: HashSet::new(),
+        seen: HashSet::default(),
         found: Vec::new(),
         buf: Vec::new(),
+        norms: f.pts.iter().map(|p| p.length()).collect(),
+        band_ref,
+        perm_buf: Vec::new(),
+        used_buf: Vec::new(),
     };
     let mut images = Vec::with_capacity(4);
     s.dfs(&mut images);
@@ -376,29 +368,65 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
     }
 }
 
-/// Farthest point, largest triangle, largest tetrahedron (skipping degenerate ones).
-fn reference_points(f: &Frame) -> Vec<usize> {
-    let argmax = |score: &dyn Fn(DVec3) -> f64| {
-        let mut best = (0usize, f64::NEG_INFINITY);
-        for (i, p) in f.pts.iter().enumerate() {
-            let s = score(*p);
-            if s > best.1 {
-                best = (i, s);
-            }
+/// Among the points scoring at least [`REF_SCORE_FRACTION`] of the best score, the one with
+/// the fewest candidate images (`count`), ties to the higher score then the lower index.
+/// Returns it with the best score.
+fn pick(scores: &[f64], count: impl Fn(usize) -> usize) -> (usize, f64) {
+    let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let mut pick = (usize::MAX, usize::MAX, f64::NEG_INFINITY);
+    for (i, &s) in scores.iter().enumerate() {
+        if s < REF_SCORE_FRACTION * best {
+            continue;
         }
-        best
-    };
-    let (r1, n1) = argmax(&|p| p.length());
+        let c = count(i);
+        if c < pick.0 || (c == pick.0 && s > pick.2) {
+            pick = (c, i, s);
+        }
+    }
+    (pick.1.min(scores.len().saturating_sub(1)), best)
+}
+
+/// A reference point must score (distance from the centroid, triangle area, tetrahedron
+/// volume) at least this fraction of the best: enough for a well-conditioned frame.
+pub const REF_SCORE_FRACTION: f64 = 0.5;
+
+/// The reference points: a far point, a large triangle, and in 3D a large tetrahedron
+/// (skipping degenerate ones). Among the well-conditioned choices ([`REF_SCORE_FRACTION`])
+/// each is the one with the fewest possible images at tolerance `tau` (points at its
+/// distances from the centroid and the earlier references), which keeps the depth-first
+/// search narrow: on a spherical set the farthest point is no better than any other, but a
+/// point whose distance to the first reference is rare has few candidate images.
+fn reference_points(f: &Frame, tau: f64) -> Vec<usize> {
+    let m = f.pts.len();
+    let norm: Vec<f64> = f.pts.iter().map(|p| p.length()).collect();
+    let near = |a: f64, b: f64| (a - b).abs() <= tau;
+    let (r1, n1) = pick(&norm, |i| {
+        (0..m).filter(|&j| near(norm[j], norm[i])).count()
+    });
     let mut refs = vec![r1];
     let a = f.pts[r1];
-    let (r2, area) = argmax(&|p| a.cross(p).length());
+    let areas: Vec<f64> = f.pts.iter().map(|p| a.cross(*p).length()).collect();
+    let (r2, area) = pick(&areas, |i| {
+        (0..m)
+            .filter(|&j| near(norm[j], norm[i]) && near(f.d(j, r1), f.d(i, r1)))
+            .count()
+    });
     if area <= 1e-9 * n1 * n1 {
         return refs;
     }
     refs.push(r2);
     if !f.planar {
-        let b = f.pts[r2];
-        let (r3, vol) = argmax(&|p| a.cross(b).dot(p).abs());
+        let n = a.cross(f.pts[r2]);
+        let vols: Vec<f64> = f.pts.iter().map(|p| n.dot(*p).abs()).collect();
+        let (r3, vol) = pick(&vols, |i| {
+            (0..m)
+                .filter(|&j| {
+                    near(norm[j], norm[i])
+                        && near(f.d(j, r1), f.d(i, r1))
+                        && near(f.d(j, r2), f.d(i, r2))
+                })
+                .count()
+        });
         if vol > 1e-9 * n1 * n1 * n1 {
             refs.push(r3);
         }
@@ -436,25 +464,17 @@ impl Searcher<'_> {
             // Candidates at the right distance from the first image, from its sorted row.
             let j0 = images[0];
             let target = self.f.d(r, self.refs[0]);
-            let m = self.f.pts.len() as u64;
-            if self.rows[j0].is_none() {
-                if !self.tick(m) {
-                    return;
-                }
-                let mut row: Vec<(f64, u32)> = (0..self.f.pts.len())
-                    .map(|k| (self.f.d(j0, k), k as u32))
-                    .collect();
-                row.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                self.rows[j0] = Some(row);
+            if !self.ensure_row(j0) {
+                return;
             }
             let row = self.rows[j0].as_deref().unwrap_or(&[]);
             let lo = row.partition_point(|e| e.0 < target - self.tau);
             let hi = row.partition_point(|e| e.0 <= target + self.tau);
-            let nr = self.f.pts[r].length();
+            let nr = self.norms[r];
             row[lo..hi]
                 .iter()
                 .map(|e| e.1 as usize)
-                .filter(|&j| (self.f.pts[j].length() - nr).abs() <= self.tau)
+                .filter(|&j| (self.norms[j] - nr).abs() <= self.tau)
                 .collect()
         };
         for j in cands {
@@ -474,10 +494,26 @@ impl Searcher<'_> {
         }
     }
 
+    /// Builds the row of `j` (distances to every point, sorted) if needed; `false` when the
+    /// work limit stops it.
+    fn ensure_row(&mut self, j: usize) -> bool {
+        if self.rows[j].is_some() {
+            return true;
+        }
+        let m = self.f.pts.len();
+        if !self.tick(m as u64) {
+            return false;
+        }
+        let mut row: Vec<(f64, u32)> = (0..m).map(|k| (self.f.d(j, k), k as u32)).collect();
+        row.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        self.rows[j] = Some(row);
+        true
+    }
+
     /// Whether `j` can be the image of `i` given the reference images: distances to the
     /// centroid and to every reference point kept within τ.
     fn admissible(&self, i: usize, j: usize, images: &[usize]) -> bool {
-        (self.f.pts[i].length() - self.f.pts[j].length()).abs() <= self.tau
+        (self.norms[i] - self.norms[j]).abs() <= self.tau
             && self
                 .refs
                 .iter()
@@ -585,38 +621,64 @@ impl Searcher<'_> {
         }
     }
 
-    /// Nearest admissible images, repaired into a bijection if needed.
+    /// Nearest admissible images, repaired into a bijection if needed. The admissible images
+    /// of point `i` keep its distance to the first reference point within τ, so they lie in
+    /// a band of the first reference image's sorted row: a binary search finds them, and no
+    /// spatial query is needed.
     fn extend(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
-        let mut perm = vec![0u32; m];
-        let mut used = vec![false; m];
-        let mut clash = false;
-        for (i, slot) in perm.iter_mut().enumerate() {
-            if !self.tick(1) {
+        for &j in images {
+            if !self.ensure_row(j) {
                 return None;
             }
-            let y = q * self.f.pts[i];
-            let mut j = self.index.nearest(&self.f.pts, y, self.match_r);
-            if let Some(jj) = j
-                && !self.admissible(i, jj as usize, images)
-            {
-                self.index
-                    .within(&self.f.pts, y, self.match_r, &mut self.buf);
-                j = self
-                    .buf
-                    .iter()
-                    .map(|e| e.1)
-                    .find(|&k| self.admissible(i, k as usize, images));
+        }
+        let mut perm = std::mem::take(&mut self.perm_buf);
+        perm.clear();
+        let mut used = std::mem::take(&mut self.used_buf);
+        used.clear();
+        used.resize(m, false);
+        let mut clash = false;
+        let mut ok = true;
+        {
+            for i in 0..m {
+                let l = self.band_ref[i] as usize;
+                let row = self.rows[images[l]].as_deref().unwrap_or(&[]);
+                let y = q * self.f.pts[i];
+                let target = self.f.d(i, self.refs[l]);
+                let lo = row.partition_point(|e| e.0 < target - self.tau);
+                let mut best: Option<(f64, u32)> = None;
+                for &(dj, j) in &row[lo..] {
+                    if dj > target + self.tau {
+                        break;
+                    }
+                    let d = self.f.pts[j as usize].distance(y);
+                    if d <= self.match_r
+                        && best.is_none_or(|b| (d, j) < b)
+                        && self.admissible(i, j as usize, images)
+                    {
+                        best = Some((d, j));
+                    }
+                }
+                let Some((_, j)) = best else {
+                    ok = false;
+                    break;
+                };
+                perm.push(j);
+                if std::mem::replace(&mut used[j as usize], true) {
+                    clash = true;
+                }
             }
-            let j = j?;
-            *slot = j;
-            if std::mem::replace(&mut used[j as usize], true) {
-                clash = true;
-            }
+        }
+        let work = perm.len() as u64 + 1;
+        self.used_buf = used;
+        if !ok || !self.tick(work) {
+            self.perm_buf = perm;
+            return None;
         }
         if !clash {
             return Some(perm);
         }
+        self.perm_buf = perm;
         self.matching(q, images)
     }
 
