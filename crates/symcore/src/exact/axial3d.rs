@@ -8,7 +8,8 @@
 //! in the planar case: rotation order = gcd of the cycle orders, mirrors = planes common to
 //! all cycles, everything verified in 3D.
 
-use super::points2d::{self, Found};
+use super::group::Found;
+use super::points2d;
 use glam::DVec3;
 
 /// A right-handed orthonormal frame `(e1, e2, e3)` with `e3 = dir / |dir|`; `e1` is the

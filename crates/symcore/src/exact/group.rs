@@ -56,6 +56,9 @@ pub fn identity(n: usize) -> Vec<u32> {
 /// Verifies a candidate (see the module docs). Returns the bound on the residual of every
 /// operation of the group (twice the largest distance of a `q_g` from its orbit mean), or
 /// `None` if the permutations are not a group action or the bound exceeds `tol`.
+///
+/// Two passes over each orbit (the mean, then the distances), recomputing the `q_g`
+/// instead of storing them: O(n) time, O(n) bits of extra memory.
 pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
     let n = local.len();
     let k = cand.k.max(1);
@@ -81,19 +84,14 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
                 }
             }
             let (s2, c2) = (2.0 * m.angle).sin_cos();
-            Some((s, c2, s2))
+            Some((s.as_slice(), c2, s2))
         }
         None => None,
     };
     let (sd, cd) = (-2.0 * PI / k as f64).sin_cos();
-    let mut visited = vec![false; n];
-    let mut qs: Vec<DVec3> = Vec::with_capacity(2 * k);
-    let mut bound = 0.0f64;
-    for start in 0..n {
-        if visited[start] {
-            continue;
-        }
-        qs.clear();
+    // Calls `f` with every q_g of the orbit of `start`; returns the orbit's end (must be
+    // `start` again for r^k = id on it).
+    let walk = |start: usize, f: &mut dyn FnMut(DVec3)| -> usize {
         let mut j = start;
         let (mut c, mut s) = (1.0f64, 0.0f64);
         for m in 0..k {
@@ -101,26 +99,111 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
                 // Re-synchronise the incremental rotation to keep round-off at 1 ulp-ish.
                 (s, c) = (-2.0 * PI * m as f64 / k as f64).sin_cos();
             }
-            visited[j] = true;
-            qs.push(rot(local[j], c, s));
+            f(rot(local[j], c, s));
             if let Some((sp, c2, s2)) = mirror {
-                let js = sp[j] as usize;
-                qs.push(rot(refl(local[js], c2, s2), c, s));
+                f(rot(refl(local[sp[j] as usize], c2, s2), c, s));
             }
             j = r[j] as usize;
             (c, s) = (c * cd - s * sd, s * cd + c * sd);
         }
-        if j != start {
+        j
+    };
+    let mut visited = vec![false; n];
+    let per_orbit = if mirror.is_some() { 2 * k } else { k } as f64;
+    let mut bound = 0.0f64;
+    for start in 0..n {
+        if visited[start] {
+            continue;
+        }
+        let mut j = start;
+        for _ in 0..k {
+            // A point on the axis is its own cycle, walked k times.
+            visited[j] = true;
+            j = r[j] as usize;
+        }
+        let mut sum = DVec3::ZERO;
+        if walk(start, &mut |q| sum += q) != start {
             return None;
         }
-        let mean = qs.iter().copied().sum::<DVec3>() / qs.len() as f64;
-        let far = qs.iter().map(|q| q.distance(mean)).fold(0.0, f64::max);
-        bound = bound.max(2.0 * far);
+        let mean = sum / per_orbit;
+        let mut far2 = 0.0f64;
+        walk(start, &mut |q| far2 = far2.max(q.distance_squared(mean)));
+        bound = bound.max(2.0 * far2.sqrt());
         if bound.is_nan() || bound > tol {
             return None;
         }
     }
     Some(bound)
+}
+
+/// The outcome of a search: a verified candidate and its residual bound.
+pub struct Found {
+    /// The verified group.
+    pub cand: Candidate,
+    /// Bound on every operation's residual.
+    pub bound: f64,
+}
+
+impl Found {
+    /// The trivial group C₁ of `n` points (always holds).
+    pub fn trivial(n: usize) -> Self {
+        Found {
+            cand: Candidate {
+                k: 1,
+                perm_r: identity(n),
+                mirror: None,
+            },
+            bound: 0.0,
+        }
+    }
+}
+
+/// The first verified group among D_k with each mirror permutation of `mirrors` (in order;
+/// the axis is fitted to the pairs), else C_k alone; `None` if not even C_k holds.
+///
+/// The first mirror is verified together with the rotation (one verification for a
+/// symmetric input); only when it fails is the rotation checked on its own, so that a
+/// failing rotation does not cost one verification per mirror candidate.
+pub fn verify_rotation_and_mirrors(
+    local: &[DVec3],
+    k: usize,
+    perm_r: Vec<u32>,
+    mirrors: impl Iterator<Item = Vec<u32>>,
+    tol: f64,
+) -> Option<Found> {
+    let n = local.len();
+    let mut rot_only = Candidate {
+        k,
+        perm_r,
+        mirror: None,
+    };
+    let mut rot_bound: Option<f64> = None;
+    for (idx, perm_s) in mirrors.enumerate() {
+        if idx == 1 {
+            rot_bound = Some(verify(local, &rot_only, tol)?);
+        }
+        let angle = fit_mirror_angle((0..n).map(|i| (local[i], local[perm_s[i] as usize])));
+        let cand = Candidate {
+            k,
+            perm_r: rot_only.perm_r,
+            mirror: Some(Mirror {
+                angle,
+                perm: perm_s,
+            }),
+        };
+        if let Some(bound) = verify(local, &cand, tol) {
+            return Some(Found { cand, bound });
+        }
+        rot_only.perm_r = cand.perm_r;
+    }
+    let bound = match rot_bound {
+        Some(b) => b,
+        None => verify(local, &rot_only, tol)?,
+    };
+    Some(Found {
+        cand: rot_only,
+        bound,
+    })
 }
 
 /// One element of a verified group: `r^m` or `r^m ∘ s`.

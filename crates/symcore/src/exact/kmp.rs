@@ -40,16 +40,60 @@ pub fn failure<T>(pattern: &[T], eq: &impl Fn(&T, &T) -> bool) -> Vec<usize> {
 /// assert!(cyclic_matches(b"abcd", b"abdc", |a, b| a == b).is_empty());
 /// ```
 pub fn cyclic_matches<T>(s: &[T], t: &[T], eq: impl Fn(&T, &T) -> bool) -> Vec<usize> {
-    let n = s.len();
-    if n == 0 || t.len() != n {
+    if s.is_empty() || t.len() != s.len() {
         return Vec::new();
     }
     let fail = failure(t, &eq);
     let mut out = Vec::new();
+    scan(s, t, &fail, &eq, |k| {
+        out.push(k);
+        true
+    });
+    out
+}
+
+/// The smallest shift `k` with `rotate(s, k) == t`, given `fail = failure(t)` (so a
+/// caller that already has it, e.g. from [`min_period`]'s work, does not rebuild it). All
+/// matches are then `k + j·p` for the minimal period `p` of `t`. Stops at the first match.
+///
+/// # Examples
+/// ```
+/// use symcore::exact::kmp::{failure, first_cyclic_match};
+/// let eq = |a: &u8, b: &u8| a == b;
+/// assert_eq!(first_cyclic_match(b"abcd", b"cdab", &failure(b"cdab", &eq), eq), Some(2));
+/// assert_eq!(first_cyclic_match(b"abcd", b"abdc", &failure(b"abdc", &eq), eq), None);
+/// ```
+pub fn first_cyclic_match<T>(
+    s: &[T],
+    t: &[T],
+    fail: &[usize],
+    eq: impl Fn(&T, &T) -> bool,
+) -> Option<usize> {
+    if s.is_empty() || t.len() != s.len() || fail.len() != t.len() {
+        return None;
+    }
+    let mut first = None;
+    scan(s, t, fail, &eq, |k| {
+        first = Some(k);
+        false
+    });
+    first
+}
+
+/// Runs the KMP automaton of `t` over the text `s + s[..n − 1]`, calling `found(k)` for
+/// each match at shift `k` until it returns `false`.
+fn scan<T>(
+    s: &[T],
+    t: &[T],
+    fail: &[usize],
+    eq: &impl Fn(&T, &T) -> bool,
+    mut found: impl FnMut(usize) -> bool,
+) {
+    let n = s.len();
     let mut q = 0usize; // matched prefix length of t
     // Text = s[0..n] followed by s[0..n-1]: every rotation appears exactly once.
     for pos in 0..(2 * n - 1) {
-        let c = &s[pos % n];
+        let c = &s[if pos < n { pos } else { pos - n }];
         while q > 0 && !eq(c, &t[q]) {
             q = fail[q - 1];
         }
@@ -57,11 +101,22 @@ pub fn cyclic_matches<T>(s: &[T], t: &[T], eq: impl Fn(&T, &T) -> bool) -> Vec<u
             q += 1;
         }
         if q == n {
-            out.push(pos + 1 - n);
+            if !found(pos + 1 - n) {
+                return;
+            }
             q = fail[n - 1];
         }
     }
-    out
+}
+
+/// The smallest cyclic period of `s` from its failure function (see [`min_period`]).
+pub fn period_from_failure(fail: &[usize]) -> usize {
+    let n = fail.len();
+    if n == 0 {
+        return 0;
+    }
+    let p = n - fail[n - 1];
+    if n.is_multiple_of(p) { p } else { n }
 }
 
 /// The smallest shift `k ≥ 1` with `rotate(s, k) == s`, i.e. the first match of `s` in
@@ -80,9 +135,7 @@ pub fn min_period<T>(s: &[T], eq: impl Fn(&T, &T) -> bool) -> usize {
         return 0;
     }
     // For a string, the smallest cyclic period is n − border(n) when that divides n.
-    let fail = failure(s, &eq);
-    let p = n - fail[n - 1];
-    if n.is_multiple_of(p) { p } else { n }
+    period_from_failure(&failure(s, &eq))
 }
 
 #[cfg(test)]
@@ -133,10 +186,16 @@ mod tests {
             } else {
                 (0..n).map(|_| rng.below(alphabet as u64) as u8).collect()
             };
+            let expected = naive(&s, &t);
             assert_eq!(
                 cyclic_matches(&s, &t, |a, b| a == b),
-                naive(&s, &t),
+                expected,
                 "{s:?} {t:?}"
+            );
+            let eq = |a: &u8, b: &u8| a == b;
+            assert_eq!(
+                first_cyclic_match(&s, &t, &failure(&t, &eq), eq),
+                expected.first().copied()
             );
             let all = naive(&s, &s);
             assert_eq!(

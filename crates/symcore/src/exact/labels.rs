@@ -17,60 +17,218 @@ fn key(v: f64) -> u64 {
 /// Labels with single linkage: sorted neighbours closer than or equal to `gap` share a
 /// label. Labels are numbered in increasing value order, so the result is deterministic.
 /// Non-finite values get a label of their own each (they never match anything).
+///
+/// O(n) expected when the values span few buckets of width `gap` (a symmetric shape has
+/// few distinct symbols): values are hashed into buckets of width slightly above `gap`,
+/// only the distinct buckets are sorted, and neighbouring buckets are linked when the gap
+/// between them is at most `gap`. Two values within `gap` fall into the same or adjacent
+/// buckets, so they always share a label; values merely in the same bucket (at most
+/// `gap·(1 + 10⁻⁶)` apart) may share one too, which only adds candidates.
 pub fn linear_labels(values: &[f64], gap: f64) -> Vec<u32> {
+    labels_and_count(values, gap).0
+}
+
+/// [`linear_labels`] plus the number of labels of finite values (they are `0..count`;
+/// non-finite values come after).
+fn labels_and_count(values: &[f64], gap: f64) -> (Vec<u32>, u32) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &v in values {
+        if v.is_finite() {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    let width = gap * (1.0 + 1e-6);
+    // Bucket ids must stay exact integers far from rounding trouble.
+    if lo.is_finite() && width > 0.0 && (hi - lo) / width < 1e12 {
+        bucket_labels(values, gap, lo, width)
+    } else {
+        sorted_labels(values, gap)
+    }
+}
+
+/// Single linkage by sorting every value (the general fallback).
+fn sorted_labels(values: &[f64], gap: f64) -> (Vec<u32>, u32) {
     let mut order: Vec<(u64, u32)> = values
         .iter()
         .enumerate()
+        .filter(|(_, v)| v.is_finite())
         .map(|(i, &v)| (key(v), i as u32))
         .collect();
     order.sort_unstable();
-    let mut labels = vec![0u32; values.len()];
+    let mut labels = vec![u32::MAX; values.len()];
     let mut label = 0u32;
     let mut prev: Option<f64> = None;
     for &(_, i) in &order {
         let v = values[i as usize];
         if let Some(p) = prev
-            && !(v.is_finite() && p.is_finite() && v - p <= gap)
+            && v - p > gap
         {
             label += 1;
         }
         labels[i as usize] = label;
         prev = Some(v);
     }
-    labels
+    let count = if order.is_empty() { 0 } else { label + 1 };
+    let mut extra = count;
+    for l in labels.iter_mut().filter(|l| **l == u32::MAX) {
+        *l = extra;
+        extra += 1;
+    }
+    (labels, count)
 }
 
-/// Like [`linear_labels`] for angles in `[−π, π]`: the lowest and the highest cluster also
-/// merge when they are within `gap` across the ±π wrap.
-pub fn circular_labels(values: &[f64], gap: f64) -> Vec<u32> {
-    let mut labels = linear_labels(values, gap);
-    let finite = || values.iter().copied().filter(|v| v.is_finite());
-    let (lo, hi) = (
-        finite().fold(f64::INFINITY, f64::min),
-        finite().fold(f64::NEG_INFINITY, f64::max),
-    );
-    if lo.is_finite() && hi.is_finite() && lo + std::f64::consts::TAU - hi <= gap {
-        let top = labels
-            .iter()
-            .zip(values)
-            .filter(|(_, v)| **v == hi)
-            .map(|(l, _)| *l)
-            .next();
-        let bottom = labels
-            .iter()
-            .zip(values)
-            .filter(|(_, v)| **v == lo)
-            .map(|(l, _)| *l)
-            .next();
-        if let (Some(top), Some(bottom)) = (top, bottom) {
-            for l in &mut labels {
-                if *l == top {
-                    *l = bottom;
-                }
+/// Open-addressing hash table from bucket id to a dense slot number.
+struct Buckets {
+    keys: Vec<u64>,
+    slots: Vec<u32>,
+    mask: usize,
+    /// Per slot: bucket id, smallest and largest value.
+    ids: Vec<u64>,
+    min: Vec<f64>,
+    max: Vec<f64>,
+}
+
+impl Buckets {
+    const EMPTY: u64 = u64::MAX;
+
+    fn new() -> Self {
+        Self {
+            keys: vec![Self::EMPTY; 64],
+            slots: vec![0; 64],
+            mask: 63,
+            ids: Vec::new(),
+            min: Vec::new(),
+            max: Vec::new(),
+        }
+    }
+
+    fn home(&self, id: u64) -> usize {
+        (id.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 32) as usize & self.mask
+    }
+
+    /// The slot of bucket `id`, created if new; records `v` in it.
+    fn insert(&mut self, id: u64, v: f64) -> u32 {
+        let mut h = self.home(id);
+        loop {
+            let k = self.keys[h];
+            if k == id {
+                let s = self.slots[h];
+                let si = s as usize;
+                self.min[si] = self.min[si].min(v);
+                self.max[si] = self.max[si].max(v);
+                return s;
+            }
+            if k == Self::EMPTY {
+                break;
+            }
+            h = (h + 1) & self.mask;
+        }
+        let s = self.ids.len() as u32;
+        self.keys[h] = id;
+        self.slots[h] = s;
+        self.ids.push(id);
+        self.min.push(v);
+        self.max.push(v);
+        if 2 * self.ids.len() > self.keys.len() {
+            self.grow();
+        }
+        s
+    }
+
+    fn grow(&mut self) {
+        let size = 2 * self.keys.len();
+        self.keys = vec![Self::EMPTY; size];
+        self.slots = vec![0; size];
+        self.mask = size - 1;
+        for (s, &id) in self.ids.iter().enumerate() {
+            let mut h = self.home(id);
+            while self.keys[h] != Self::EMPTY {
+                h = (h + 1) & self.mask;
+            }
+            self.keys[h] = id;
+            self.slots[h] = s as u32;
+        }
+    }
+}
+
+/// Single linkage through buckets of `width` ≥ `gap` starting at `lo` (see
+/// [`linear_labels`]).
+fn bucket_labels(values: &[f64], gap: f64, lo: f64, width: f64) -> (Vec<u32>, u32) {
+    let mut table = Buckets::new();
+    let mut slot = vec![u32::MAX; values.len()];
+    let mut last: Option<(u64, u32)> = None;
+    for (i, &v) in values.iter().enumerate() {
+        if !v.is_finite() {
+            continue;
+        }
+        let id = ((v - lo) / width) as u64;
+        let s = match last {
+            Some((lid, ls)) if lid == id => {
+                let si = ls as usize;
+                table.min[si] = table.min[si].min(v);
+                table.max[si] = table.max[si].max(v);
+                ls
+            }
+            _ => table.insert(id, v),
+        };
+        last = Some((id, s));
+        slot[i] = s;
+    }
+    let mut order: Vec<u32> = (0..table.ids.len() as u32).collect();
+    order.sort_unstable_by_key(|&s| table.ids[s as usize]);
+    let mut label_of = vec![0u32; order.len()];
+    let mut label = 0u32;
+    for (t, &s) in order.iter().enumerate() {
+        if t > 0 {
+            let (p, s) = (order[t - 1] as usize, s as usize);
+            let linked = table.ids[s] == table.ids[p] + 1 && table.min[s] - table.max[p] <= gap;
+            if !linked {
+                label += 1;
+            }
+        }
+        label_of[s as usize] = label;
+    }
+    let count = if order.is_empty() { 0 } else { label + 1 };
+    let mut extra = count;
+    for l in &mut slot {
+        *l = if *l == u32::MAX {
+            extra += 1;
+            extra - 1
+        } else {
+            label_of[*l as usize]
+        };
+    }
+    (slot, count)
+}
+
+/// Like [`linear_labels`] for angles (or any circular quantity) in `[−period/2,
+/// period/2]`: the lowest and the highest cluster also merge when they are within `gap`
+/// across the wrap.
+pub fn circular_labels_with_period(values: &[f64], gap: f64, period: f64) -> Vec<u32> {
+    let (mut labels, count) = labels_and_count(values, gap);
+    if count < 2 {
+        return labels;
+    }
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &v in values.iter().filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if lo + period - hi <= gap {
+        // The highest cluster is label count − 1, the lowest 0.
+        for l in &mut labels {
+            if *l == count - 1 {
+                *l = 0;
             }
         }
     }
     labels
+}
+
+/// [`circular_labels_with_period`] for angles in radians, `[−π, π]`.
+pub fn circular_labels(values: &[f64], gap: f64) -> Vec<u32> {
+    circular_labels_with_period(values, gap, std::f64::consts::TAU)
 }
 
 #[cfg(test)]
@@ -85,6 +243,33 @@ mod tests {
         let l = linear_labels(&[0.0, f64::NAN, 0.0], 0.1);
         assert_eq!(l[0], l[2]);
         assert_ne!(l[0], l[1]);
+    }
+
+    #[test]
+    fn buckets_agree_with_sorting() {
+        // The hashed buckets give the partition of plain sorted single linkage (the
+        // bucket slack of 10⁻⁶·gap never matters for random values), in the same order.
+        let mut s = 11u64;
+        let mut r = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..300 {
+            let n = 1 + case % 200;
+            let v: Vec<f64> = (0..n).map(|_| (r() * 8.0 - 4.0).powi(3)).collect();
+            let gap = r() * 0.3;
+            let (a, ca) = labels_and_count(&v, gap);
+            let (b, cb) = sorted_labels(&v, gap);
+            assert_eq!((a, ca), (b, cb), "{v:?} {gap}");
+        }
+        // Gap 0 and a huge span take the sorting path.
+        assert_eq!(linear_labels(&[2.0, 1.0, 2.0], 0.0), vec![1, 0, 1]);
+        assert_eq!(
+            linear_labels(&[1e300, -1e300, 1e300], 1e-300),
+            vec![1, 0, 1]
+        );
     }
 
     #[test]

@@ -65,8 +65,8 @@ use crate::error::{Error, GeometryError, OptionError};
 use crate::geometry::min_enclosing_circle;
 use crate::shape::Shape;
 use glam::{DVec2, DVec3};
+use group::Found;
 use group::{Element, Powers};
-use points2d::Found;
 use serde::Serialize;
 use std::f64::consts::PI;
 

@@ -7,7 +7,8 @@
 //! windows break the mirror fails that test (or already the point-set test) and comes out
 //! C₁; a rosette of congruent petals is found with its petals permuted.
 
-use super::points2d::{self, Found};
+use super::group::Found;
+use super::points2d;
 use crate::shape::Shape;
 use glam::DVec3;
 

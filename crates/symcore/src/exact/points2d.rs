@@ -12,7 +12,7 @@
 //! one that [`super::group::verify`] accepts (and that an extra predicate, e.g. "edges map to
 //! edges", accepts), so nothing unverified is ever reported.
 
-use super::group::{self, Candidate, Mirror};
+use super::group::{self, Found};
 use super::kmp;
 use super::labels::linear_labels;
 use glam::DVec3;
@@ -25,61 +25,61 @@ pub struct Rings {
     pub rings: Vec<Vec<usize>>,
     /// Points at the centre (fixed by every operation).
     pub fixed: Vec<usize>,
+    /// Every point's angle about the centre (`atan2`), computed once.
+    pub angles: Vec<f64>,
 }
 
 fn radius(p: DVec3) -> f64 {
     p.truncate().length()
 }
 
-fn angle(p: DVec3) -> f64 {
-    p.y.atan2(p.x)
+/// Sort key of a finite `f64`, monotone in the value.
+fn key(v: f64) -> u64 {
+    let b = v.to_bits();
+    if b >> 63 == 1 { !b } else { b | (1 << 63) }
 }
 
-/// Sorts a set of point ids by angle (ties by id).
-fn sort_by_angle(local: &[DVec3], ids: &mut [usize]) {
-    ids.sort_by(|&a, &b| angle(local[a]).total_cmp(&angle(local[b])).then(a.cmp(&b)));
+/// Splits `ids` into groups of equal `value` (single linkage with gap `gap`, see
+/// [`linear_labels`]), groups in increasing value order, ids in increasing order within.
+fn group_by(ids: &[usize], value: &[f64], gap: f64) -> Vec<Vec<usize>> {
+    let vals: Vec<f64> = ids.iter().map(|&i| value[i]).collect();
+    let labels = linear_labels(&vals, gap);
+    let count = labels.iter().map(|&l| l as usize + 1).max().unwrap_or(0);
+    let mut groups: Vec<Vec<usize>> = vec![Vec::new(); count];
+    for (&i, &l) in ids.iter().zip(&labels) {
+        groups[l as usize].push(i);
+    }
+    groups
 }
 
 /// Groups points into rings of equal radius (and, with `by_z`, equal height) within `2·tol`.
 pub fn split_rings(local: &[DVec3], tol: f64, by_z: bool) -> Rings {
-    let mut out = Rings::default();
+    let mut out = Rings {
+        angles: local.iter().map(|p| p.y.atan2(p.x)).collect(),
+        ..Rings::default()
+    };
+    let radii: Vec<f64> = local.iter().map(|&p| radius(p)).collect();
     let mut ids: Vec<usize> = Vec::with_capacity(local.len());
-    for (i, &p) in local.iter().enumerate() {
-        if radius(p) <= 0.5 * tol {
+    for (i, &r) in radii.iter().enumerate() {
+        if r <= 0.5 * tol {
             out.fixed.push(i);
         } else {
             ids.push(i);
         }
     }
-    let mut groups: Vec<Vec<usize>> = Vec::new();
     let gap = 2.0 * tol;
-    let split = |ids: &mut Vec<usize>, f: &dyn Fn(DVec3) -> f64, groups: &mut Vec<Vec<usize>>| {
-        ids.sort_by(|&a, &b| f(local[a]).total_cmp(&f(local[b])).then(a.cmp(&b)));
-        let mut cur: Vec<usize> = Vec::new();
-        for &i in ids.iter() {
-            if let Some(&last) = cur.last()
-                && f(local[i]) - f(local[last]) > gap
-            {
-                groups.push(std::mem::take(&mut cur));
-            }
-            cur.push(i);
-        }
-        if !cur.is_empty() {
-            groups.push(cur);
-        }
-    };
-    if by_z {
+    let groups = if by_z {
         // Points on one ring share the height *and* the radius within the gap.
-        let mut by_height: Vec<Vec<usize>> = Vec::new();
-        split(&mut ids, &|p| p.z, &mut by_height);
-        for mut g in by_height {
-            split(&mut g, &radius, &mut groups);
-        }
+        let heights: Vec<f64> = local.iter().map(|p| p.z).collect();
+        group_by(&ids, &heights, gap)
+            .iter()
+            .flat_map(|g| group_by(g, &radii, gap))
+            .collect()
     } else {
-        split(&mut ids, &radius, &mut groups);
-    }
+        group_by(&ids, &radii, gap)
+    };
     for mut g in groups {
-        sort_by_angle(local, &mut g);
+        g.sort_unstable_by_key(|&i| (key(out.angles[i]), i));
         out.rings.push(g);
     }
     out
@@ -96,7 +96,13 @@ struct RingSym {
     angle_slack: f64,
 }
 
-fn analyse_ring(local: &[DVec3], ring: &[usize], tol: f64, angle_tol: f64) -> RingSym {
+fn analyse_ring(
+    local: &[DVec3],
+    angles: &[f64],
+    ring: &[usize],
+    tol: f64,
+    angle_tol: f64,
+) -> RingSym {
     let len = ring.len();
     let r_min = ring
         .iter()
@@ -106,40 +112,32 @@ fn analyse_ring(local: &[DVec3], ring: &[usize], tol: f64, angle_tol: f64) -> Ri
     // angles compared with another difference of two angles moves by ≤ 4 such turns.
     let turn = (tol / r_min).min(1.0).asin();
     let angle_slack = angle_tol + 4.0 * turn;
-    let angles: Vec<f64> = ring.iter().map(|&i| angle(local[i])).collect();
     let diffs: Vec<f64> = (0..len)
         .map(|j| {
+            let a = angles[ring[j]];
             if j + 1 < len {
-                angles[j + 1] - angles[j]
+                angles[ring[j + 1]] - a
             } else {
-                angles[0] + TAU - angles[j]
+                angles[ring[0]] + TAU - a
             }
         })
         .collect();
     let labels = linear_labels(&diffs, angle_slack);
-    let period = kmp::min_period(&labels, |a, b| a == b);
+    let eq = |a: &u32, b: &u32| a == b;
+    let fail = kmp::failure(&labels, &eq);
+    let period = kmp::period_from_failure(&fail);
     // Reversed encoding, built by rearranging: R_j = δ_{len−1−j}. S_i = R_{i−c} ⇔ j ↦ c − j.
-    let rev: Vec<u32> = (0..len).map(|j| labels[len - 1 - j]).collect();
-    let mirror = kmp::cyclic_matches(&rev, &labels, |a, b| a == b)
-        .first()
-        .map(|&k| {
-            let c = (len - k) % len;
-            let pairs = (0..len).map(|j| (local[ring[j]], local[ring[(c + len - j) % len]]));
-            (c, group::fit_mirror_angle(pairs))
-        });
+    let rev: Vec<u32> = labels.iter().rev().copied().collect();
+    let mirror = kmp::first_cyclic_match(&rev, &labels, &fail, eq).map(|k| {
+        let c = (len - k) % len;
+        let pairs = (0..len).map(|j| (local[ring[j]], local[ring[(c + len - j) % len]]));
+        (c, group::fit_mirror_angle(pairs))
+    });
     RingSym {
         period,
         mirror,
         angle_slack: angle_tol + 2.0 * turn,
     }
-}
-
-/// The outcome of a search: a verified candidate and its residual bound.
-pub struct Found {
-    /// The verified group.
-    pub cand: Candidate,
-    /// Bound on every operation's residual.
-    pub bound: f64,
 }
 
 /// Finds the largest verified group C_k / D_k of the ring structure whose generators also
@@ -155,7 +153,7 @@ pub fn search(
     let syms: Vec<RingSym> = rings
         .rings
         .iter()
-        .map(|r| analyse_ring(local, r, tol, angle_tol))
+        .map(|r| analyse_ring(local, &rings.angles, r, tol, angle_tol))
         .collect();
     let orders: Vec<usize> = rings
         .rings
@@ -208,70 +206,44 @@ pub fn search(
         if k > 1 && !extra(&perm_r) {
             continue;
         }
-        let rot_only = Candidate {
-            k,
-            perm_r,
-            mirror: None,
-        };
-        let Some(bound) = group::verify(local, &rot_only, tol) else {
-            continue;
-        };
         // Distinct mirror candidates modulo π/k (D_k has k mirrors, π/k apart).
         let mut tried: Vec<f64> = Vec::new();
-        for &psi in &axes {
-            let key = psi.rem_euclid(PI / k as f64);
-            if tried
-                .iter()
-                .any(|&t| group::dist_to_multiple(t - key, PI / k as f64) <= 1e-9)
-            {
-                continue;
-            }
-            tried.push(key);
-            let mut perm_s = group::identity(n);
-            for ((ring, s), &k_r) in rings.rings.iter().zip(&syms).zip(&orders) {
-                let Some((c0, psi_r)) = s.mirror else {
-                    continue;
-                };
-                let len = ring.len();
-                // s_ψ = R(2(ψ − ψ_r)) ∘ s_{ψ_r}, and 2(ψ − ψ_r) is m ring steps of 2π/k_r.
-                let steps = ((psi - psi_r) / (PI / k_r as f64)).round() as i64;
-                let m = steps.rem_euclid(k_r as i64) as usize;
-                let c = (c0 + m * s.period) % len;
-                for j in 0..len {
-                    perm_s[ring[j]] = ring[(c + len - j) % len] as u32;
+        let mirrors = axes
+            .iter()
+            .filter(|&&psi| {
+                let key = psi.rem_euclid(PI / k as f64);
+                let new = !tried
+                    .iter()
+                    .any(|&t| group::dist_to_multiple(t - key, PI / k as f64) <= 1e-9);
+                if new {
+                    tried.push(key);
                 }
-            }
-            if !extra(&perm_s) {
-                continue;
-            }
-            // Refit the axis on all points: the reference ring's own axis can be far off
-            // (a ring of one point near the centre has a poorly defined angle).
-            let fitted =
-                group::fit_mirror_angle((0..n).map(|i| (local[i], local[perm_s[i] as usize])));
-            let cand = Candidate {
-                k,
-                perm_r: rot_only.perm_r.clone(),
-                mirror: Some(Mirror {
-                    angle: fitted,
-                    perm: perm_s,
-                }),
-            };
-            if let Some(b) = group::verify(local, &cand, tol) {
-                return Found { cand, bound: b };
-            }
+                new
+            })
+            .map(|&psi| {
+                let mut perm_s = group::identity(n);
+                for ((ring, s), &k_r) in rings.rings.iter().zip(&syms).zip(&orders) {
+                    let Some((c0, psi_r)) = s.mirror else {
+                        continue;
+                    };
+                    let len = ring.len();
+                    // s_ψ = R(2(ψ − ψ_r)) ∘ s_{ψ_r}, and 2(ψ − ψ_r) is m ring steps of 2π/k_r.
+                    let steps = ((psi - psi_r) / (PI / k_r as f64)).round() as i64;
+                    let m = steps.rem_euclid(k_r as i64) as usize;
+                    let c = (c0 + m * s.period) % len;
+                    for j in 0..len {
+                        perm_s[ring[j]] = ring[(c + len - j) % len] as u32;
+                    }
+                }
+                perm_s
+            })
+            .filter(|perm_s| extra(perm_s));
+        // The axis is refitted on all points: the reference ring's own axis can be far off
+        // (a ring of one point near the centre has a poorly defined angle).
+        if let Some(found) = group::verify_rotation_and_mirrors(local, k, perm_r, mirrors, tol) {
+            return found;
         }
-        return Found {
-            cand: rot_only,
-            bound,
-        };
     }
     // Unreachable in practice (k = 1 always verifies); keep a safe answer anyway.
-    Found {
-        cand: Candidate {
-            k: 1,
-            perm_r: group::identity(n),
-            mirror: None,
-        },
-        bound: 0.0,
-    }
+    Found::trivial(n)
 }

@@ -20,24 +20,52 @@
 //! `angle_tol + 2·asin(2·tol/ℓ_min)` — the most a turning angle can move when its vertices
 //! move by `tol`. Every candidate is then verified geometrically.
 
-use super::group::{self, Candidate, Mirror};
+use super::group::{self, Found};
 use super::kmp;
-use super::labels::{circular_labels, linear_labels};
-use super::points2d::Found;
-use glam::DVec3;
+use super::labels::{circular_labels_with_period, linear_labels};
+use glam::{DVec2, DVec3};
 use std::f64::consts::{PI, TAU};
 
+/// A pseudo-angle of the vector `(x, y)` in `[−2, 2]`: strictly increasing in
+/// `atan2(y, x) ∈ (−π, π]` (±2 ↔ ±π, wrapping with period 4), without a transcendental
+/// function. In each quadrant it is `y/(x + y)` up to sign and offset, whose derivative with
+/// respect to the angle, `1/(cos θ + sin θ)²`, lies in `[1/2, 1]`: angles within `g` radians
+/// have pseudo-angles within `g`, and pseudo-angles within `g` come from angles within `2g`.
+/// `(0, 0)` gives 0 (a zero-length edge turns by nothing).
+pub fn pseudo_angle(x: f64, y: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax + ay == 0.0 {
+        return 0.0;
+    }
+    // Upper half plane: [0, 1] for x ≥ 0, [1, 2] for x < 0.
+    let up = if x >= 0.0 {
+        ay / (ax + ay)
+    } else {
+        1.0 + ax / (ax + ay)
+    };
+    if y < 0.0 { -up } else { up }
+}
+
 /// The symbol labels of a ring of centred points, `(length label << 32) | angle label`.
+///
+/// The turning angle enters through its [`pseudo_angle`] (its labelling gap is the angle gap
+/// itself, since the pseudo-angle moves no faster than the angle): cheaper than `atan2`,
+/// and merging slightly more symbols only adds candidates, which are verified.
 pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
     let n = local.len();
-    let edge = |i: usize| (local[(i + 1) % n] - local[i]).truncate();
-    let lengths: Vec<f64> = (0..n).map(|i| edge(i).length()).collect();
-    let turns: Vec<f64> = (0..n)
-        .map(|i| {
-            let (a, b) = (edge((i + n - 1) % n), edge(i));
-            a.perp_dot(b).atan2(a.dot(b))
-        })
-        .collect();
+    let edge = |i: usize| -> DVec2 {
+        let j = if i + 1 == n { 0 } else { i + 1 };
+        (local[j] - local[i]).truncate()
+    };
+    let mut lengths = Vec::with_capacity(n);
+    let mut turns = Vec::with_capacity(n);
+    let mut prev = edge(n - 1);
+    for i in 0..n {
+        let e = edge(i);
+        lengths.push(e.length());
+        turns.push(pseudo_angle(prev.dot(e), prev.perp_dot(e)));
+        prev = e;
+    }
     let l_min = lengths.iter().copied().fold(f64::INFINITY, f64::min);
     let turn = if l_min > 2.0 * tol {
         (2.0 * tol / l_min).asin()
@@ -45,10 +73,26 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
         PI
     };
     let la = linear_labels(&lengths, 2.0 * tol);
-    let aa = circular_labels(&turns, angle_tol + 2.0 * turn);
+    let aa = circular_labels_with_period(&turns, angle_tol + 2.0 * turn, 4.0);
     la.iter()
         .zip(&aa)
         .map(|(&l, &a)| ((l as u64) << 32) | a as u64)
+        .collect()
+}
+
+/// `i ↦ (i + shift) mod n` as a permutation.
+fn shift_perm(n: usize, shift: usize) -> Vec<u32> {
+    let shift = shift % n;
+    (shift..n).chain(0..shift).map(|j| j as u32).collect()
+}
+
+/// `i ↦ (c − i) mod n` as a permutation.
+fn reversal_perm(n: usize, c: usize) -> Vec<u32> {
+    let c = c % n;
+    (0..=c)
+        .rev()
+        .chain((c + 1..n).rev())
+        .map(|j| j as u32)
         .collect()
 }
 
@@ -56,19 +100,19 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
 pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
     let n = local.len();
     let s = encode(local, tol, angle_tol);
-    let d = kmp::min_period(&s, |a, b| a == b).max(1);
+    let eq = |a: &u64, b: &u64| a == b;
+    let fail = kmp::failure(&s, &eq);
+    let d = kmp::period_from_failure(&fail).max(1);
     let big_k = n / d;
     let rev: Vec<u64> = (0..n)
         .map(|j| {
             let len_label = s[n - 1 - j] >> 32;
-            let ang_label = s[(n - j) % n] & 0xFFFF_FFFF;
+            let ang_label = s[if j == 0 { 0 } else { n - j }] & 0xFFFF_FFFF;
             (len_label << 32) | ang_label
         })
         .collect();
-    let mirrors: Vec<usize> = kmp::cyclic_matches(&rev, &s, |a, b| a == b)
-        .into_iter()
-        .map(|k| (n - k) % n)
-        .collect();
+    // rotate(rev, k) = S ⇔ the reflection i ↦ (n − k) − i. The matches are k₀ + j·d.
+    let first_mirror = kmp::first_cyclic_match(&rev, &s, &fail, eq).map(|k0| (n - k0) % n);
 
     for k in group::divisors_desc(big_k) {
         let dk = n / k;
@@ -77,10 +121,9 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
         } else {
             // Measured angle of the shift dk, snapped to 2πm/k.
             let (mut cr, mut dt) = (0.0, 0.0);
-            for i in 0..n {
-                let (p, q) = (local[i].truncate(), local[(i + dk) % n].truncate());
-                cr += p.perp_dot(q);
-                dt += p.dot(q);
+            for (p, q) in local.iter().zip(local[dk..].iter().chain(&local[..dk])) {
+                cr += p.truncate().perp_dot(q.truncate());
+                dt += p.truncate().dot(q.truncate());
             }
             let phi = cr.atan2(dt);
             let m = ((phi * k as f64 / TAU).round() as i64).rem_euclid(k as i64) as usize;
@@ -89,46 +132,16 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
                 None => continue,
             }
         };
-        let perm_r: Vec<u32> = (0..n).map(|i| ((i + gen_shift) % n) as u32).collect();
-        let rot_only = Candidate {
-            k,
-            perm_r,
-            mirror: None,
-        };
-        let Some(bound) = group::verify(local, &rot_only, tol) else {
-            continue;
-        };
-        let mut seen = vec![false; dk];
-        for &c in &mirrors {
-            if std::mem::replace(&mut seen[c % dk], true) {
-                continue;
-            }
-            let perm_s: Vec<u32> = (0..n).map(|i| ((c + n - i) % n) as u32).collect();
-            let psi =
-                group::fit_mirror_angle((0..n).map(|i| (local[i], local[perm_s[i] as usize])));
-            let cand = Candidate {
-                k,
-                perm_r: rot_only.perm_r.clone(),
-                mirror: Some(Mirror {
-                    angle: psi,
-                    perm: perm_s,
-                }),
-            };
-            if let Some(b) = group::verify(local, &cand, tol) {
-                return Found { cand, bound: b };
-            }
+        // The mirrors of D_k modulo its rotations: c₀ − j·d for j < dk/d.
+        let mirrors = first_mirror
+            .into_iter()
+            .flat_map(|c0| (0..dk / d).map(move |j| (c0 + n - (j * d) % n) % n))
+            .map(|c| reversal_perm(n, c));
+        if let Some(found) =
+            group::verify_rotation_and_mirrors(local, k, shift_perm(n, gen_shift), mirrors, tol)
+        {
+            return found;
         }
-        return Found {
-            cand: rot_only,
-            bound,
-        };
     }
-    Found {
-        cand: Candidate {
-            k: 1,
-            perm_r: group::identity(n),
-            mirror: None,
-        },
-        bound: 0.0,
-    }
+    Found::trivial(n)
 }
