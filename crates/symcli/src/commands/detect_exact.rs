@@ -181,7 +181,8 @@ fn write_text(input: &InputSummary, r: &ExactResult, out: &mut dyn Write) -> std
         "tolerance: eps {} × radius {:.6} = {:.3e} (angles ≥ {}°); residual bound {:.3e}",
         t.eps, t.radius, t.abs, t.angle_deg, r.residual_bound
     )?;
-    for op in &r.operations {
+    let ops = r.operations();
+    for op in &ops {
         match op.kind {
             OperationKind::Rotation => writeln!(
                 out,
@@ -201,11 +202,11 @@ fn write_text(input: &InputSummary, r: &ExactResult, out: &mut dyn Write) -> std
             )?,
         }
     }
-    if r.operations.len() < r.operations_total {
+    if ops.len() < r.operations_total {
         writeln!(
             out,
             "  ({} of {} operations listed)",
-            r.operations.len(),
+            ops.len(),
             r.operations_total
         )?;
     }
@@ -225,14 +226,8 @@ fn detection_scene(drawn: Drawn, r: &ExactResult) -> DetectionScene {
     } else {
         DVec2::ZERO
     };
-    // The first listed mirror (the listing always keeps a mirror generator); the others
-    // are at 180°/k spacing.
-    let first = r
-        .operations
-        .iter()
-        .filter(|o| o.kind == OperationKind::Reflection)
-        .map(|o| o.angle_deg)
-        .next();
+    // One mirror (no permutation needed); the others are at 180°/k spacing.
+    let first = r.mirror_angle_deg(0);
     let mut axes = Vec::new();
     if let Some(a0) = first {
         let k = r.mirror_count.max(1);

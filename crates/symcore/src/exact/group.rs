@@ -19,7 +19,7 @@ use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
 
 /// A mirror: the plane through the z axis containing the direction (cos ψ, sin ψ, 0).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Mirror {
     /// Axis angle ψ in radians.
     pub angle: f64,
@@ -28,7 +28,7 @@ pub struct Mirror {
 }
 
 /// A candidate group: C_k (no mirror) or D_k.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Candidate {
     /// Rotation order.
     pub k: usize,
@@ -275,18 +275,13 @@ pub fn element_perm(cand: &Candidate, powers: &Powers, e: Element) -> Vec<usize>
 /// The element as a map of local points.
 pub fn element_map(cand: &Candidate, e: Element) -> impl Fn(DVec3) -> DVec3 + use<> {
     let k = cand.k.max(1) as f64;
-    let rot_angle = 2.0 * PI * e.m as f64 / k;
     let mirror_angle = cand.mirror.as_ref().map(|m| m.angle + PI * e.m as f64 / k);
-    move |p| match (e.reflect, mirror_angle) {
-        (true, Some(a)) => {
-            let (s2, c2) = (2.0 * a).sin_cos();
-            refl(p, c2, s2)
-        }
-        _ => {
-            let (s, c) = rot_angle.sin_cos();
-            rot(p, c, s)
-        }
-    }
+    let (s, c) = match (e.reflect, mirror_angle) {
+        (true, Some(a)) => (2.0 * a).sin_cos(),
+        _ => (2.0 * PI * e.m as f64 / k).sin_cos(),
+    };
+    let reflect = e.reflect && mirror_angle.is_some();
+    move |p| if reflect { refl(p, c, s) } else { rot(p, c, s) }
 }
 
 /// Exact residual of one element: `max_i |g(p_i) − p_{perm(i)}|`.

@@ -23,7 +23,8 @@ fn key(v: f64) -> u64 {
 /// only the distinct buckets are sorted, and neighbouring buckets are linked when the gap
 /// between them is at most `gap`. Two values within `gap` fall into the same or adjacent
 /// buckets, so they always share a label; values merely in the same bucket (at most
-/// `gap·(1 + 10⁻⁶)` apart) may share one too, which only adds candidates.
+/// `gap·(1 + δ)` apart, δ between 10⁻⁶ and 10⁻¹ as the span grows) may share one too,
+/// which only adds candidates.
 pub fn linear_labels(values: &[f64], gap: f64) -> Vec<u32> {
     labels_and_count(values, gap).0
 }
@@ -38,9 +39,12 @@ fn labels_and_count(values: &[f64], gap: f64) -> (Vec<u32>, u32) {
             hi = hi.max(v);
         }
     }
-    let width = gap * (1.0 + 1e-6);
-    // Bucket ids must stay exact integers far from rounding trouble.
-    if lo.is_finite() && width > 0.0 && (hi - lo) / width < 1e12 {
+    // Bucket ids are computed with a relative error of a few ulps of the span (in
+    // buckets), far below the width's slack δ: two values within `gap` are never two
+    // buckets apart. δ grows with the span, merging at most a few % more.
+    let span = (hi - lo) / gap;
+    let width = gap * (1.0 + (span * 1e-13).max(1e-6));
+    if lo.is_finite() && gap > 0.0 && span < 1e12 {
         bucket_labels(values, gap, lo, width)
     } else {
         sorted_labels(values, gap)
@@ -107,17 +111,13 @@ impl Buckets {
         (id.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 32) as usize & self.mask
     }
 
-    /// The slot of bucket `id`, created if new; records `v` in it.
-    fn insert(&mut self, id: u64, v: f64) -> u32 {
+    /// The slot of bucket `id`, created if new.
+    fn insert(&mut self, id: u64) -> u32 {
         let mut h = self.home(id);
         loop {
             let k = self.keys[h];
             if k == id {
-                let s = self.slots[h];
-                let si = s as usize;
-                self.min[si] = self.min[si].min(v);
-                self.max[si] = self.max[si].max(v);
-                return s;
+                return self.slots[h];
             }
             if k == Self::EMPTY {
                 break;
@@ -128,12 +128,19 @@ impl Buckets {
         self.keys[h] = id;
         self.slots[h] = s;
         self.ids.push(id);
-        self.min.push(v);
-        self.max.push(v);
+        self.min.push(f64::INFINITY);
+        self.max.push(f64::NEG_INFINITY);
         if 2 * self.ids.len() > self.keys.len() {
             self.grow();
         }
         s
+    }
+
+    /// Records values in `[lo, hi]` in slot `s`.
+    fn note(&mut self, s: u32, lo: f64, hi: f64) {
+        let s = s as usize;
+        self.min[s] = self.min[s].min(lo);
+        self.max[s] = self.max[s].max(hi);
     }
 
     fn grow(&mut self) {
@@ -155,25 +162,33 @@ impl Buckets {
 /// Single linkage through buckets of `width` ≥ `gap` starting at `lo` (see
 /// [`linear_labels`]).
 fn bucket_labels(values: &[f64], gap: f64, lo: f64, width: f64) -> (Vec<u32>, u32) {
+    let inv = 1.0 / width;
     let mut table = Buckets::new();
-    let mut slot = vec![u32::MAX; values.len()];
-    let mut last: Option<(u64, u32)> = None;
-    for (i, &v) in values.iter().enumerate() {
+    let mut slot: Vec<u32> = Vec::with_capacity(values.len());
+    // The current run of values in one bucket (consecutive symbols often share one).
+    let (mut cur_id, mut cur_slot) = (u64::MAX, u32::MAX);
+    let (mut cmin, mut cmax) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &v in values {
         if !v.is_finite() {
+            slot.push(u32::MAX);
             continue;
         }
-        let id = ((v - lo) / width) as u64;
-        let s = match last {
-            Some((lid, ls)) if lid == id => {
-                let si = ls as usize;
-                table.min[si] = table.min[si].min(v);
-                table.max[si] = table.max[si].max(v);
-                ls
+        let id = ((v - lo) * inv) as u64;
+        if id != cur_id {
+            if cur_slot != u32::MAX {
+                table.note(cur_slot, cmin, cmax);
             }
-            _ => table.insert(id, v),
-        };
-        last = Some((id, s));
-        slot[i] = s;
+            cur_slot = table.insert(id);
+            cur_id = id;
+            (cmin, cmax) = (v, v);
+        } else {
+            cmin = cmin.min(v);
+            cmax = cmax.max(v);
+        }
+        slot.push(cur_slot);
+    }
+    if cur_slot != u32::MAX {
+        table.note(cur_slot, cmin, cmax);
     }
     let mut order: Vec<u32> = (0..table.ids.len() as u32).collect();
     order.sort_unstable_by_key(|&s| table.ids[s as usize]);
@@ -192,11 +207,12 @@ fn bucket_labels(values: &[f64], gap: f64, lo: f64, width: f64) -> (Vec<u32>, u3
     let count = if order.is_empty() { 0 } else { label + 1 };
     let mut extra = count;
     for l in &mut slot {
-        *l = if *l == u32::MAX {
-            extra += 1;
-            extra - 1
-        } else {
-            label_of[*l as usize]
+        *l = match label_of.get(*l as usize) {
+            Some(&lab) => lab,
+            None => {
+                extra += 1;
+                extra - 1
+            }
         };
     }
     (slot, count)

@@ -46,7 +46,7 @@
 //!     .collect();
 //! let r = detect_shape(&Shape::polygon(pentagon), &ExactOptions::default()).unwrap();
 //! assert_eq!((r.group.name.as_str(), r.group.order), ("D5", 10));
-//! assert_eq!(r.operations.len(), 9); // 4 rotations + 5 mirrors (the identity is not listed)
+//! assert_eq!(r.operations().len(), 9); // 4 rotations + 5 mirrors (the identity is not listed)
 //! assert!((r.center[0] - 3.0).abs() < 1e-12);
 //! ```
 
@@ -65,8 +65,9 @@ use crate::error::{Error, GeometryError, OptionError};
 use crate::geometry::min_enclosing_circle;
 use crate::shape::Shape;
 use glam::{DVec2, DVec3};
+pub use group::Element;
 use group::Found;
-use group::{Element, Powers};
+use group::Powers;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -201,7 +202,13 @@ pub enum Algorithm {
 }
 
 /// The result of exact detection.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+///
+/// The group is kept whole (its generators' vertex permutations and the points), so any of
+/// its operations can be built on demand ([`ExactResult::operation`]); the
+/// [`listed`](ExactResult::listed) ones are what [`ExactResult::operations`] and the JSON
+/// report give. Building an operation is O(n) (its permutation and exact residual), so
+/// detection itself stays O(n) however large the group.
+#[derive(Clone, PartialEq)]
 pub struct ExactResult {
     /// Which algorithm ran.
     pub algorithm: Algorithm,
@@ -214,19 +221,273 @@ pub struct ExactResult {
     /// Centre of symmetry (2D: the vertex mean, on every axis); 3D: the given axis point.
     pub center: Vec<f64>,
     /// 3D only: the unit axis direction.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub axis_direction: Option<Vec<f64>>,
-    /// Listed operations (see [`ExactOptions::max_listed_operations`]), rotations by angle,
-    /// then reflections by angle.
-    pub operations: Vec<Operation>,
+    /// The listed operations, rotations by angle, then reflections by angle. The generators
+    /// (the rotation by 360°/k and one mirror) are always listed; the others while
+    /// [`ExactOptions::max_listed_operations`] and
+    /// [`ExactOptions::max_permutation_entries`] allow.
+    pub listed: Vec<Element>,
     /// Number of non-identity operations of the group (`order − 1`).
     pub operations_total: usize,
-    /// Largest residual among the listed operations (0 when none is listed).
-    pub max_residual: f64,
     /// Bound on the residual of *every* operation of the group, from the verification.
     pub residual_bound: f64,
     /// The tolerance used.
     pub tolerance: ToleranceUsed,
+    action: Action,
+}
+
+/// What builds operations on demand: the verified group acting on the local points.
+#[derive(Clone, PartialEq)]
+struct Action {
+    local: Vec<DVec3>,
+    cand: group::Candidate,
+    frame: Frame,
+}
+
+impl std::fmt::Debug for ExactResult {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ExactResult")
+            .field("algorithm", &self.algorithm)
+            .field("group", &self.group)
+            .field("center", &self.center)
+            .field("axis_direction", &self.axis_direction)
+            .field("listed", &self.listed)
+            .field("residual_bound", &self.residual_bound)
+            .field("tolerance", &self.tolerance)
+            .finish_non_exhaustive()
+    }
+}
+
+impl ExactResult {
+    /// The listed operations ([`ExactResult::listed`]), each with its vertex permutation and
+    /// exact residual. O(n) per operation.
+    pub fn operations(&self) -> Vec<Operation> {
+        let powers = Powers::new(&self.action.cand.perm_r);
+        self.listed
+            .iter()
+            .map(|&e| self.build_operation(e, &powers))
+            .collect()
+    }
+
+    /// Any operation of the group: `r^m` (`reflect: false`, `m` in `1..rotation_order`,
+    /// the rotation by `m·360°/k`) or the mirror `r^m ∘ s` (`reflect: true`, `m` in
+    /// `0..rotation_order`, axis angle `ψ + m·180°/k`). `None` for the identity or an
+    /// element the group does not have. O(n).
+    pub fn operation(&self, e: Element) -> Option<Operation> {
+        let k = self.rotation_order.max(1);
+        let valid = if e.reflect {
+            self.mirror_count > 0 && e.m < k
+        } else {
+            e.m >= 1 && e.m < k
+        };
+        valid.then(|| self.build_operation(e, &Powers::new(&self.action.cand.perm_r)))
+    }
+
+    /// Axis angle in `[0, 180)` degrees of the mirror `r^m ∘ s` (`m` in `0..rotation_order`;
+    /// the mirrors are `180°/k` apart), without building the operation. `None` without
+    /// mirrors.
+    pub fn mirror_angle_deg(&self, m: usize) -> Option<f64> {
+        (self.mirror_count > 0 && m < self.rotation_order.max(1))
+            .then(|| mirror_angle_deg(&self.action.cand, m))
+    }
+
+    /// Largest exact residual among the listed operations (0 when none is listed). O(n)
+    /// per listed operation.
+    pub fn max_residual(&self) -> f64 {
+        self.operations()
+            .iter()
+            .map(|o| o.max_residual)
+            .fold(0.0, f64::max)
+    }
+
+    fn build_operation(&self, e: Element, powers: &Powers) -> Operation {
+        let Action { local, cand, frame } = &self.action;
+        let perm = group::element_perm(cand, powers, e);
+        let max_residual = group::residual(local, &perm, group::element_map(cand, e));
+        let (kind, angle_deg, direction, normal) = if e.reflect {
+            let angle_deg = mirror_angle_deg(cand, e.m);
+            let a = angle_deg.to_radians();
+            let d = frame.e1 * a.cos() + frame.e2 * a.sin();
+            if frame.planar {
+                (OperationKind::Reflection, angle_deg, frame.vec(d), None)
+            } else {
+                let nrm = frame.e3.cross(d);
+                let (axis, nrm) = (frame.vec(frame.e3), frame.vec(nrm));
+                (OperationKind::Reflection, angle_deg, axis, Some(nrm))
+            }
+        } else {
+            let angle_deg = 360.0 * e.m as f64 / cand.k.max(1) as f64;
+            let axis = if frame.planar {
+                vec![0.0, 0.0, 1.0]
+            } else {
+                frame.vec(frame.e3)
+            };
+            (OperationKind::Rotation, angle_deg, axis, None)
+        };
+        Operation {
+            kind,
+            angle_deg,
+            point: self.center.clone(),
+            direction,
+            normal,
+            permutation: perm,
+            max_residual,
+        }
+    }
+}
+
+/// The JSON shape of the report: the fields above with `operations` (the listed ones,
+/// built now) and their `max_residual`.
+impl Serialize for ExactResult {
+    fn serialize<S: serde::Serializer>(&self, ser: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let ops = self.operations();
+        let max_residual = ops.iter().map(|o| o.max_residual).fold(0.0, f64::max);
+        let mut st = ser.serialize_struct("ExactResult", 11)?;
+        st.serialize_field("algorithm", &self.algorithm)?;
+        st.serialize_field("group", &self.group)?;
+        st.serialize_field("rotation_order", &self.rotation_order)?;
+        st.serialize_field("mirror_count", &self.mirror_count)?;
+        st.serialize_field("center", &self.center)?;
+        match &self.axis_direction {
+            Some(a) => st.serialize_field("axis_direction", a)?,
+            None => st.skip_field("axis_direction")?,
+        }
+        st.serialize_field("operations", &ops)?;
+        st.serialize_field("operations_total", &self.operations_total)?;
+        st.serialize_field("max_residual", &max_residual)?;
+        st.serialize_field("residual_bound", &self.residual_bound)?;
+        st.serialize_field("tolerance", &self.tolerance)?;
+        st.end()
+    }
+}
+
+/// Axis angle in `[0, 180)` degrees of the mirror `r^m ∘ s`.
+fn mirror_angle_deg(cand: &group::Candidate, m: usize) -> f64 {
+    let psi = cand.mirror.as_ref().map_or(0.0, |mi| mi.angle);
+    norm_deg(
+        (psi + PI * m as f64 / cand.k.max(1) as f64).to_degrees(),
+        180.0,
+    )
+}
+
+/// Vertices of a shape checked as [`crate::validate::validate`] would (same errors), without
+/// copying the shape: finite, not too large, enough distinct vertices per ring, non-zero
+/// extent.
+fn check_shape(shape: &Shape) -> Result<(), Error> {
+    if shape.rings.is_empty() {
+        return Err(GeometryError::Empty.into());
+    }
+    let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+    for (r, ring) in shape.rings.iter().enumerate() {
+        let mut distinct = 0usize;
+        let mut last: Option<DVec2> = None;
+        for (j, &p) in ring.points.iter().enumerate() {
+            if !p.is_finite() {
+                return Err(GeometryError::NonFinite { ring: r, vertex: j }.into());
+            }
+            let m = p.abs().max_element();
+            if m > crate::validate::MAX_COORDINATE {
+                return Err(GeometryError::TooLarge {
+                    ring: r,
+                    vertex: j,
+                    value: m,
+                    limit: crate::validate::MAX_COORDINATE,
+                }
+                .into());
+            }
+            if last != Some(p) {
+                distinct += 1;
+            }
+            last = Some(p);
+            lo = lo.min(p);
+            hi = hi.max(p);
+        }
+        // validate drops a closing vertex equal to the first (repeats already merged).
+        if ring.closed && distinct > 1 && ring.points.first() == last.as_ref() {
+            distinct -= 1;
+        }
+        let (min, what) = if ring.closed {
+            (3, "closed ring")
+        } else {
+            (2, "polyline")
+        };
+        if distinct < min {
+            return Err(GeometryError::TooFewVertices {
+                ring: r,
+                count: distinct,
+                min,
+                what,
+            }
+            .into());
+        }
+    }
+    if hi - lo == DVec2::ZERO {
+        return Err(GeometryError::ZeroExtent.into());
+    }
+    Ok(())
+}
+
+/// Radius of the minimum enclosing circle, by guess and check: the circle of a few extreme
+/// points, grown by the points found outside it, until it contains every point (then it is
+/// the minimum enclosing circle of the whole set: no smaller circle contains its subset).
+/// A few O(n) passes instead of a shuffle of all points; falls back to
+/// [`min_enclosing_circle`] of everything if the guesses do not settle.
+fn enclosing_radius(points: &[DVec2]) -> f64 {
+    if points.len() <= 64 {
+        return min_enclosing_circle(points).map_or(0.0, |c| c.radius);
+    }
+    // Extremes along x, y and the diagonals.
+    let dirs = [
+        DVec2::X,
+        DVec2::Y,
+        DVec2::new(1.0, 1.0),
+        DVec2::new(1.0, -1.0),
+    ];
+    let mut ext = [(f64::INFINITY, 0usize, f64::NEG_INFINITY, 0usize); 4];
+    for (i, &p) in points.iter().enumerate() {
+        for (e, d) in ext.iter_mut().zip(&dirs) {
+            let v = p.dot(*d);
+            if v < e.0 {
+                (e.0, e.1) = (v, i);
+            }
+            if v > e.2 {
+                (e.2, e.3) = (v, i);
+            }
+        }
+    }
+    let mut sample: Vec<DVec2> = ext
+        .iter()
+        .flat_map(|e| [points[e.1], points[e.3]])
+        .collect();
+    for _ in 0..32 {
+        let Some(c) = min_enclosing_circle(&sample) else {
+            break;
+        };
+        // The same containment slack as `min_enclosing_circle`.
+        let lim = c.radius * (1.0 + 1e-12) + 1e-300;
+        let lim2 = lim * lim;
+        let mut far = (lim2, None);
+        let mut outside = 0usize;
+        for &p in points {
+            let d2 = p.distance_squared(c.center);
+            if d2 > lim2 && p.distance(c.center) > lim {
+                if outside < 16 {
+                    sample.push(p);
+                }
+                outside += 1;
+                if d2 > far.0 {
+                    far = (d2, Some(p));
+                }
+            }
+        }
+        match far.1 {
+            None if outside == 0 => return c.radius,
+            Some(p) => sample.push(p),
+            None => {}
+        }
+    }
+    min_enclosing_circle(points).map_or(0.0, |c| c.radius)
 }
 
 /// Checks finiteness and size of every point, in input order.
@@ -268,6 +529,7 @@ fn check_points<'a>(
 }
 
 /// Where the local frame sits in the world.
+#[derive(Clone, Debug, PartialEq)]
 struct Frame {
     origin: DVec3,
     e1: DVec3,
@@ -294,9 +556,9 @@ fn norm_deg(a: f64, period: f64) -> f64 {
 
 fn build_result(
     algorithm: Algorithm,
-    local: &[DVec3],
+    local: Vec<DVec3>,
     found: Found,
-    frame: &Frame,
+    frame: Frame,
     tolerance: ToleranceUsed,
     opts: &ExactOptions,
 ) -> ExactResult {
@@ -310,95 +572,8 @@ fn build_result(
         (_, true) => format!("D{k}"),
         (_, false) => format!("C{k}"),
     };
-    let n = local.len().max(1);
-    let budget = opts
-        .max_listed_operations
-        .min(opts.max_permutation_entries / n)
-        .min(order - 1);
-    // Canonical order: rotations by angle, then mirrors by axis angle. When the budget is
-    // short, keep the generators (r and one mirror) first.
-    let mut all: Vec<(Element, f64)> = (1..k)
-        .map(|m| {
-            let e = Element { m, reflect: false };
-            (e, 360.0 * m as f64 / k as f64)
-        })
-        .collect();
-    if let Some(mirror) = &cand.mirror {
-        for m in 0..k {
-            let a = (mirror.angle + PI * m as f64 / k as f64).to_degrees();
-            all.push((Element { m, reflect: true }, norm_deg(a, 180.0)));
-        }
-    }
-    all.sort_by(|a, b| {
-        (a.0.reflect, a.1)
-            .partial_cmp(&(b.0.reflect, b.1))
-            .unwrap_or(std::cmp::Ordering::Equal)
-    });
-    let mut chosen: Vec<usize> = Vec::new();
-    let gen_rot = all.iter().position(|(e, _)| !e.reflect && e.m == 1);
-    let gen_mir = all.iter().position(|(e, _)| e.reflect && e.m == 0);
-    for g in [gen_rot, gen_mir].into_iter().flatten() {
-        if chosen.len() < budget {
-            chosen.push(g);
-        }
-    }
-    for i in 0..all.len() {
-        if chosen.len() >= budget {
-            break;
-        }
-        if !chosen.contains(&i) {
-            chosen.push(i);
-        }
-    }
-    chosen.sort_unstable();
-    let powers = Powers::new(&cand.perm_r);
+    let listed = listing(&cand, local.len(), opts);
     let center = frame.vec(frame.origin);
-    let mut operations = Vec::with_capacity(chosen.len());
-    for &i in &chosen {
-        let (e, angle_deg) = all[i];
-        let perm = group::element_perm(&cand, &powers, e);
-        let res = group::residual(local, &perm, group::element_map(&cand, e));
-        let (kind, angle_deg, direction, normal) = if e.reflect {
-            let a = angle_deg.to_radians();
-            let d = frame.e1 * a.cos() + frame.e2 * a.sin();
-            if frame.planar {
-                (OperationKind::Reflection, angle_deg, frame.vec(d), None)
-            } else {
-                let nrm = frame.e3.cross(d);
-                (
-                    OperationKind::Reflection,
-                    angle_deg,
-                    frame.vec(frame.e3),
-                    Some(frame.vec(nrm)),
-                )
-            }
-        } else {
-            (
-                OperationKind::Rotation,
-                angle_deg,
-                vec![0.0, 0.0, 1.0],
-                None,
-            )
-        };
-        let direction = if !e.reflect && !frame.planar {
-            frame.vec(frame.e3)
-        } else {
-            direction
-        };
-        operations.push(Operation {
-            kind,
-            angle_deg,
-            point: center.clone(),
-            direction,
-            normal,
-            permutation: perm,
-            max_residual: res,
-        });
-    }
-    let max_residual = operations
-        .iter()
-        .map(|o| o.max_residual)
-        .fold(0.0, f64::max);
     ExactResult {
         algorithm,
         group: GroupName { name, order },
@@ -406,17 +581,74 @@ fn build_result(
         mirror_count: mirrors,
         center,
         axis_direction: (!frame.planar).then(|| frame.vec(frame.e3)),
-        operations,
+        listed,
         operations_total: order - 1,
-        max_residual,
         residual_bound: bound,
         tolerance,
+        action: Action { local, cand, frame },
     }
+}
+
+/// Which operations are listed: the generators, then the others in canonical order
+/// (rotations by angle, then mirrors by axis angle) up to the budget; sorted canonically.
+/// O(budget), whatever the order of the group.
+fn listing(cand: &group::Candidate, n: usize, opts: &ExactOptions) -> Vec<Element> {
+    let k = cand.k.max(1);
+    let has_mirror = cand.mirror.is_some();
+    let order = if has_mirror { 2 * k } else { k };
+    let mut listed: Vec<Element> = Vec::new();
+    if k > 1 {
+        listed.push(Element {
+            m: 1,
+            reflect: false,
+        });
+    }
+    if has_mirror {
+        listed.push(Element {
+            m: 0,
+            reflect: true,
+        });
+    }
+    let budget = opts
+        .max_listed_operations
+        .min(opts.max_permutation_entries / n.max(1))
+        .min(order - 1)
+        .max(listed.len());
+    // Mirrors by increasing axis angle ψ + 180°·m/k (mod 180°): from the first m past the
+    // wrap.
+    let psi = cand.mirror.as_ref().map_or(0.0, |m| m.angle).rem_euclid(PI);
+    let wrap = (((PI - psi) * k as f64 / PI).ceil().max(0.0) as usize).min(k);
+    let rotations = (2..k).map(|m| Element { m, reflect: false });
+    let reflections = (0..if has_mirror { k } else { 0 }).map(|t| Element {
+        m: (wrap + t) % k,
+        reflect: true,
+    });
+    for e in rotations.chain(reflections) {
+        if listed.len() >= budget {
+            break;
+        }
+        if !listed.contains(&e) {
+            listed.push(e);
+        }
+    }
+    let angle = |e: &Element| {
+        if e.reflect {
+            mirror_angle_deg(cand, e.m)
+        } else {
+            e.m as f64
+        }
+    };
+    listed.sort_by(|a, b| {
+        (a.reflect, angle(a))
+            .partial_cmp(&(b.reflect, angle(b)))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    listed
 }
 
 fn planar_setup(points: &[DVec2], opts: &ExactOptions) -> (Vec<DVec3>, DVec2, ToleranceUsed) {
     let mean = points.iter().copied().sum::<DVec2>() / points.len().max(1) as f64;
-    let radius = min_enclosing_circle(points).map_or(0.0, |c| c.radius);
+    let radius = enclosing_radius(points);
     let local = points.iter().map(|&p| (p - mean).extend(0.0)).collect();
     let tolerance = ToleranceUsed {
         eps: opts.eps,
@@ -464,9 +696,11 @@ fn planar_frame(mean: DVec2) -> Frame {
 /// ```
 pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, Error> {
     opts.validate()?;
-    crate::validate::validate(shape)?;
-    let points: Vec<DVec2> = shape.vertices().collect();
-    let (local, mean, tolerance) = planar_setup(&points, opts);
+    check_shape(shape)?;
+    let (local, mean, tolerance) = match &shape.rings[..] {
+        [ring] => planar_setup(&ring.points, opts),
+        _ => planar_setup(&shape.vertices().collect::<Vec<_>>(), opts),
+    };
     if tolerance.radius.is_nan() || tolerance.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
@@ -485,9 +719,9 @@ pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, E
     };
     Ok(build_result(
         algorithm,
-        &local,
+        local,
         found,
-        &planar_frame(mean),
+        planar_frame(mean),
         tolerance,
         opts,
     ))
@@ -508,7 +742,7 @@ pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, E
 /// let pts = [DVec2::X, DVec2::Y, -DVec2::X, -DVec2::Y, DVec2::ZERO];
 /// let r = detect_points_2d(&pts, &ExactOptions::default()).unwrap();
 /// assert_eq!(r.group.name, "D4");
-/// assert!(r.operations.iter().all(|o| o.permutation[4] == 4));
+/// assert!(r.operations().iter().all(|o| o.permutation[4] == 4));
 /// ```
 pub fn detect_points_2d(points: &[DVec2], opts: &ExactOptions) -> Result<ExactResult, Error> {
     opts.validate()?;
@@ -527,9 +761,9 @@ pub fn detect_points_2d(points: &[DVec2], opts: &ExactOptions) -> Result<ExactRe
     );
     Ok(build_result(
         Algorithm::Points2d,
-        &local,
+        local,
         found,
-        &planar_frame(mean),
+        planar_frame(mean),
         tolerance,
         opts,
     ))
@@ -604,9 +838,9 @@ pub fn detect_axial_3d(
     };
     Ok(build_result(
         Algorithm::Axial3d,
-        &local,
+        local,
         found,
-        &frame,
+        frame,
         tolerance,
         opts,
     ))

@@ -160,7 +160,7 @@ fn polar_to_xy(polar: &[(f64, f64)]) -> Vec<DVec2> {
 /// Checks the operations against the brute-force geometric meaning of each one.
 fn check_operations(points: &[DVec2], r: &ExactResult) {
     let c = DVec2::new(r.center[0], r.center[1]);
-    for op in &r.operations {
+    for op in &r.operations() {
         let map = match op.kind {
             OperationKind::Rotation => crate::geometry::rotate_about(c, op.angle_deg.to_radians()),
             OperationKind::Reflection => crate::geometry::reflect_across_line(
@@ -204,7 +204,7 @@ fn planted_polygons_give_exactly_their_group() {
             pts.len()
         );
         assert_eq!(r.group.order, if mirror { 2 * k } else { k });
-        assert_eq!(r.operations.len(), r.group.order - 1);
+        assert_eq!(r.operations().len(), r.group.order - 1);
         if seed % 10 == 0 {
             check_operations(&pts, &r);
         }
@@ -280,13 +280,13 @@ fn rectangles_parallelograms_and_stars() {
     let trap = poly(&[(0.0, 0.0), (4.0, 0.0), (3.0, 1.0), (1.0, 1.0)]);
     let r = detect_shape(&trap, &opts).unwrap();
     assert_eq!(r.group.name, "D1");
-    assert_eq!(r.operations[0].permutation, vec![1, 0, 3, 2]);
-    assert!(r.operations[0].direction[0].abs() < 1e-9, "vertical axis");
+    assert_eq!(r.operations()[0].permutation, vec![1, 0, 3, 2]);
+    assert!(r.operations()[0].direction[0].abs() < 1e-9, "vertical axis");
     // kite: D1 with the axis through two vertices
     let kite = poly(&[(0.0, 2.0), (-1.0, 0.0), (0.0, -1.0), (1.0, 0.0)]);
     let r = detect_shape(&kite, &opts).unwrap();
     assert_eq!(r.group.name, "D1");
-    assert_eq!(r.operations[0].permutation, vec![0, 3, 2, 1]);
+    assert_eq!(r.operations()[0].permutation, vec![0, 3, 2, 1]);
     // star polygons {n/m}: self-intersecting, the vertex order winds m times
     for (n, m) in [(5, 2), (7, 2), (7, 3), (8, 3), (12, 5)] {
         let pts: Vec<DVec2> = (0..n)
@@ -351,7 +351,7 @@ fn tolerance_finds_six_digits_and_rejects_one_percent() {
     radial[3] = c + (pts[3] - c) * 1.01;
     let r = detect_shape(&Shape::polygon(radial), &opts).unwrap();
     assert_eq!(r.group.name, "D1");
-    assert_eq!(r.operations[0].permutation[3], 3);
+    assert_eq!(r.operations()[0].permutation[3], 3);
 }
 
 #[test]
@@ -429,17 +429,17 @@ fn listing_is_capped_but_the_group_is_whole() {
     };
     let r = detect_shape(&Shape::polygon(pts.clone()), &opts).unwrap();
     assert_eq!(
-        (r.group.order, r.operations_total, r.operations.len()),
+        (r.group.order, r.operations_total, r.operations().len()),
         (400, 399, 3)
     );
     // the generators are kept: the 1.8° rotation and a mirror
     assert!(
-        r.operations
+        r.operations()
             .iter()
             .any(|o| o.kind == OperationKind::Rotation && (o.angle_deg - 1.8).abs() < 1e-9)
     );
     assert!(
-        r.operations
+        r.operations()
             .iter()
             .any(|o| o.kind == OperationKind::Reflection)
     );
@@ -543,7 +543,7 @@ fn rings_with_different_groups_meet_at_their_gcd() {
     pts.push(DVec2::ZERO);
     let r = detect_points_2d(&pts, &opts).unwrap();
     assert_eq!(r.group.name, "D2");
-    assert!(r.operations.iter().all(|o| o.permutation[10] == 10));
+    assert!(r.operations().iter().all(|o| o.permutation[10] == 10));
     check_operations(&pts, &r);
     // turn the square by 10°: the mirrors no longer agree → C2
     let mut pts = ring(6, 2.0, 0.0);
@@ -586,7 +586,7 @@ fn multi_ring_shapes_map_rings_to_rings() {
         (Algorithm::MultiRing, "D1")
     );
     // the mirror maps the left window (ring 2, vertices 8..12) onto the right one (12..16)
-    assert!((8..12).all(|v| (12..16).contains(&r.operations[0].permutation[v])));
+    assert!((8..12).all(|v| (12..16).contains(&r.operations()[0].permutation[v])));
     // one window moved: the mirror breaks → C1
     assert_eq!(detect_shape(&facade(0.2), &opts).unwrap().group.name, "C1");
     // Four congruent triangles around the centre, each starting at a different vertex,
@@ -676,7 +676,7 @@ fn planted_axial_3d_groups() {
         assert_eq!(r.rotation_order, k);
         assert_eq!(r.mirror_count, if mirror { k } else { 0 });
         // brute-force meaning of each listed operation
-        for op in &r.operations {
+        for op in &r.operations() {
             for (i, &p) in world.iter().enumerate() {
                 let v = p - axis_point;
                 let img = match op.kind {
@@ -711,8 +711,8 @@ fn certificates_of_given_mirrors() {
         let shape = Shape::polygon(pts.clone());
         let r = detect_shape(&shape, &ExactOptions::default()).unwrap();
         let op = r
-            .operations
-            .iter()
+            .operations()
+            .into_iter()
             .find(|o| o.kind == OperationKind::Reflection)
             .unwrap();
         let c = DVec2::new(op.point[0], op.point[1]);
