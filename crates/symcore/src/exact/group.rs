@@ -10,9 +10,13 @@
 //! For any element `h` and vertex `j = g(i)` of the orbit, `|h(p_j) − p_{h(j)}| =
 //! |q_g − q_{hg}|` because `hg` is an isometry. So *every* operation maps *every* vertex to
 //! its claimed image within `tol` if and only if, for every orbit, all `q_g` lie within
-//! `tol` of each other. We check the sufficient condition "all `q_g` lie within `tol / 2` of
-//! their mean" in O(|G|) per orbit, O(n) in total, after checking that the permutations
-//! really form a group action (`r` is a bijection with `r^k = id`, `s² = id`, `(rs)² = id`).
+//! `tol` of each other. We check the sufficient condition "the diagonal of the `q_g`'s
+//! axis-aligned bounding box is at most `tol`" (the diagonal bounds every distance between
+//! two of them) in one pass of O(|G|) per orbit, O(n) in total, after checking that the
+//! permutations really form a group action (`r` is a bijection with `r^k = id`, `s² = id`,
+//! `(rs)² = id`). Nothing accumulates: each `q_g` is computed directly from the input
+//! point with the exact angle of `g` (the incremental rotation is re-synchronised with a
+//! fresh `sin_cos` every 256 steps, so its round-off stays ~10⁻¹⁴ of the radius).
 //! Group elements are `r^m` and `r^m ∘ s` (the mirror at angle ψ + πm/k).
 
 use glam::{DVec2, DVec3};
@@ -54,11 +58,10 @@ pub fn identity(n: usize) -> Vec<u32> {
 }
 
 /// Verifies a candidate (see the module docs). Returns the bound on the residual of every
-/// operation of the group (twice the largest distance of a `q_g` from its orbit mean), or
+/// operation of the group (the largest bounding-box diagonal of an orbit's `q_g`), or
 /// `None` if the permutations are not a group action or the bound exceeds `tol`.
 ///
-/// Two passes over each orbit (the mean, then the distances), recomputing the `q_g`
-/// instead of storing them: O(n) time, O(n) bits of extra memory.
+/// One pass over each orbit, nothing stored: O(n) time, O(n) bits of extra memory.
 pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
     let n = local.len();
     let k = cand.k.max(1);
@@ -89,46 +92,35 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
         None => None,
     };
     let (sd, cd) = (-2.0 * PI / k as f64).sin_cos();
-    // Calls `f` with every q_g of the orbit of `start`; returns the orbit's end (must be
-    // `start` again for r^k = id on it).
-    let walk = |start: usize, f: &mut dyn FnMut(DVec3)| -> usize {
-        let mut j = start;
-        let (mut c, mut s) = (1.0f64, 0.0f64);
-        for m in 0..k {
-            if m % 64 == 0 {
-                // Re-synchronise the incremental rotation to keep round-off at 1 ulp-ish.
-                (s, c) = (-2.0 * PI * m as f64 / k as f64).sin_cos();
-            }
-            f(rot(local[j], c, s));
-            if let Some((sp, c2, s2)) = mirror {
-                f(rot(refl(local[sp[j] as usize], c2, s2), c, s));
-            }
-            j = r[j] as usize;
-            (c, s) = (c * cd - s * sd, s * cd + c * sd);
-        }
-        j
-    };
     let mut visited = vec![false; n];
-    let per_orbit = if mirror.is_some() { 2 * k } else { k } as f64;
     let mut bound = 0.0f64;
     for start in 0..n {
         if visited[start] {
             continue;
         }
+        let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
         let mut j = start;
-        for _ in 0..k {
+        let (mut c, mut s) = (1.0f64, 0.0f64);
+        for m in 0..k {
+            if m % 256 == 0 {
+                // Re-synchronise the incremental rotation to keep round-off at 1 ulp-ish.
+                (s, c) = (-2.0 * PI * m as f64 / k as f64).sin_cos();
+            }
             // A point on the axis is its own cycle, walked k times.
             visited[j] = true;
+            let q = rot(local[j], c, s);
+            (lo, hi) = (lo.min(q), hi.max(q));
+            if let Some((sp, c2, s2)) = mirror {
+                let q = rot(refl(local[sp[j] as usize], c2, s2), c, s);
+                (lo, hi) = (lo.min(q), hi.max(q));
+            }
             j = r[j] as usize;
+            (c, s) = (c * cd - s * sd, s * cd + c * sd);
         }
-        let mut sum = DVec3::ZERO;
-        if walk(start, &mut |q| sum += q) != start {
+        if j != start {
             return None;
         }
-        let mean = sum / per_orbit;
-        let mut far2 = 0.0f64;
-        walk(start, &mut |q| far2 = far2.max(q.distance_squared(mean)));
-        bound = bound.max(2.0 * far2.sqrt());
+        bound = bound.max((hi - lo).length());
         if bound.is_nan() || bound > tol {
             return None;
         }

@@ -18,41 +18,52 @@ fn key(v: f64) -> u64 {
 /// label. Labels are numbered in increasing value order, so the result is deterministic.
 /// Non-finite values get a label of their own each (they never match anything).
 ///
-/// O(n) expected when the values span few buckets of width `gap` (a symmetric shape has
-/// few distinct symbols): values are hashed into buckets of width slightly above `gap`,
+/// O(n) expected when the values fall into few buckets of width `gap` (a symmetric shape
+/// has few distinct symbols): values are hashed into buckets of width `gap·(1 + 10⁻⁴)`,
 /// only the distinct buckets are sorted, and neighbouring buckets are linked when the gap
 /// between them is at most `gap`. Two values within `gap` fall into the same or adjacent
 /// buckets, so they always share a label; values merely in the same bucket (at most
-/// `gap·(1 + δ)` apart, δ between 10⁻⁶ and 10⁻¹ as the span grows) may share one too,
-/// which only adds candidates.
+/// `gap·(1 + 10⁻⁴)` apart) may share one too, which only adds candidates.
 pub fn linear_labels(values: &[f64], gap: f64) -> Vec<u32> {
     labels_and_count(values, gap).0
 }
 
-/// [`linear_labels`] plus the number of labels of finite values (they are `0..count`;
-/// non-finite values come after).
+/// What a labelling found: per value its label, the number of labels of finite values
+/// (they are `0..count`, in value order; non-finite values come after), and the smallest
+/// and largest finite value.
+struct Labelled {
+    labels: Vec<u32>,
+    count: u32,
+    lo: f64,
+    hi: f64,
+}
+
+/// Bucket ids are `(v − v₀)/width` with a relative error of a few ulps; below this many
+/// buckets that error stays far below the width's slack [`SLACK`], so two values within
+/// `gap` are never two buckets apart. Beyond it, the values are sorted instead.
+const MAX_BUCKETS: f64 = 1e10;
+/// Bucket width = `gap · (1 + SLACK)`.
+const SLACK: f64 = 1e-4;
+/// Added to bucket coordinates before truncating them.
+const OFFSET: f64 = (1u64 << 34) as f64;
+
 fn labels_and_count(values: &[f64], gap: f64) -> (Vec<u32>, u32) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for &v in values {
-        if v.is_finite() {
-            lo = lo.min(v);
-            hi = hi.max(v);
+    let l = labelled(values, gap);
+    (l.labels, l.count)
+}
+
+fn labelled(values: &[f64], gap: f64) -> Labelled {
+    let origin = values.iter().copied().find(|v| v.is_finite());
+    match origin {
+        Some(v0) if gap > 0.0 => {
+            bucket_labels(values, gap, v0).unwrap_or_else(|| sorted_labels(values, gap))
         }
-    }
-    // Bucket ids are computed with a relative error of a few ulps of the span (in
-    // buckets), far below the width's slack δ: two values within `gap` are never two
-    // buckets apart. δ grows with the span, merging at most a few % more.
-    let span = (hi - lo) / gap;
-    let width = gap * (1.0 + (span * 1e-13).max(1e-6));
-    if lo.is_finite() && gap > 0.0 && span < 1e12 {
-        bucket_labels(values, gap, lo, width)
-    } else {
-        sorted_labels(values, gap)
+        _ => sorted_labels(values, gap),
     }
 }
 
 /// Single linkage by sorting every value (the general fallback).
-fn sorted_labels(values: &[f64], gap: f64) -> (Vec<u32>, u32) {
+fn sorted_labels(values: &[f64], gap: f64) -> Labelled {
     let mut order: Vec<(u64, u32)> = values
         .iter()
         .enumerate()
@@ -79,22 +90,28 @@ fn sorted_labels(values: &[f64], gap: f64) -> (Vec<u32>, u32) {
         *l = extra;
         extra += 1;
     }
-    (labels, count)
+    let value = |o: Option<&(u64, u32)>| o.map(|&(_, i)| values[i as usize]);
+    Labelled {
+        labels,
+        count,
+        lo: value(order.first()).unwrap_or(f64::NAN),
+        hi: value(order.last()).unwrap_or(f64::NAN),
+    }
 }
 
 /// Open-addressing hash table from bucket id to a dense slot number.
 struct Buckets {
-    keys: Vec<u64>,
+    keys: Vec<i64>,
     slots: Vec<u32>,
     mask: usize,
     /// Per slot: bucket id, smallest and largest value.
-    ids: Vec<u64>,
+    ids: Vec<i64>,
     min: Vec<f64>,
     max: Vec<f64>,
 }
 
 impl Buckets {
-    const EMPTY: u64 = u64::MAX;
+    const EMPTY: i64 = i64::MIN;
 
     fn new() -> Self {
         Self {
@@ -107,12 +124,12 @@ impl Buckets {
         }
     }
 
-    fn home(&self, id: u64) -> usize {
-        (id.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 32) as usize & self.mask
+    fn home(&self, id: i64) -> usize {
+        ((id as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 32) as usize & self.mask
     }
 
     /// The slot of bucket `id`, created if new.
-    fn insert(&mut self, id: u64) -> u32 {
+    fn insert(&mut self, id: i64) -> u32 {
         let mut h = self.home(id);
         loop {
             let k = self.keys[h];
@@ -159,33 +176,46 @@ impl Buckets {
     }
 }
 
-/// Single linkage through buckets of `width` ≥ `gap` starting at `lo` (see
-/// [`linear_labels`]).
-fn bucket_labels(values: &[f64], gap: f64, lo: f64, width: f64) -> (Vec<u32>, u32) {
-    let inv = 1.0 / width;
+/// Single linkage through buckets of width `gap·(1 + SLACK)` counted from `v0` (see
+/// [`linear_labels`]); `None` when the values span more than [`MAX_BUCKETS`].
+fn bucket_labels(values: &[f64], gap: f64, v0: f64) -> Option<Labelled> {
+    let inv = 1.0 / (gap * (1.0 + SLACK));
     let mut table = Buckets::new();
-    let mut slot: Vec<u32> = Vec::with_capacity(values.len());
     // The current run of values in one bucket (consecutive symbols often share one).
-    let (mut cur_id, mut cur_slot) = (u64::MAX, u32::MAX);
+    let (mut cur_id, mut cur_slot) = (i64::MIN, u32::MAX);
     let (mut cmin, mut cmax) = (f64::INFINITY, f64::NEG_INFINITY);
-    for &v in values {
-        if !v.is_finite() {
-            slot.push(u32::MAX);
-            continue;
-        }
-        let id = ((v - lo) * inv) as u64;
-        if id != cur_id {
-            if cur_slot != u32::MAX {
-                table.note(cur_slot, cmin, cmax);
+    let mut too_wide = false;
+    let mut slot: Vec<u32> = values
+        .iter()
+        .map(|&v| {
+            let x = (v - v0) * inv;
+            if !(x.abs() < MAX_BUCKETS) {
+                too_wide |= v.is_finite();
+                return u32::MAX;
             }
-            cur_slot = table.insert(id);
-            cur_id = id;
-            (cmin, cmax) = (v, v);
-        } else {
-            cmin = cmin.min(v);
-            cmax = cmax.max(v);
-        }
-        slot.push(cur_slot);
+            // Shifted to be positive, so truncation is the floor (2³⁴ > MAX_BUCKETS; its
+            // rounding, ≤ 2⁻¹⁸ of a bucket, is also far below SLACK).
+            let id = (x + OFFSET) as i64;
+            if id != cur_id {
+                if cur_slot != u32::MAX {
+                    table.note(cur_slot, cmin, cmax);
+                }
+                cur_slot = table.insert(id);
+                cur_id = id;
+                (cmin, cmax) = (v, v);
+            } else {
+                if v < cmin {
+                    cmin = v;
+                }
+                if v > cmax {
+                    cmax = v;
+                }
+            }
+            cur_slot
+        })
+        .collect();
+    if too_wide {
+        return None;
     }
     if cur_slot != u32::MAX {
         table.note(cur_slot, cmin, cmax);
@@ -215,21 +245,30 @@ fn bucket_labels(values: &[f64], gap: f64, lo: f64, width: f64) -> (Vec<u32>, u3
             }
         };
     }
-    (slot, count)
+    let (lo, hi) = match (order.first(), order.last()) {
+        (Some(&a), Some(&b)) => (table.min[a as usize], table.max[b as usize]),
+        _ => (f64::NAN, f64::NAN),
+    };
+    Some(Labelled {
+        labels: slot,
+        count,
+        lo,
+        hi,
+    })
 }
 
 /// Like [`linear_labels`] for angles (or any circular quantity) in `[−period/2,
 /// period/2]`: the lowest and the highest cluster also merge when they are within `gap`
 /// across the wrap.
 pub fn circular_labels_with_period(values: &[f64], gap: f64, period: f64) -> Vec<u32> {
-    let (mut labels, count) = labels_and_count(values, gap);
+    let Labelled {
+        mut labels,
+        count,
+        lo,
+        hi,
+    } = labelled(values, gap);
     if count < 2 {
         return labels;
-    }
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for &v in values.iter().filter(|v| v.is_finite()) {
-        lo = lo.min(v);
-        hi = hi.max(v);
     }
     if lo + period - hi <= gap {
         // The highest cluster is label count − 1, the lowest 0.
@@ -263,8 +302,8 @@ mod tests {
 
     #[test]
     fn buckets_agree_with_sorting() {
-        // The hashed buckets give the partition of plain sorted single linkage (the
-        // bucket slack of 10⁻⁶·gap never matters for random values), in the same order.
+        // The hashed buckets give the partition of plain sorted single linkage, in the same
+        // order.
         let mut s = 11u64;
         let mut r = || {
             s = s
@@ -272,14 +311,27 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
+        let mut compared = 0;
         for case in 0..300 {
             let n = 1 + case % 200;
             let v: Vec<f64> = (0..n).map(|_| (r() * 8.0 - 4.0).powi(3)).collect();
             let gap = r() * 0.3;
+            // Skip the rare sets with a sorted gap inside the bucket slack, where the
+            // buckets may (harmlessly) merge two clusters.
+            let mut sorted = v.clone();
+            sorted.sort_by(f64::total_cmp);
+            if sorted
+                .windows(2)
+                .any(|w| w[1] - w[0] > gap && w[1] - w[0] <= gap * (1.0 + 2.0 * SLACK))
+            {
+                continue;
+            }
+            compared += 1;
             let (a, ca) = labels_and_count(&v, gap);
-            let (b, cb) = sorted_labels(&v, gap);
-            assert_eq!((a, ca), (b, cb), "{v:?} {gap}");
+            let b = sorted_labels(&v, gap);
+            assert_eq!((a, ca), (b.labels, b.count), "{v:?} {gap}");
         }
+        assert!(compared > 250, "{compared}");
         // Gap 0 and a huge span take the sorting path.
         assert_eq!(linear_labels(&[2.0, 1.0, 2.0], 0.0), vec![1, 0, 1]);
         assert_eq!(

@@ -373,12 +373,13 @@ fn mirror_angle_deg(cand: &group::Candidate, m: usize) -> f64 {
 
 /// Vertices of a shape checked as [`crate::validate::validate`] would (same errors), without
 /// copying the shape: finite, not too large, enough distinct vertices per ring, non-zero
-/// extent.
-fn check_shape(shape: &Shape) -> Result<(), Error> {
+/// extent. Returns the vertex mean.
+fn check_shape(shape: &Shape) -> Result<DVec2, Error> {
     if shape.rings.is_empty() {
         return Err(GeometryError::Empty.into());
     }
     let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
+    let (mut sum, mut count) = (DVec2::ZERO, 0usize);
     for (r, ring) in shape.rings.iter().enumerate() {
         let mut distinct = 0usize;
         let mut last: Option<DVec2> = None;
@@ -402,7 +403,9 @@ fn check_shape(shape: &Shape) -> Result<(), Error> {
             last = Some(p);
             lo = lo.min(p);
             hi = hi.max(p);
+            sum += p;
         }
+        count += ring.points.len();
         // validate drops a closing vertex equal to the first (repeats already merged).
         if ring.closed && distinct > 1 && ring.points.first() == last.as_ref() {
             distinct -= 1;
@@ -425,41 +428,27 @@ fn check_shape(shape: &Shape) -> Result<(), Error> {
     if hi - lo == DVec2::ZERO {
         return Err(GeometryError::ZeroExtent.into());
     }
-    Ok(())
+    Ok(sum / count as f64)
 }
 
+/// Directions along which [`planar_setup`] records the extreme points.
+const EXTREME_DIRS: [DVec2; 4] = [
+    DVec2::X,
+    DVec2::Y,
+    DVec2::new(1.0, 1.0),
+    DVec2::new(1.0, -1.0),
+];
+
 /// Radius of the minimum enclosing circle, by guess and check: the circle of a few extreme
-/// points, grown by the points found outside it, until it contains every point (then it is
-/// the minimum enclosing circle of the whole set: no smaller circle contains its subset).
-/// A few O(n) passes instead of a shuffle of all points; falls back to
+/// points (`sample`), grown by the points found outside it, until it contains every point
+/// (then it is the minimum enclosing circle of the whole set: no smaller circle contains
+/// its subset). A few O(n) passes instead of a shuffle of all points; falls back to
 /// [`min_enclosing_circle`] of everything if the guesses do not settle.
-fn enclosing_radius(points: &[DVec2]) -> f64 {
-    if points.len() <= 64 {
-        return min_enclosing_circle(points).map_or(0.0, |c| c.radius);
+fn enclosing_radius(local: &[DVec3], mut sample: Vec<DVec2>) -> f64 {
+    let all = || local.iter().map(|p| p.truncate()).collect::<Vec<DVec2>>();
+    if local.len() <= 64 {
+        return min_enclosing_circle(&all()).map_or(0.0, |c| c.radius);
     }
-    // Extremes along x, y and the diagonals.
-    let dirs = [
-        DVec2::X,
-        DVec2::Y,
-        DVec2::new(1.0, 1.0),
-        DVec2::new(1.0, -1.0),
-    ];
-    let mut ext = [(f64::INFINITY, 0usize, f64::NEG_INFINITY, 0usize); 4];
-    for (i, &p) in points.iter().enumerate() {
-        for (e, d) in ext.iter_mut().zip(&dirs) {
-            let v = p.dot(*d);
-            if v < e.0 {
-                (e.0, e.1) = (v, i);
-            }
-            if v > e.2 {
-                (e.2, e.3) = (v, i);
-            }
-        }
-    }
-    let mut sample: Vec<DVec2> = ext
-        .iter()
-        .flat_map(|e| [points[e.1], points[e.3]])
-        .collect();
     for _ in 0..32 {
         let Some(c) = min_enclosing_circle(&sample) else {
             break;
@@ -469,7 +458,8 @@ fn enclosing_radius(points: &[DVec2]) -> f64 {
         let lim2 = lim * lim;
         let mut far = (lim2, None);
         let mut outside = 0usize;
-        for &p in points {
+        for p in local {
+            let p = p.truncate();
             let d2 = p.distance_squared(c.center);
             if d2 > lim2 && p.distance(c.center) > lim {
                 if outside < 16 {
@@ -487,7 +477,7 @@ fn enclosing_radius(points: &[DVec2]) -> f64 {
             None => {}
         }
     }
-    min_enclosing_circle(points).map_or(0.0, |c| c.radius)
+    min_enclosing_circle(&all()).map_or(0.0, |c| c.radius)
 }
 
 /// Checks finiteness and size of every point, in input order.
@@ -646,17 +636,36 @@ fn listing(cand: &group::Candidate, n: usize, opts: &ExactOptions) -> Vec<Elemen
     listed
 }
 
-fn planar_setup(points: &[DVec2], opts: &ExactOptions) -> (Vec<DVec3>, DVec2, ToleranceUsed) {
-    let mean = points.iter().copied().sum::<DVec2>() / points.len().max(1) as f64;
-    let radius = enclosing_radius(points);
-    let local = points.iter().map(|&p| (p - mean).extend(0.0)).collect();
+/// The centred points (z = 0), and the tolerance from their enclosing circle.
+fn planar_setup(points: &[DVec2], mean: DVec2, opts: &ExactOptions) -> (Vec<DVec3>, ToleranceUsed) {
+    let mut ext = [(f64::INFINITY, 0usize, f64::NEG_INFINITY, 0usize); 4];
+    let local: Vec<DVec3> = points
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| {
+            let q = p - mean;
+            for (e, d) in ext.iter_mut().zip(&EXTREME_DIRS) {
+                let v = q.dot(*d);
+                if v < e.0 {
+                    (e.0, e.1) = (v, i);
+                }
+                if v > e.2 {
+                    (e.2, e.3) = (v, i);
+                }
+            }
+            q.extend(0.0)
+        })
+        .collect();
+    let at = |i: usize| local[i].truncate();
+    let sample = ext.iter().flat_map(|e| [at(e.1), at(e.3)]).collect();
+    let radius = enclosing_radius(&local, sample);
     let tolerance = ToleranceUsed {
         eps: opts.eps,
         radius,
         abs: opts.eps * radius,
         angle_deg: opts.angle_tol_deg,
     };
-    (local, mean, tolerance)
+    (local, tolerance)
 }
 
 fn planar_frame(mean: DVec2) -> Frame {
@@ -696,10 +705,10 @@ fn planar_frame(mean: DVec2) -> Frame {
 /// ```
 pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, Error> {
     opts.validate()?;
-    check_shape(shape)?;
-    let (local, mean, tolerance) = match &shape.rings[..] {
-        [ring] => planar_setup(&ring.points, opts),
-        _ => planar_setup(&shape.vertices().collect::<Vec<_>>(), opts),
+    let mean = check_shape(shape)?;
+    let (local, tolerance) = match &shape.rings[..] {
+        [ring] => planar_setup(&ring.points, mean, opts),
+        _ => planar_setup(&shape.vertices().collect::<Vec<_>>(), mean, opts),
     };
     if tolerance.radius.is_nan() || tolerance.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
@@ -747,7 +756,8 @@ pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, E
 pub fn detect_points_2d(points: &[DVec2], opts: &ExactOptions) -> Result<ExactResult, Error> {
     opts.validate()?;
     check_points(points.iter().map(|p| p.as_ref().as_slice()), 3, "point set")?;
-    let (local, mean, tolerance) = planar_setup(points, opts);
+    let mean = points.iter().copied().sum::<DVec2>() / points.len() as f64;
+    let (local, tolerance) = planar_setup(points, mean, opts);
     if tolerance.radius.is_nan() || tolerance.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }

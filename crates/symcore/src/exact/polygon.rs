@@ -57,15 +57,16 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
         let j = if i + 1 == n { 0 } else { i + 1 };
         (local[j] - local[i]).truncate()
     };
-    let mut lengths = Vec::with_capacity(n);
-    let mut turns = Vec::with_capacity(n);
+    let lengths: Vec<f64> = (0..n).map(|i| edge(i).length()).collect();
     let mut prev = edge(n - 1);
-    for i in 0..n {
-        let e = edge(i);
-        lengths.push(e.length());
-        turns.push(pseudo_angle(prev.dot(e), prev.perp_dot(e)));
-        prev = e;
-    }
+    let turns: Vec<f64> = (0..n)
+        .map(|i| {
+            let e = edge(i);
+            let t = pseudo_angle(prev.dot(e), prev.perp_dot(e));
+            prev = e;
+            t
+        })
+        .collect();
     let l_min = lengths.iter().copied().fold(f64::INFINITY, f64::min);
     let turn = if l_min > 2.0 * tol {
         (2.0 * tol / l_min).asin()
