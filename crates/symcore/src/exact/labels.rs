@@ -55,7 +55,8 @@ fn labels_and_count(values: &[f64], gap: f64) -> (Vec<u32>, u32) {
 fn labelled(values: &[f64], gap: f64) -> Labelled {
     let origin = values.iter().copied().find(|v| v.is_finite());
     match origin {
-        Some(v0) if gap > 0.0 => {
+        // Few values: sorting them is cheaper than setting up a table.
+        Some(v0) if gap > 0.0 && values.len() > 64 => {
             bucket_labels(values, gap, v0).unwrap_or_else(|| sorted_labels(values, gap))
         }
         _ => sorted_labels(values, gap),
@@ -313,7 +314,7 @@ mod tests {
         };
         let mut compared = 0;
         for case in 0..300 {
-            let n = 1 + case % 200;
+            let n = 65 + case % 200;
             let v: Vec<f64> = (0..n).map(|_| (r() * 8.0 - 4.0).powi(3)).collect();
             let gap = r() * 0.3;
             // Skip the rare sets with a sorted gap inside the bucket slack, where the
