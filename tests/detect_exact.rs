@@ -169,3 +169,80 @@ fn axial_3d_and_points_flag() {
     let bad = temp("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n");
     assert!(run(&[&bad]).is_err());
 }
+
+/// The centroid and the principal axis of inertia whose moment differs from the other two
+/// (the symmetry axis of an axially symmetric set), from the points alone.
+fn principal_axis(points: &[glam::DVec3]) -> (glam::DVec3, glam::DVec3) {
+    use glam::{DMat3, DVec3};
+    let c = points.iter().copied().sum::<DVec3>() / points.len() as f64;
+    let mut m = DMat3::ZERO;
+    for &p in points {
+        let d = p - c;
+        m += DMat3::from_cols(d * d.x, d * d.y, d * d.z);
+    }
+    // Eigenvalues of the symmetric covariance (trigonometric closed form).
+    let a = m.to_cols_array_2d();
+    let p1 = a[0][1].powi(2) + a[0][2].powi(2) + a[1][2].powi(2);
+    let q = (a[0][0] + a[1][1] + a[2][2]) / 3.0;
+    let p2 = (a[0][0] - q).powi(2) + (a[1][1] - q).powi(2) + (a[2][2] - q).powi(2) + 2.0 * p1;
+    let p = (p2 / 6.0).sqrt();
+    let b = (m - DMat3::from_diagonal(DVec3::splat(q))) * (1.0 / p);
+    let phi = (b.determinant() / 2.0).clamp(-1.0, 1.0).acos() / 3.0;
+    let l1 = q + 2.0 * p * phi.cos();
+    let l3 = q + 2.0 * p * (phi + TAU / 3.0).cos();
+    let l2 = 3.0 * q - l1 - l3;
+    let unique = if l1 - l2 > l2 - l3 { l1 } else { l3 };
+    // Its eigenvector: orthogonal to the rows of M − λI.
+    let r = m - DMat3::from_diagonal(DVec3::splat(unique));
+    let (r0, r1, r2) = (r.row(0), r.row(1), r.row(2));
+    let axis = [r0.cross(r1), r0.cross(r2), r1.cross(r2)]
+        .into_iter()
+        .max_by(|u, v| u.length_squared().total_cmp(&v.length_squared()))
+        .unwrap()
+        .normalize();
+    (c, axis)
+}
+
+/// The shared 3D sets with an axis of symmetry (`prism60`: three coaxial 60-gons; `penta`:
+/// a planar pentagon, axis = its normal), the axis derived from the inertia tensor: the
+/// exact axial detector finds the rotations about it and the mirror planes containing it
+/// (C60v, C5v) at the set's own tolerance, and nothing about a tilted axis.
+#[test]
+fn shared_3d_point_sets_about_their_principal_axis() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/pointsets");
+    for (name, expect, k) in [("prism60", "C60v", 60), ("penta", "C5v", 5)] {
+        let file = format!("{dir}/{name}.json");
+        let meta: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        let points: Vec<glam::DVec3> = meta["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                let c: Vec<f64> = p
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect();
+                glam::DVec3::new(c[0], c[1], c[2])
+            })
+            .collect();
+        let (c, d) = principal_axis(&points);
+        // The set's absolute tolerance, relative to the largest distance from the centroid.
+        let radius = points.iter().map(|p| p.distance(c)).fold(0.0, f64::max);
+        let eps = (meta["eps"].as_f64().unwrap() / radius).to_string();
+        let axis =
+            |d: glam::DVec3| format!("--axis={},{},{},{},{},{}", c.x, c.y, c.z, d.x, d.y, d.z);
+        let v = json(&[&file, &axis(d), "--eps", &eps]);
+        assert_eq!(v["algorithm"], "axial3d", "{name}");
+        assert_eq!(v["group"]["name"], expect, "{name}");
+        assert_eq!(v["rotation_order"], k, "{name}");
+        assert_eq!(v["mirror_count"], k, "{name}");
+        assert_eq!(v["group"]["order"], 2 * k, "{name}");
+        assert!(v["residual_bound"].as_f64().unwrap() <= v["tolerance"]["abs"].as_f64().unwrap());
+        // Tilted by 10°: no rotation or mirror plane contains that axis.
+        let tilted = (d + d.any_orthonormal_vector() * 10f64.to_radians().tan()).normalize();
+        let v = json(&[&file, &axis(tilted), "--eps", &eps]);
+        assert_eq!(v["group"]["name"], "C1", "{name} about a tilted axis");
+    }
+}
