@@ -32,9 +32,18 @@
 //! largest distance of a point from the centroid as `R`.
 //!
 //! # Complexity
-//! Labelling sorts (O(n log n), fast in practice); matching and verification are O(n). The
-//! search tries the divisors of the candidate order from the largest down, so it is O(n·τ(K))
-//! in the worst case (τ = number of divisors), O(n) when the first candidate holds.
+//! Labelling hashes the symbols into tolerance-wide buckets and sorts only the distinct
+//! buckets (O(n) expected for a symmetric shape, O(n log n) at worst); matching and
+//! verification are O(n), and no transcendental function is evaluated per vertex of a
+//! polygon (turning angles enter through a pseudo-angle). The search tries the divisors of
+//! the candidate order from the largest down, so it is O(n·τ(K)) in the worst case (τ =
+//! number of divisors), O(n) when the first candidate holds. Point sets sort each ring by
+//! angle: O(n log n).
+//!
+//! The result keeps the verified group (generator permutations and points), and builds an
+//! operation's permutation and exact residual only when asked ([`ExactResult::operations`],
+//! [`ExactResult::operation`], or serialising the report), so detecting a D₁₀₀₀₀₀₀ does not
+//! build two million permutations.
 //!
 //! # Examples
 //! ```
@@ -47,6 +56,7 @@
 //! let r = detect_shape(&Shape::polygon(pentagon), &ExactOptions::default()).unwrap();
 //! assert_eq!((r.group.name.as_str(), r.group.order), ("D5", 10));
 //! assert_eq!(r.operations().len(), 9); // 4 rotations + 5 mirrors (the identity is not listed)
+//! assert_eq!(r.operations()[0].permutation, vec![1, 2, 3, 4, 0]); // built on demand
 //! assert!((r.center[0] - 3.0).abs() < 1e-12);
 //! ```
 
@@ -80,10 +90,13 @@ pub struct ExactOptions {
     pub eps: f64,
     /// Absolute angle tolerance floor in degrees, in `[0, 180)`. Default `0.01`.
     pub angle_tol_deg: f64,
-    /// List at most this many operations (the group is verified whole anyway). Default 64.
+    /// List at most this many operations (the group is verified whole anyway; any operation
+    /// can still be built with [`ExactResult::operation`]). The generators — the rotation by
+    /// 360°/k and one mirror — are always listed. Default 64.
     pub max_listed_operations: usize,
     /// List operations only while their permutations hold at most this many entries in
-    /// total (a regular million-gon has two million operations). Default `4_000_000`.
+    /// total (a regular million-gon has two million operations of a million entries each);
+    /// the generators are listed regardless. Default `4_000_000`.
     pub max_permutation_entries: usize,
 }
 

@@ -57,16 +57,15 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
         let j = if i + 1 == n { 0 } else { i + 1 };
         (local[j] - local[i]).truncate()
     };
-    let lengths: Vec<f64> = (0..n).map(|i| edge(i).length()).collect();
     let mut prev = edge(n - 1);
-    let turns: Vec<f64> = (0..n)
+    let (lengths, turns): (Vec<f64>, Vec<f64>) = (0..n)
         .map(|i| {
             let e = edge(i);
             let t = pseudo_angle(prev.dot(e), prev.perp_dot(e));
             prev = e;
-            t
+            (e.length(), t)
         })
-        .collect();
+        .unzip();
     let l_min = lengths.iter().copied().fold(f64::INFINITY, f64::min);
     let turn = if l_min > 2.0 * tol {
         (2.0 * tol / l_min).asin()
