@@ -86,10 +86,8 @@ fn sorted_labels(values: &[f64], gap: f64) -> Labelled {
         prev = Some(v);
     }
     let count = if order.is_empty() { 0 } else { label + 1 };
-    let mut extra = count;
-    for l in labels.iter_mut().filter(|l| **l == u32::MAX) {
+    for (extra, l) in (count..).zip(labels.iter_mut().filter(|l| **l == u32::MAX)) {
         *l = extra;
-        extra += 1;
     }
     let value = |o: Option<&(u64, u32)>| o.map(|&(_, i)| values[i as usize]);
     Labelled {
@@ -190,7 +188,8 @@ fn bucket_labels(values: &[f64], gap: f64, v0: f64) -> Option<Labelled> {
         .iter()
         .map(|&v| {
             let x = (v - v0) * inv;
-            if !(x.abs() < MAX_BUCKETS) {
+            // (NaN-safe: a non-finite x is out of range too.)
+            if x.abs().partial_cmp(&MAX_BUCKETS) != Some(std::cmp::Ordering::Less) {
                 too_wide |= v.is_finite();
                 return u32::MAX;
             }

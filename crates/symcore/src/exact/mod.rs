@@ -246,7 +246,8 @@ pub struct ExactResult {
     pub residual_bound: f64,
     /// The tolerance used.
     pub tolerance: ToleranceUsed,
-    action: Action,
+    /// Boxed: the result stays small to move around.
+    action: Box<Action>,
 }
 
 /// What builds operations on demand: the verified group acting on the local points.
@@ -314,7 +315,7 @@ impl ExactResult {
     }
 
     fn build_operation(&self, e: Element, powers: &Powers) -> Operation {
-        let Action { local, cand, frame } = &self.action;
+        let Action { local, cand, frame } = &*self.action;
         let perm = group::element_perm(cand, powers, e);
         let max_residual = group::residual(local, &perm, group::element_map(cand, e));
         let (kind, angle_deg, direction, normal) = if e.reflect {
@@ -588,7 +589,7 @@ fn build_result(
         operations_total: order - 1,
         residual_bound: bound,
         tolerance,
-        action: Action { local, cand, frame },
+        action: Box::new(Action { local, cand, frame }),
     }
 }
 
