@@ -150,8 +150,15 @@ impl Found {
     }
 }
 
+/// Stride of the sample of points from which an angle (a generator's turn, a mirror's
+/// axis) is first estimated: about 4096 points. A poor estimate only fails verification,
+/// after which the estimate from every point is tried.
+pub fn sample_stride(n: usize) -> usize {
+    (n / 4096).max(1)
+}
+
 /// The first verified group among D_k with each mirror permutation of `mirrors` (in order;
-/// the axis is fitted to the pairs), else C_k alone; `None` if not even C_k holds.
+/// the axis is fitted to the pairs, see [`sample_stride`]), else C_k alone; `None` if not even C_k holds.
 ///
 /// The first mirror is verified together with the rotation (one verification for a
 /// symmetric input); only when it fails is the rotation checked on its own, so that a
@@ -174,17 +181,34 @@ pub fn verify_rotation_and_mirrors(
         if idx == 1 {
             rot_bound = Some(verify(local, &rot_only, tol)?);
         }
-        let angle = fit_mirror_angle((0..n).map(|i| (local[i], local[perm_s[i] as usize])));
-        let cand = Candidate {
+        // The axis from a sample of the pairs first; if that fails, from all of them.
+        let fit = |stride: usize| {
+            fit_mirror_angle(
+                (0..n)
+                    .step_by(stride)
+                    .map(|i| (local[i], local[perm_s[i] as usize])),
+            )
+        };
+        let coarse = fit(sample_stride(n));
+        let mut cand = Candidate {
             k,
             perm_r: rot_only.perm_r,
             mirror: Some(Mirror {
-                angle,
+                angle: coarse,
                 perm: perm_s,
             }),
         };
         if let Some(bound) = verify(local, &cand, tol) {
             return Some(Found { cand, bound });
+        }
+        if let Some(m) = &mut cand.mirror {
+            let full = fit_mirror_angle((0..n).map(|i| (local[i], local[m.perm[i] as usize])));
+            if full != coarse {
+                m.angle = full;
+                if let Some(bound) = verify(local, &cand, tol) {
+                    return Some(Found { cand, bound });
+                }
+            }
         }
         rot_only.perm_r = cand.perm_r;
     }

@@ -96,6 +96,27 @@ fn reversal_perm(n: usize, c: usize) -> Vec<u32> {
         .collect()
 }
 
+/// The angle by which the shift `i ↦ i + dk` turns the ring about the centre, estimated
+/// from every `stride`-th vertex (weighted by |p|·|q|).
+fn shift_angle(local: &[DVec3], dk: usize, stride: usize) -> f64 {
+    let n = local.len();
+    let (mut cr, mut dt) = (0.0, 0.0);
+    for i in (0..n).step_by(stride) {
+        let j = if i + dk >= n { i + dk - n } else { i + dk };
+        let (p, q) = (local[i].truncate(), local[j].truncate());
+        cr += p.perp_dot(q);
+        dt += p.dot(q);
+    }
+    cr.atan2(dt)
+}
+
+/// The shift of the rotation by +2π/k, when the shift `dk` turns by `phi` ≈ 2πm/k (a star
+/// polygon {n/m} winds m times): `dk · m⁻¹ mod n`. `None` unless m is a unit mod k.
+fn generator_shift(phi: f64, k: usize, dk: usize) -> Option<usize> {
+    let m = ((phi * k as f64 / TAU).round() as i64).rem_euclid(k as i64) as usize;
+    group::inv_mod(m, k).map(|inv| (inv * dk) % (k * dk))
+}
+
 /// The group of a single closed ring (`local` = its vertices minus the centroid).
 pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
     let n = local.len();
@@ -116,31 +137,31 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
 
     for k in group::divisors_desc(big_k) {
         let dk = n / k;
-        let gen_shift = if k == 1 {
-            0
-        } else {
-            // Measured angle of the shift dk, snapped to 2πm/k.
-            let (mut cr, mut dt) = (0.0, 0.0);
-            for (p, q) in local.iter().zip(local[dk..].iter().chain(&local[..dk])) {
-                cr += p.truncate().perp_dot(q.truncate());
-                dt += p.truncate().dot(q.truncate());
+        // The generator shift from a sample of the vertices first; if that candidate fails,
+        // from all of them (a poor estimate must not lose a symmetry).
+        let mut tried = None;
+        for stride in [group::sample_stride(n), 1] {
+            let gen_shift = if k == 1 {
+                Some(0)
+            } else {
+                generator_shift(shift_angle(local, dk, stride), k, dk)
+            };
+            let Some(gen_shift) = gen_shift else {
+                continue;
+            };
+            if std::mem::replace(&mut tried, Some(gen_shift)) == Some(gen_shift) {
+                continue;
             }
-            let phi = cr.atan2(dt);
-            let m = ((phi * k as f64 / TAU).round() as i64).rem_euclid(k as i64) as usize;
-            match group::inv_mod(m, k) {
-                Some(inv) => (inv * dk) % n,
-                None => continue,
+            // The mirrors of D_k modulo its rotations: c₀ − j·d for j < dk/d.
+            let mirrors = first_mirror
+                .into_iter()
+                .flat_map(|c0| (0..dk / d).map(move |j| (c0 + n - (j * d) % n) % n))
+                .map(|c| reversal_perm(n, c));
+            let perm_r = shift_perm(n, gen_shift);
+            if let Some(found) = group::verify_rotation_and_mirrors(local, k, perm_r, mirrors, tol)
+            {
+                return found;
             }
-        };
-        // The mirrors of D_k modulo its rotations: c₀ − j·d for j < dk/d.
-        let mirrors = first_mirror
-            .into_iter()
-            .flat_map(|c0| (0..dk / d).map(move |j| (c0 + n - (j * d) % n) % n))
-            .map(|c| reversal_perm(n, c));
-        if let Some(found) =
-            group::verify_rotation_and_mirrors(local, k, shift_perm(n, gen_shift), mirrors, tol)
-        {
-            return found;
         }
     }
     Found::trivial(n)

@@ -1026,3 +1026,44 @@ fn paper_shapes_are_c1_at_the_default_tolerance() {
     }
     assert!(seen >= 10, "{seen}");
 }
+
+/// Large planted groups (n ≥ 8192, so angles are first estimated from a sample of the
+/// points, see `group::sample_stride`): still exactly their group, at the default tolerance
+/// with 6 significant digits, for polygons and point sets, with and without mirrors.
+#[test]
+fn large_planted_groups_are_exact_with_sampled_estimates() {
+    let mut rng = Rng(77);
+    for (case, &k) in [3usize, 8, 13, 40].iter().enumerate() {
+        for mirror in [false, true] {
+            // A star polygon: per sector m vertices (mirrored pairs for D_k), random radii.
+            let m = 10_000 / k + 1;
+            let sector = TAU / k as f64;
+            let mut dom: Vec<(f64, f64)> = (0..m)
+                .map(|i| {
+                    let a = sector * (i as f64 + rng.range(0.2, 0.8)) / m as f64;
+                    (if mirror { a / 2.0 } else { a }, rng.range(1.0, 1.3))
+                })
+                .collect();
+            if mirror {
+                let back: Vec<(f64, f64)> =
+                    dom.iter().rev().map(|&(a, r)| (sector - a, r)).collect();
+                dom.extend(back);
+            }
+            let polar: Vec<(f64, f64)> = (0..k)
+                .flat_map(|j| dom.iter().map(move |&(a, r)| (a + sector * j as f64, r)))
+                .collect();
+            let pts = place(&mut rng, &polar_to_xy(&polar));
+            assert!(pts.len() >= 8192);
+            let r = detect_shape(&Shape::polygon(pts.clone()), &ExactOptions::default()).unwrap();
+            assert_eq!(r.group.name, name(k, mirror), "polygon case {case}");
+            check_operations(&pts, &r);
+            // The same points as a set (the angle order is lost).
+            let mut shuffled = pts.clone();
+            for i in (1..shuffled.len()).rev() {
+                shuffled.swap(i, rng.below(i + 1));
+            }
+            let r = detect_points_2d(&shuffled, &ExactOptions::default()).unwrap();
+            assert_eq!(r.group.name, name(k, mirror), "point set case {case}");
+        }
+    }
+}
