@@ -149,7 +149,7 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
             let Some(gen_shift) = gen_shift else {
                 continue;
             };
-            if std::mem::replace(&mut tried, Some(gen_shift)) == Some(gen_shift) {
+            if tried.replace(gen_shift) == Some(gen_shift) {
                 continue;
             }
             // The mirrors of D_k modulo its rotations: c₀ − j·d for j < dk/d.
