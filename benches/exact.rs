@@ -1,5 +1,7 @@
 //! Exact detection (Wolter–Woo–Volz) scaling: polygons and planar point sets of 10³…10⁶
-//! vertices. Polygons should scale linearly, point sets as n log n.
+//! vertices. Polygons should scale linearly, point sets as n log n. Measured: detection and
+//! verification of the whole group (the listed operations are built on demand, not here).
+//! Results and load conditions: docs/exact.md.
 //!
 //! `cargo bench --bench exact`
 
