@@ -2,7 +2,7 @@
 //! of a change without a whole criterion run (the benches give the reported numbers).
 //!
 //! `cargo run --release --example exact_profile -- [n] [repeats]` (default 10⁶, 9):
-//! prints the minimum and median wall time of `detect_shape` on a regular n-gon and on a
+//! prints the minimum and median wall and CPU time of `detect_shape` on a regular n-gon and on a
 //! D8 star polygon, and of `detect_points_2d` on a D6 point set.
 
 use glam::DVec2;
@@ -59,18 +59,28 @@ fn point_set(n: usize) -> Vec<DVec2> {
     pts
 }
 
-/// Minimum and median of `reps` runs of `f`, in milliseconds.
-fn time(reps: usize, mut f: impl FnMut() -> usize) -> (f64, f64, usize) {
+/// CPU time this thread has run, in ms (Linux `/proc/thread-self/schedstat`), if known:
+/// on a shared machine the wall time mostly measures the other processes.
+fn cpu_ms() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns / 1e6)
+}
+
+/// Minimum and median of `reps` runs of `f`, wall and CPU time in milliseconds.
+fn time(reps: usize, mut f: impl FnMut() -> usize) -> ([f64; 4], usize) {
     let mut out = 0;
-    let mut t: Vec<f64> = (0..reps)
+    let (mut wall, mut cpu): (Vec<f64>, Vec<f64>) = (0..reps)
         .map(|_| {
-            let start = Instant::now();
+            let (start, c0) = (Instant::now(), cpu_ms());
             out = black_box(f());
-            start.elapsed().as_secs_f64() * 1e3
+            let w = start.elapsed().as_secs_f64() * 1e3;
+            (w, cpu_ms().zip(c0).map_or(f64::NAN, |(a, b)| a - b))
         })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    (t[0], t[reps / 2], out)
+        .unzip();
+    wall.sort_by(f64::total_cmp);
+    cpu.sort_by(f64::total_cmp);
+    ([wall[0], wall[reps / 2], cpu[0], cpu[reps / 2]], out)
 }
 
 fn main() {
@@ -100,7 +110,9 @@ fn main() {
         ),
     ];
     for (name, f) in cases {
-        let (min, med, order) = time(reps, f);
-        println!("{name:16} n={n:8}  order {order:8}  min {min:8.2} ms  median {med:8.2} ms");
+        let ([w0, w1, c0, c1], order) = time(reps, f);
+        println!(
+            "{name:16} n={n:8} order {order:8}  wall min {w0:7.2} med {w1:7.2} ms  cpu min {c0:7.2} med {c1:7.2} ms"
+        );
     }
 }
