@@ -13,7 +13,18 @@
 /// The KMP failure function of `pattern`: `fail[i]` is the length of the longest proper
 /// border (prefix that is also a suffix) of `pattern[..=i]`.
 pub fn failure<T>(pattern: &[T], eq: &impl Fn(&T, &T) -> bool) -> Vec<usize> {
-    let mut fail = vec![0usize; pattern.len()];
+    failure_in(pattern, eq, Vec::new())
+}
+
+/// [`failure`], written into `buf` (its allocation reused when large enough).
+pub fn failure_in<T>(
+    pattern: &[T],
+    eq: &impl Fn(&T, &T) -> bool,
+    mut buf: Vec<usize>,
+) -> Vec<usize> {
+    buf.clear();
+    buf.resize(pattern.len(), 0);
+    let mut fail = buf;
     let mut k = 0usize;
     for i in 1..pattern.len() {
         while k > 0 && !eq(&pattern[i], &pattern[k]) {
@@ -45,7 +56,7 @@ pub fn cyclic_matches<T>(s: &[T], t: &[T], eq: impl Fn(&T, &T) -> bool) -> Vec<u
     }
     let fail = failure(t, &eq);
     let mut out = Vec::new();
-    scan(s, t, &fail, &eq, |k| {
+    scan(s.len(), |i| &s[i], t, &fail, &eq, |k| {
         out.push(k);
         true
     });
@@ -69,11 +80,33 @@ pub fn first_cyclic_match<T>(
     fail: &[usize],
     eq: impl Fn(&T, &T) -> bool,
 ) -> Option<usize> {
-    if s.is_empty() || t.len() != s.len() || fail.len() != t.len() {
+    first_cyclic_match_by(s.len(), |i| &s[i], t, fail, eq)
+}
+
+/// [`first_cyclic_match`] with the text `s` given by `s_at(i)` for `i < n`, so that a text
+/// that is a rearrangement of another string (a reversed encoding) need not be stored.
+///
+/// # Examples
+/// ```
+/// use symcore::exact::kmp::{failure, first_cyclic_match_by};
+/// let t = *b"cdab";
+/// let eq = |a: &u8, b: &u8| a == b;
+/// let rev = b"dcba"; // the text "abcd", read backwards from storage
+/// let at = |i: usize| rev[3 - i];
+/// assert_eq!(first_cyclic_match_by(4, at, &t, &failure(&t, &eq), eq), Some(2));
+/// ```
+pub fn first_cyclic_match_by<T, R: std::borrow::Borrow<T>>(
+    n: usize,
+    s_at: impl Fn(usize) -> R,
+    t: &[T],
+    fail: &[usize],
+    eq: impl Fn(&T, &T) -> bool,
+) -> Option<usize> {
+    if n == 0 || t.len() != n || fail.len() != n {
         return None;
     }
     let mut first = None;
-    scan(s, t, fail, &eq, |k| {
+    scan(n, s_at, t, fail, &eq, |k| {
         first = Some(k);
         false
     });
@@ -82,18 +115,19 @@ pub fn first_cyclic_match<T>(
 
 /// Runs the KMP automaton of `t` over the text `s + s[..n − 1]`, calling `found(k)` for
 /// each match at shift `k` until it returns `false`.
-fn scan<T>(
-    s: &[T],
+fn scan<T, R: std::borrow::Borrow<T>>(
+    n: usize,
+    s_at: impl Fn(usize) -> R,
     t: &[T],
     fail: &[usize],
     eq: &impl Fn(&T, &T) -> bool,
     mut found: impl FnMut(usize) -> bool,
 ) {
-    let n = s.len();
     let mut q = 0usize; // matched prefix length of t
     // Text = s[0..n] followed by s[0..n-1]: every rotation appears exactly once.
     for pos in 0..(2 * n - 1) {
-        let c = &s[if pos < n { pos } else { pos - n }];
+        let c = s_at(if pos < n { pos } else { pos - n });
+        let c = c.borrow();
         while q > 0 && !eq(c, &t[q]) {
             q = fail[q - 1];
         }

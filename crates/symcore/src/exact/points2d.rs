@@ -127,8 +127,8 @@ fn analyse_ring(
     let fail = kmp::failure(&labels, &eq);
     let period = kmp::period_from_failure(&fail);
     // Reversed encoding, built by rearranging: R_j = δ_{len−1−j}. S_i = R_{i−c} ⇔ j ↦ c − j.
-    let rev: Vec<u32> = labels.iter().rev().copied().collect();
-    let mirror = kmp::first_cyclic_match(&rev, &labels, &fail, eq).map(|k| {
+    let rev = |j: usize| labels[len - 1 - j];
+    let mirror = kmp::first_cyclic_match_by(len, rev, &labels, &fail, eq).map(|k| {
         let c = (len - k) % len;
         let pairs = (0..len).map(|j| (local[ring[j]], local[ring[(c + len - j) % len]]));
         (c, group::fit_mirror_angle(pairs))

@@ -51,7 +51,9 @@ pub fn pseudo_angle(x: f64, y: f64) -> f64 {
 /// The turning angle enters through its [`pseudo_angle`] (its labelling gap is the angle gap
 /// itself, since the pseudo-angle moves no faster than the angle): cheaper than `atan2`,
 /// and merging slightly more symbols only adds candidates, which are verified.
-pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
+///
+/// Also returns a scratch buffer of `n` words (for the KMP failure table).
+pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize>) {
     let n = local.len();
     let edge = |i: usize| -> DVec2 {
         let j = if i + 1 == n { 0 } else { i + 1 };
@@ -74,10 +76,14 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
     };
     let la = linear_labels(&lengths, 2.0 * tol);
     let aa = circular_labels_with_period(&turns, angle_tol + 2.0 * turn, 4.0);
-    la.iter()
-        .zip(&aa)
-        .map(|(&l, &a)| ((l as u64) << 32) | a as u64)
-        .collect()
+    // Written over the lengths' buffer (same size and alignment: collected in place), and
+    // the turns' buffer handed on for the KMP table: fewer fresh pages, fewer page faults.
+    let s = lengths
+        .into_iter()
+        .zip(la.iter().zip(&aa))
+        .map(|(_, (&l, &a))| ((l as u64) << 32) | a as u64)
+        .collect();
+    (s, turns.into_iter().map(|_| 0usize).collect())
 }
 
 /// `i ↦ (i + shift) mod n` as a permutation.
@@ -120,20 +126,20 @@ fn generator_shift(phi: f64, k: usize, dk: usize) -> Option<usize> {
 /// The group of a single closed ring (`local` = its vertices minus the centroid).
 pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
     let n = local.len();
-    let s = encode(local, tol, angle_tol);
+    let (s, scratch) = encode(local, tol, angle_tol);
     let eq = |a: &u64, b: &u64| a == b;
-    let fail = kmp::failure(&s, &eq);
+    let fail = kmp::failure_in(&s, &eq, scratch);
     let d = kmp::period_from_failure(&fail).max(1);
     let big_k = n / d;
-    let rev: Vec<u64> = (0..n)
-        .map(|j| {
-            let len_label = s[n - 1 - j] >> 32;
-            let ang_label = s[if j == 0 { 0 } else { n - j }] & 0xFFFF_FFFF;
-            (len_label << 32) | ang_label
-        })
-        .collect();
+    // The reversed encoding R_j, read from S by index (not stored).
+    let rev = |j: usize| -> u64 {
+        let len_label = s[n - 1 - j] >> 32;
+        let ang_label = s[if j == 0 { 0 } else { n - j }] & 0xFFFF_FFFF;
+        (len_label << 32) | ang_label
+    };
     // rotate(rev, k) = S ⇔ the reflection i ↦ (n − k) − i. The matches are k₀ + j·d.
-    let first_mirror = kmp::first_cyclic_match(&rev, &s, &fail, eq).map(|k0| (n - k0) % n);
+    let first_mirror =
+        kmp::first_cyclic_match_by(n, rev, &s, &fail, eq).map(|k0| (n - k0) % n);
 
     for k in group::divisors_desc(big_k) {
         let dk = n / k;
