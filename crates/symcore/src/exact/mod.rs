@@ -388,12 +388,13 @@ fn mirror_angle_deg(cand: &group::Candidate, m: usize) -> f64 {
 /// Vertices of a shape checked as [`crate::validate::validate`] would (same errors), without
 /// copying the shape: finite, not too large, enough distinct vertices per ring, non-zero
 /// extent. Returns the vertex mean.
-fn check_shape(shape: &Shape) -> Result<DVec2, Error> {
+fn check_shape(shape: &Shape) -> Result<(DVec2, Extremes), Error> {
     if shape.rings.is_empty() {
         return Err(GeometryError::Empty.into());
     }
     let (mut lo, mut hi) = (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY));
     let (mut sum, mut count) = (DVec2::ZERO, 0usize);
+    let mut ext = Extremes::new();
     for (r, ring) in shape.rings.iter().enumerate() {
         let mut distinct = 0usize;
         let mut last: Option<DVec2> = None;
@@ -418,6 +419,7 @@ fn check_shape(shape: &Shape) -> Result<DVec2, Error> {
             lo = lo.min(p);
             hi = hi.max(p);
             sum += p;
+            ext.note(count + j, p);
         }
         count += ring.points.len();
         // validate drops a closing vertex equal to the first (repeats already merged).
@@ -442,7 +444,7 @@ fn check_shape(shape: &Shape) -> Result<DVec2, Error> {
     if hi - lo == DVec2::ZERO {
         return Err(GeometryError::ZeroExtent.into());
     }
-    Ok(sum / count as f64)
+    Ok((sum / count as f64, ext))
 }
 
 /// Directions along which [`planar_setup`] records the extreme points.
@@ -452,6 +454,35 @@ const EXTREME_DIRS: [DVec2; 4] = [
     DVec2::new(1.0, 1.0),
     DVec2::new(1.0, -1.0),
 ];
+
+/// The indices of the extreme points along [`EXTREME_DIRS`] (both ways), gathered in a pass
+/// that reads the points anyway (the input check), so that centring them is a plain copy.
+/// Extreme in the input's coordinates is extreme after centring too (up to round-off, which
+/// only changes the starting sample of [`enclosing_radius`], not its result).
+#[derive(Clone, Copy)]
+struct Extremes([(f64, usize, f64, usize); 4]);
+
+impl Extremes {
+    fn new() -> Self {
+        Extremes([(f64::INFINITY, 0, f64::NEG_INFINITY, 0); 4])
+    }
+
+    fn note(&mut self, i: usize, p: DVec2) {
+        for (e, d) in self.0.iter_mut().zip(&EXTREME_DIRS) {
+            let v = p.dot(*d);
+            if v < e.0 {
+                (e.0, e.1) = (v, i);
+            }
+            if v > e.2 {
+                (e.2, e.3) = (v, i);
+            }
+        }
+    }
+
+    fn indices(&self) -> impl Iterator<Item = usize> + '_ {
+        self.0.iter().flat_map(|e| [e.1, e.3])
+    }
+}
 
 /// Radius of the minimum enclosing circle, by guess and check: the circle of a few extreme
 /// points (`sample`), grown by the points found outside it, until it contains every point
@@ -650,28 +681,16 @@ fn listing(cand: &group::Candidate, n: usize, opts: &ExactOptions) -> Vec<Elemen
     listed
 }
 
-/// The centred points (z = 0), and the tolerance from their enclosing circle.
-fn planar_setup(points: &[DVec2], mean: DVec2, opts: &ExactOptions) -> (Vec<DVec3>, ToleranceUsed) {
-    let mut ext = [(f64::INFINITY, 0usize, f64::NEG_INFINITY, 0usize); 4];
-    let local: Vec<DVec3> = points
-        .iter()
-        .enumerate()
-        .map(|(i, &p)| {
-            let q = p - mean;
-            for (e, d) in ext.iter_mut().zip(&EXTREME_DIRS) {
-                let v = q.dot(*d);
-                if v < e.0 {
-                    (e.0, e.1) = (v, i);
-                }
-                if v > e.2 {
-                    (e.2, e.3) = (v, i);
-                }
-            }
-            q.extend(0.0)
-        })
-        .collect();
-    let at = |i: usize| local[i].truncate();
-    let sample = ext.iter().flat_map(|e| [at(e.1), at(e.3)]).collect();
+/// The centred points (z = 0), and the tolerance from their enclosing circle (started from
+/// the extreme points `ext`).
+fn planar_setup(
+    points: &[DVec2],
+    mean: DVec2,
+    ext: &Extremes,
+    opts: &ExactOptions,
+) -> (Vec<DVec3>, ToleranceUsed) {
+    let local: Vec<DVec3> = points.iter().map(|&p| (p - mean).extend(0.0)).collect();
+    let sample = ext.indices().map(|i| local[i].truncate()).collect();
     let radius = enclosing_radius(&local, sample);
     let tolerance = ToleranceUsed {
         eps: opts.eps,
@@ -719,10 +738,10 @@ fn planar_frame(mean: DVec2) -> Frame {
 /// ```
 pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, Error> {
     opts.validate()?;
-    let mean = check_shape(shape)?;
+    let (mean, ext) = check_shape(shape)?;
     let (local, tolerance) = match &shape.rings[..] {
-        [ring] => planar_setup(&ring.points, mean, opts),
-        _ => planar_setup(&shape.vertices().collect::<Vec<_>>(), mean, opts),
+        [ring] => planar_setup(&ring.points, mean, &ext, opts),
+        _ => planar_setup(&shape.vertices().collect::<Vec<_>>(), mean, &ext, opts),
     };
     if tolerance.radius.is_nan() || tolerance.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
@@ -770,8 +789,14 @@ pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, E
 pub fn detect_points_2d(points: &[DVec2], opts: &ExactOptions) -> Result<ExactResult, Error> {
     opts.validate()?;
     check_points(points.iter().map(|p| p.as_ref().as_slice()), 3, "point set")?;
-    let mean = points.iter().copied().sum::<DVec2>() / points.len() as f64;
-    let (local, tolerance) = planar_setup(points, mean, opts);
+    let mut ext = Extremes::new();
+    let mut sum = DVec2::ZERO;
+    for (i, &p) in points.iter().enumerate() {
+        sum += p;
+        ext.note(i, p);
+    }
+    let mean = sum / points.len() as f64;
+    let (local, tolerance) = planar_setup(points, mean, &ext, opts);
     if tolerance.radius.is_nan() || tolerance.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
