@@ -83,19 +83,21 @@ fn time(reps: usize, mut f: impl FnMut() -> usize) -> ([f64; 4], usize) {
     ([wall[0], wall[reps / 2], cpu[0], cpu[reps / 2]], out)
 }
 
+/// One timed case: runs the detector once, returns the group order.
+type Case<'a> = Box<dyn Fn() -> usize + 'a>;
+
 fn main() {
     let mut args = std::env::args().skip(1);
-    let n: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1_000_000);
-    let reps: usize = args
+    let n: usize = args
         .next()
         .and_then(|a| a.parse().ok())
-        .unwrap_or(9)
-        .max(1);
+        .unwrap_or(1_000_000);
+    let reps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(9).max(1);
     let opts = ExactOptions::with_eps(1e-9);
     let reg = Shape::polygon(regular(n));
     let sym = Shape::polygon(symmetric(n));
     let pts = point_set(n);
-    let cases: [(&str, Box<dyn Fn() -> usize>); 3] = [
+    let cases: [(&str, Case); 3] = [
         (
             "regular polygon",
             Box::new(|| detect_shape(&reg, &opts).unwrap().group.order),

@@ -56,10 +56,17 @@ pub fn cyclic_matches<T>(s: &[T], t: &[T], eq: impl Fn(&T, &T) -> bool) -> Vec<u
     }
     let fail = failure(t, &eq);
     let mut out = Vec::new();
-    scan(s.len(), |i| &s[i], t, &fail, &eq, |k| {
-        out.push(k);
-        true
-    });
+    scan(
+        s.len(),
+        |i| &s[i],
+        t,
+        &fail,
+        &eq,
+        |k| {
+            out.push(k);
+            true
+        },
+    );
     out
 }
 

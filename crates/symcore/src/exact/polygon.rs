@@ -138,8 +138,7 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
         (len_label << 32) | ang_label
     };
     // rotate(rev, k) = S ⇔ the reflection i ↦ (n − k) − i. The matches are k₀ + j·d.
-    let first_mirror =
-        kmp::first_cyclic_match_by(n, rev, &s, &fail, eq).map(|k0| (n - k0) % n);
+    let first_mirror = kmp::first_cyclic_match_by(n, rev, &s, &fail, eq).map(|k0| (n - k0) % n);
 
     for k in group::divisors_desc(big_k) {
         let dk = n / k;
