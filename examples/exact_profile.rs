@@ -61,6 +61,7 @@ fn point_set(n: usize) -> Vec<DVec2> {
 
 /// CPU time this thread has run, in ms (Linux `/proc/thread-self/schedstat`), if known:
 /// on a shared machine the wall time mostly measures the other processes.
+/// Its resolution is the kernel's (4 ms ticks on some VMs): use it on large inputs.
 fn cpu_ms() -> Option<f64> {
     let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
     let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
