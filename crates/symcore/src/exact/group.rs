@@ -10,16 +10,20 @@
 //! For any element `h` and vertex `j = g(i)` of the orbit, `|h(p_j) − p_{h(j)}| =
 //! |q_g − q_{hg}|` because `hg` is an isometry. So *every* operation maps *every* vertex to
 //! its claimed image within `tol` if and only if, for every orbit, all `q_g` lie within
-//! `tol` of each other. We check the sufficient condition "all `q_g` lie within `tol / 2` of
-//! their mean" in O(|G|) per orbit, O(n) in total, after checking that the permutations
-//! really form a group action (`r` is a bijection with `r^k = id`, `s² = id`, `(rs)² = id`).
+//! `tol` of each other. We check the sufficient condition "the diagonal of the `q_g`'s
+//! axis-aligned bounding box is at most `tol`" (the diagonal bounds every distance between
+//! two of them) in one pass of O(|G|) per orbit, O(n) in total, after checking that the
+//! permutations really form a group action (`r` is a bijection with `r^k = id`, `s² = id`,
+//! `(rs)² = id`). Nothing accumulates: each `q_g` is computed directly from the input
+//! point with the exact angle of `g` (the incremental rotation is re-synchronised with a
+//! fresh `sin_cos` every 256 steps, so its round-off stays ~10⁻¹⁴ of the radius).
 //! Group elements are `r^m` and `r^m ∘ s` (the mirror at angle ψ + πm/k).
 
 use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
 
 /// A mirror: the plane through the z axis containing the direction (cos ψ, sin ψ, 0).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Mirror {
     /// Axis angle ψ in radians.
     pub angle: f64,
@@ -28,7 +32,7 @@ pub struct Mirror {
 }
 
 /// A candidate group: C_k (no mirror) or D_k.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Candidate {
     /// Rotation order.
     pub k: usize,
@@ -54,8 +58,10 @@ pub fn identity(n: usize) -> Vec<u32> {
 }
 
 /// Verifies a candidate (see the module docs). Returns the bound on the residual of every
-/// operation of the group (twice the largest distance of a `q_g` from its orbit mean), or
+/// operation of the group (the largest bounding-box diagonal of an orbit's `q_g`), or
 /// `None` if the permutations are not a group action or the bound exceeds `tol`.
+///
+/// One pass over each orbit, nothing stored: O(n) time, O(n) bits of extra memory.
 pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
     let n = local.len();
     let k = cand.k.max(1);
@@ -81,31 +87,32 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
                 }
             }
             let (s2, c2) = (2.0 * m.angle).sin_cos();
-            Some((s, c2, s2))
+            Some((s.as_slice(), c2, s2))
         }
         None => None,
     };
     let (sd, cd) = (-2.0 * PI / k as f64).sin_cos();
     let mut visited = vec![false; n];
-    let mut qs: Vec<DVec3> = Vec::with_capacity(2 * k);
     let mut bound = 0.0f64;
     for start in 0..n {
         if visited[start] {
             continue;
         }
-        qs.clear();
+        let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
         let mut j = start;
         let (mut c, mut s) = (1.0f64, 0.0f64);
         for m in 0..k {
-            if m % 64 == 0 {
+            if m % 256 == 0 {
                 // Re-synchronise the incremental rotation to keep round-off at 1 ulp-ish.
                 (s, c) = (-2.0 * PI * m as f64 / k as f64).sin_cos();
             }
+            // A point on the axis is its own cycle, walked k times.
             visited[j] = true;
-            qs.push(rot(local[j], c, s));
+            let q = rot(local[j], c, s);
+            (lo, hi) = (lo.min(q), hi.max(q));
             if let Some((sp, c2, s2)) = mirror {
-                let js = sp[j] as usize;
-                qs.push(rot(refl(local[js], c2, s2), c, s));
+                let q = rot(refl(local[sp[j] as usize], c2, s2), c, s);
+                (lo, hi) = (lo.min(q), hi.max(q));
             }
             j = r[j] as usize;
             (c, s) = (c * cd - s * sd, s * cd + c * sd);
@@ -113,14 +120,106 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
         if j != start {
             return None;
         }
-        let mean = qs.iter().copied().sum::<DVec3>() / qs.len() as f64;
-        let far = qs.iter().map(|q| q.distance(mean)).fold(0.0, f64::max);
-        bound = bound.max(2.0 * far);
+        bound = bound.max((hi - lo).length());
         if bound.is_nan() || bound > tol {
             return None;
         }
     }
     Some(bound)
+}
+
+/// The outcome of a search: a verified candidate and its residual bound.
+pub struct Found {
+    /// The verified group.
+    pub cand: Candidate,
+    /// Bound on every operation's residual.
+    pub bound: f64,
+}
+
+impl Found {
+    /// The trivial group C₁ of `n` points (always holds).
+    pub fn trivial(n: usize) -> Self {
+        Found {
+            cand: Candidate {
+                k: 1,
+                perm_r: identity(n),
+                mirror: None,
+            },
+            bound: 0.0,
+        }
+    }
+}
+
+/// Stride of the sample of points from which an angle (a generator's turn, a mirror's
+/// axis) is first estimated: about 4096 points. A poor estimate only fails verification,
+/// after which the estimate from every point is tried.
+pub fn sample_stride(n: usize) -> usize {
+    (n / 4096).max(1)
+}
+
+/// The first verified group among D_k with each mirror permutation of `mirrors` (in order;
+/// the axis is fitted to the pairs, see [`sample_stride`]), else C_k alone; `None` if not even C_k holds.
+///
+/// The first mirror is verified together with the rotation (one verification for a
+/// symmetric input); only when it fails is the rotation checked on its own, so that a
+/// failing rotation does not cost one verification per mirror candidate.
+pub fn verify_rotation_and_mirrors(
+    local: &[DVec3],
+    k: usize,
+    perm_r: Vec<u32>,
+    mirrors: impl Iterator<Item = Vec<u32>>,
+    tol: f64,
+) -> Option<Found> {
+    let n = local.len();
+    let mut rot_only = Candidate {
+        k,
+        perm_r,
+        mirror: None,
+    };
+    let mut rot_bound: Option<f64> = None;
+    for (idx, perm_s) in mirrors.enumerate() {
+        if idx == 1 {
+            rot_bound = Some(verify(local, &rot_only, tol)?);
+        }
+        // The axis from a sample of the pairs first; if that fails, from all of them.
+        let fit = |stride: usize| {
+            fit_mirror_angle(
+                (0..n)
+                    .step_by(stride)
+                    .map(|i| (local[i], local[perm_s[i] as usize])),
+            )
+        };
+        let coarse = fit(sample_stride(n));
+        let mut cand = Candidate {
+            k,
+            perm_r: rot_only.perm_r,
+            mirror: Some(Mirror {
+                angle: coarse,
+                perm: perm_s,
+            }),
+        };
+        if let Some(bound) = verify(local, &cand, tol) {
+            return Some(Found { cand, bound });
+        }
+        if let Some(m) = &mut cand.mirror {
+            let full = fit_mirror_angle((0..n).map(|i| (local[i], local[m.perm[i] as usize])));
+            if full != coarse {
+                m.angle = full;
+                if let Some(bound) = verify(local, &cand, tol) {
+                    return Some(Found { cand, bound });
+                }
+            }
+        }
+        rot_only.perm_r = cand.perm_r;
+    }
+    let bound = match rot_bound {
+        Some(b) => b,
+        None => verify(local, &rot_only, tol)?,
+    };
+    Some(Found {
+        cand: rot_only,
+        bound,
+    })
 }
 
 /// One element of a verified group: `r^m` or `r^m ∘ s`.
@@ -192,18 +291,13 @@ pub fn element_perm(cand: &Candidate, powers: &Powers, e: Element) -> Vec<usize>
 /// The element as a map of local points.
 pub fn element_map(cand: &Candidate, e: Element) -> impl Fn(DVec3) -> DVec3 + use<> {
     let k = cand.k.max(1) as f64;
-    let rot_angle = 2.0 * PI * e.m as f64 / k;
     let mirror_angle = cand.mirror.as_ref().map(|m| m.angle + PI * e.m as f64 / k);
-    move |p| match (e.reflect, mirror_angle) {
-        (true, Some(a)) => {
-            let (s2, c2) = (2.0 * a).sin_cos();
-            refl(p, c2, s2)
-        }
-        _ => {
-            let (s, c) = rot_angle.sin_cos();
-            rot(p, c, s)
-        }
-    }
+    let (s, c) = match (e.reflect, mirror_angle) {
+        (true, Some(a)) => (2.0 * a).sin_cos(),
+        _ => (2.0 * PI * e.m as f64 / k).sin_cos(),
+    };
+    let reflect = e.reflect && mirror_angle.is_some();
+    move |p| if reflect { refl(p, c, s) } else { rot(p, c, s) }
 }
 
 /// Exact residual of one element: `max_i |g(p_i) − p_{perm(i)}|`.

@@ -20,24 +20,54 @@
 //! `angle_tol + 2·asin(2·tol/ℓ_min)` — the most a turning angle can move when its vertices
 //! move by `tol`. Every candidate is then verified geometrically.
 
-use super::group::{self, Candidate, Mirror};
+use super::group::{self, Found};
 use super::kmp;
-use super::labels::{circular_labels, linear_labels};
-use super::points2d::Found;
-use glam::DVec3;
+use super::labels::{circular_labels_with_period, linear_labels};
+use glam::{DVec2, DVec3};
 use std::f64::consts::{PI, TAU};
 
+/// A pseudo-angle of the vector `(x, y)` in `[−2, 2]`: strictly increasing in
+/// `atan2(y, x) ∈ (−π, π]` (±2 ↔ ±π, wrapping with period 4), without a transcendental
+/// function. In each quadrant it is `y/(x + y)` up to sign and offset, whose derivative with
+/// respect to the angle, `1/(cos θ + sin θ)²`, lies in `[1/2, 1]`: angles within `g` radians
+/// have pseudo-angles within `g`, and pseudo-angles within `g` come from angles within `2g`.
+/// `(0, 0)` gives 0 (a zero-length edge turns by nothing).
+pub fn pseudo_angle(x: f64, y: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    if ax + ay == 0.0 {
+        return 0.0;
+    }
+    // Upper half plane: [0, 1] for x ≥ 0, [1, 2] for x < 0.
+    let up = if x >= 0.0 {
+        ay / (ax + ay)
+    } else {
+        1.0 + ax / (ax + ay)
+    };
+    if y < 0.0 { -up } else { up }
+}
+
 /// The symbol labels of a ring of centred points, `(length label << 32) | angle label`.
-pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
+///
+/// The turning angle enters through its [`pseudo_angle`] (its labelling gap is the angle gap
+/// itself, since the pseudo-angle moves no faster than the angle): cheaper than `atan2`,
+/// and merging slightly more symbols only adds candidates, which are verified.
+///
+/// Also returns a scratch buffer of `n` words (for the KMP failure table).
+pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize>) {
     let n = local.len();
-    let edge = |i: usize| (local[(i + 1) % n] - local[i]).truncate();
-    let lengths: Vec<f64> = (0..n).map(|i| edge(i).length()).collect();
-    let turns: Vec<f64> = (0..n)
+    let edge = |i: usize| -> DVec2 {
+        let j = if i + 1 == n { 0 } else { i + 1 };
+        (local[j] - local[i]).truncate()
+    };
+    let mut prev = edge(n - 1);
+    let (lengths, turns): (Vec<f64>, Vec<f64>) = (0..n)
         .map(|i| {
-            let (a, b) = (edge((i + n - 1) % n), edge(i));
-            a.perp_dot(b).atan2(a.dot(b))
+            let e = edge(i);
+            let t = pseudo_angle(prev.dot(e), prev.perp_dot(e));
+            prev = e;
+            (e.length(), t)
         })
-        .collect();
+        .unzip();
     let l_min = lengths.iter().copied().fold(f64::INFINITY, f64::min);
     let turn = if l_min > 2.0 * tol {
         (2.0 * tol / l_min).asin()
@@ -45,90 +75,99 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> Vec<u64> {
         PI
     };
     let la = linear_labels(&lengths, 2.0 * tol);
-    let aa = circular_labels(&turns, angle_tol + 2.0 * turn);
-    la.iter()
-        .zip(&aa)
-        .map(|(&l, &a)| ((l as u64) << 32) | a as u64)
+    let aa = circular_labels_with_period(&turns, angle_tol + 2.0 * turn, 4.0);
+    // Written over the lengths' buffer (same size and alignment: collected in place), and
+    // the turns' buffer handed on for the KMP table: fewer fresh pages, fewer page faults.
+    let s = lengths
+        .into_iter()
+        .zip(la.iter().zip(&aa))
+        .map(|(_, (&l, &a))| ((l as u64) << 32) | a as u64)
+        .collect();
+    (s, turns.into_iter().map(|_| 0usize).collect())
+}
+
+/// `i ↦ (i + shift) mod n` as a permutation.
+fn shift_perm(n: usize, shift: usize) -> Vec<u32> {
+    let shift = shift % n;
+    (shift..n).chain(0..shift).map(|j| j as u32).collect()
+}
+
+/// `i ↦ (c − i) mod n` as a permutation.
+fn reversal_perm(n: usize, c: usize) -> Vec<u32> {
+    let c = c % n;
+    (0..=c)
+        .rev()
+        .chain((c + 1..n).rev())
+        .map(|j| j as u32)
         .collect()
+}
+
+/// The angle by which the shift `i ↦ i + dk` turns the ring about the centre, estimated
+/// from every `stride`-th vertex (weighted by |p|·|q|).
+fn shift_angle(local: &[DVec3], dk: usize, stride: usize) -> f64 {
+    let n = local.len();
+    let (mut cr, mut dt) = (0.0, 0.0);
+    for i in (0..n).step_by(stride) {
+        let j = if i + dk >= n { i + dk - n } else { i + dk };
+        let (p, q) = (local[i].truncate(), local[j].truncate());
+        cr += p.perp_dot(q);
+        dt += p.dot(q);
+    }
+    cr.atan2(dt)
+}
+
+/// The shift of the rotation by +2π/k, when the shift `dk` turns by `phi` ≈ 2πm/k (a star
+/// polygon {n/m} winds m times): `dk · m⁻¹ mod n`. `None` unless m is a unit mod k.
+fn generator_shift(phi: f64, k: usize, dk: usize) -> Option<usize> {
+    let m = ((phi * k as f64 / TAU).round() as i64).rem_euclid(k as i64) as usize;
+    group::inv_mod(m, k).map(|inv| (inv * dk) % (k * dk))
 }
 
 /// The group of a single closed ring (`local` = its vertices minus the centroid).
 pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
     let n = local.len();
-    let s = encode(local, tol, angle_tol);
-    let d = kmp::min_period(&s, |a, b| a == b).max(1);
+    let (s, scratch) = encode(local, tol, angle_tol);
+    let eq = |a: &u64, b: &u64| a == b;
+    let fail = kmp::failure_in(&s, &eq, scratch);
+    let d = kmp::period_from_failure(&fail).max(1);
     let big_k = n / d;
-    let rev: Vec<u64> = (0..n)
-        .map(|j| {
-            let len_label = s[n - 1 - j] >> 32;
-            let ang_label = s[(n - j) % n] & 0xFFFF_FFFF;
-            (len_label << 32) | ang_label
-        })
-        .collect();
-    let mirrors: Vec<usize> = kmp::cyclic_matches(&rev, &s, |a, b| a == b)
-        .into_iter()
-        .map(|k| (n - k) % n)
-        .collect();
+    // The reversed encoding R_j, read from S by index (not stored).
+    let rev = |j: usize| -> u64 {
+        let len_label = s[n - 1 - j] >> 32;
+        let ang_label = s[if j == 0 { 0 } else { n - j }] & 0xFFFF_FFFF;
+        (len_label << 32) | ang_label
+    };
+    // rotate(rev, k) = S ⇔ the reflection i ↦ (n − k) − i. The matches are k₀ + j·d.
+    let first_mirror = kmp::first_cyclic_match_by(n, rev, &s, &fail, eq).map(|k0| (n - k0) % n);
 
     for k in group::divisors_desc(big_k) {
         let dk = n / k;
-        let gen_shift = if k == 1 {
-            0
-        } else {
-            // Measured angle of the shift dk, snapped to 2πm/k.
-            let (mut cr, mut dt) = (0.0, 0.0);
-            for i in 0..n {
-                let (p, q) = (local[i].truncate(), local[(i + dk) % n].truncate());
-                cr += p.perp_dot(q);
-                dt += p.dot(q);
-            }
-            let phi = cr.atan2(dt);
-            let m = ((phi * k as f64 / TAU).round() as i64).rem_euclid(k as i64) as usize;
-            match group::inv_mod(m, k) {
-                Some(inv) => (inv * dk) % n,
-                None => continue,
-            }
-        };
-        let perm_r: Vec<u32> = (0..n).map(|i| ((i + gen_shift) % n) as u32).collect();
-        let rot_only = Candidate {
-            k,
-            perm_r,
-            mirror: None,
-        };
-        let Some(bound) = group::verify(local, &rot_only, tol) else {
-            continue;
-        };
-        let mut seen = vec![false; dk];
-        for &c in &mirrors {
-            if std::mem::replace(&mut seen[c % dk], true) {
+        // The generator shift from a sample of the vertices first; if that candidate fails,
+        // from all of them (a poor estimate must not lose a symmetry).
+        let mut tried = None;
+        for stride in [group::sample_stride(n), 1] {
+            let gen_shift = if k == 1 {
+                Some(0)
+            } else {
+                generator_shift(shift_angle(local, dk, stride), k, dk)
+            };
+            let Some(gen_shift) = gen_shift else {
+                continue;
+            };
+            if tried.replace(gen_shift) == Some(gen_shift) {
                 continue;
             }
-            let perm_s: Vec<u32> = (0..n).map(|i| ((c + n - i) % n) as u32).collect();
-            let psi =
-                group::fit_mirror_angle((0..n).map(|i| (local[i], local[perm_s[i] as usize])));
-            let cand = Candidate {
-                k,
-                perm_r: rot_only.perm_r.clone(),
-                mirror: Some(Mirror {
-                    angle: psi,
-                    perm: perm_s,
-                }),
-            };
-            if let Some(b) = group::verify(local, &cand, tol) {
-                return Found { cand, bound: b };
+            // The mirrors of D_k modulo its rotations: c₀ − j·d for j < dk/d.
+            let mirrors = first_mirror
+                .into_iter()
+                .flat_map(|c0| (0..dk / d).map(move |j| (c0 + n - (j * d) % n) % n))
+                .map(|c| reversal_perm(n, c));
+            let perm_r = shift_perm(n, gen_shift);
+            if let Some(found) = group::verify_rotation_and_mirrors(local, k, perm_r, mirrors, tol)
+            {
+                return found;
             }
         }
-        return Found {
-            cand: rot_only,
-            bound,
-        };
     }
-    Found {
-        cand: Candidate {
-            k: 1,
-            perm_r: group::identity(n),
-            mirror: None,
-        },
-        bound: 0.0,
-    }
+    Found::trivial(n)
 }

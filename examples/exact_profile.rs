@@ -1,0 +1,121 @@
+//! Times the exact detector on the inputs of `benches/exact.rs` at one size: a quick check
+//! of a change without a whole criterion run (the benches give the reported numbers).
+//!
+//! `cargo run --release --example exact_profile -- [n] [repeats]` (default 10⁶, 9):
+//! prints the minimum and median wall and CPU time of `detect_shape` on a regular n-gon and on a
+//! D8 star polygon, and of `detect_points_2d` on a D6 point set.
+
+use glam::DVec2;
+use std::f64::consts::TAU;
+use std::hint::black_box;
+use std::time::Instant;
+use symcore::Shape;
+use symcore::exact::{ExactOptions, detect_points_2d, detect_shape};
+
+/// A regular n-gon (D_n), as in the bench.
+fn regular(n: usize) -> Vec<DVec2> {
+    (0..n)
+        .map(|i| DVec2::from_angle(TAU * i as f64 / n as f64) * 10.0 + DVec2::new(3.0, -2.0))
+        .collect()
+}
+
+/// A D8 star polygon of n vertices, as in the bench.
+fn symmetric(n: usize) -> Vec<DVec2> {
+    let k = 8;
+    let m = (n / (2 * k)).max(1);
+    let sector = TAU / k as f64;
+    let half = sector / 2.0;
+    let dom: Vec<(f64, f64)> = (0..m)
+        .map(|i| {
+            let a = half * (i as f64 + 0.5) / m as f64;
+            (a, 1.0 + 0.3 * ((i * 7919 % 101) as f64 / 101.0))
+        })
+        .collect();
+    let mut ring: Vec<(f64, f64)> = dom.iter().map(|&(a, r)| (half - a, r)).rev().collect();
+    ring.extend(dom.iter().map(|&(a, r)| (half + a, r)));
+    (0..k)
+        .flat_map(|j| {
+            ring.iter()
+                .map(move |&(a, r)| DVec2::from_angle(a + sector * j as f64) * r)
+        })
+        .collect()
+}
+
+/// A D6 point set of rings of 12 points, as in the bench.
+fn point_set(n: usize) -> Vec<DVec2> {
+    let k = 6;
+    let rings = (n / (2 * k)).max(1);
+    let sector = TAU / k as f64;
+    let mut pts = Vec::with_capacity(n);
+    for l in 0..rings {
+        let r = 1.0 + l as f64 / rings as f64;
+        let a = sector * (0.05 + 0.4 * ((l * 7919 % 97) as f64 / 97.0));
+        for j in 0..k {
+            let b = sector * j as f64;
+            pts.push(DVec2::from_angle(b + a) * r);
+            pts.push(DVec2::from_angle(b - a) * r);
+        }
+    }
+    pts
+}
+
+/// CPU time this thread has run, in ms (Linux `/proc/thread-self/schedstat`), if known:
+/// on a shared machine the wall time mostly measures the other processes.
+/// Its resolution is the kernel's (4 ms ticks on some VMs): use it on large inputs.
+fn cpu_ms() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(ns / 1e6)
+}
+
+/// Minimum and median of `reps` runs of `f`, wall and CPU time in milliseconds.
+fn time(reps: usize, mut f: impl FnMut() -> usize) -> ([f64; 4], usize) {
+    let mut out = 0;
+    let (mut wall, mut cpu): (Vec<f64>, Vec<f64>) = (0..reps)
+        .map(|_| {
+            let (start, c0) = (Instant::now(), cpu_ms());
+            out = black_box(f());
+            let w = start.elapsed().as_secs_f64() * 1e3;
+            (w, cpu_ms().zip(c0).map_or(f64::NAN, |(a, b)| a - b))
+        })
+        .unzip();
+    wall.sort_by(f64::total_cmp);
+    cpu.sort_by(f64::total_cmp);
+    ([wall[0], wall[reps / 2], cpu[0], cpu[reps / 2]], out)
+}
+
+/// One timed case: runs the detector once, returns the group order.
+type Case<'a> = Box<dyn Fn() -> usize + 'a>;
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let n: usize = args
+        .next()
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(1_000_000);
+    let reps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(9).max(1);
+    let opts = ExactOptions::with_eps(1e-9);
+    let reg = Shape::polygon(regular(n));
+    let sym = Shape::polygon(symmetric(n));
+    let pts = point_set(n);
+    let cases: [(&str, Case); 3] = [
+        (
+            "regular polygon",
+            Box::new(|| detect_shape(&reg, &opts).unwrap().group.order),
+        ),
+        (
+            "D8 polygon",
+            Box::new(|| detect_shape(&sym, &opts).unwrap().group.order),
+        ),
+        (
+            "D6 point set",
+            Box::new(|| detect_points_2d(&pts, &opts).unwrap().group.order),
+        ),
+    ];
+    for (name, f) in cases {
+        let ([w0, w1, c0, c1], order) = time(reps, f);
+        println!(
+            "{name:16} n={n:8} order {order:8}  wall min {w0:7.2} med {w1:7.2} ms  cpu min {c0:7.2} med {c1:7.2} ms"
+        );
+    }
+}
