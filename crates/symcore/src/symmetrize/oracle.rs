@@ -34,7 +34,8 @@
 //! dual `y_e ≥ 0` with `y_i + y_j ≥ (λ − s'_p)⁺` for every open pair: we start from
 //! `y_e = ½ max_{p∋e} (λ − s'_p)⁺` and tighten by coordinate descent; when that does not
 //! reach the caller's cutoff, an optimal dual of the fractional matching LP replaces it (half
-//! the maximum assignment on the bipartite double cover, [`assignment_max`]). `brute_force`
+//! the maximum assignment on the bipartite double cover, solved on its positive-gain pairs
+//! only by [`assignment_max_sparse`]; [`assignment_max`] is the dense reference). `brute_force`
 //! tests check `bound ≤` the optimum of every completion on small instances
 //! (`tests::bound_is_below_every_completion_by_brute_force`).
 //!
@@ -287,9 +288,9 @@ pub struct Oracle<'a> {
     elist: Vec<usize>,
     /// Scratch union-find over super-vertex ids (`x` roots `r`, `y` roots `n + r`).
     cpar: Vec<u32>,
-    /// Per edge, its index in `elist` (LP dual), and the LP's weight matrix.
+    /// Per edge, its index in `elist` (LP dual), and the LP's double-cover edges.
     eidx: Vec<u32>,
-    wmat: Vec<f64>,
+    wedges: Vec<(usize, usize, f64)>,
     /// Per edge, whether the greedy matching used it.
     gused: Vec<bool>,
     /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
@@ -347,7 +348,7 @@ impl<'a> Oracle<'a> {
             cslot: vec![u32::MAX; 2 * n],
             eidx: vec![0; m],
             gused: vec![false; m],
-            wmat: Vec::new(),
+            wedges: Vec::new(),
         }
     }
 
@@ -647,16 +648,15 @@ impl<'a> Oracle<'a> {
                 continue;
             }
             let n = mem.len();
-            self.wmat.clear();
-            self.wmat.resize(n * n, 0.0);
+            self.wedges.clear();
             for &p in &pairs[k] {
                 let (a, b) = ends(self, p);
                 let (a, b) = (local[a], local[b]);
                 let g = self.gain[p];
-                self.wmat[a * n + b] = self.wmat[a * n + b].max(g);
-                self.wmat[b * n + a] = self.wmat[b * n + a].max(g);
+                self.wedges.push((a, b, g));
+                self.wedges.push((b, a, g));
             }
-            let (_, (u, v)) = assignment_max(n, &self.wmat);
+            let (_, (u, v)) = assignment_max_sparse(n, &self.wedges);
             let mut y: Vec<f64> = (0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)).collect();
             // Exact feasibility: raise one end of any pair the round-off left short.
             for &p in &pairs[k] {
@@ -962,6 +962,176 @@ pub fn assignment_max(n: usize, w: &[f64]) -> (f64, (Vec<f64>, Vec<f64>)) {
     (value, (uu, vv))
 }
 
+/// Maximum-weight matching on a bipartite graph of `n` rows and `n` columns given by its
+/// positive-weight edges `(row, column, weight)` (repeated edges keep the largest weight):
+/// the value and optimal dual potentials `(u, v)`, both `≥ 0`, with `u_i + v_j ≥ w_ij` on
+/// every edge and `Σu + Σv` = the value. With all other entries zero this is the same
+/// optimum as [`assignment_max`] on the dense matrix, and `(u, v)` is also an optimal dual
+/// there (`u, v ≥ 0` covers the zero entries).
+///
+/// Primal-dual shortest augmenting paths: every row in turn is the root of a Dijkstra over
+/// reduced costs `u_i + v_j − w_ij ≥ 0` on the sparse edges only; the search ends at the
+/// nearest free column or at the nearest reached row whose potential would drop to zero
+/// (that row then stays unmatched, as if matched to a private zero-weight column), which
+/// keeps `u ≥ 0` and complementary slackness. `O(n · E log E)`.
+pub fn assignment_max_sparse(
+    n: usize,
+    edges: &[(usize, usize, f64)],
+) -> (f64, (Vec<f64>, Vec<f64>)) {
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+    // Rows' adjacency (CSR by counting; repeats are harmless to the search).
+    let mut start = vec![0usize; n + 2];
+    for e in edges.iter().filter(|e| e.2 > 0.0) {
+        start[e.0 + 2] += 1;
+    }
+    for i in 0..n {
+        start[i + 2] += start[i + 1];
+    }
+    let mut sorted = vec![(0usize, 0usize, 0.0f64); start[n + 1]];
+    for &e in edges.iter().filter(|e| e.2 > 0.0) {
+        sorted[start[e.0 + 1]] = e;
+        start[e.0 + 1] += 1;
+    }
+    let mut u: Vec<f64> = vec![0.0; n];
+    for e in &sorted {
+        u[e.0] = u[e.0].max(e.2);
+    }
+    let mut v = vec![0.0f64; n];
+    const NONE: usize = usize::MAX;
+    let mut row_of = vec![NONE; n]; // column → matched row
+    let mut col_of = vec![NONE; n]; // row → matched column
+    let mut dist = vec![f64::INFINITY; n]; // columns
+    let mut prev = vec![NONE; n]; // column → row it was reached from
+    let mut drow = vec![0.0f64; n];
+    let mut settled: Vec<usize> = Vec::new(); // columns
+    let mut rows: Vec<usize> = Vec::new(); // reached rows
+    let mut touched: Vec<usize> = Vec::new();
+    // Heap items: (distance, kind, index); kind 0 = column, 1 = a row's zero exit.
+    let mut heap: BinaryHeap<Reverse<(Key, u8, usize)>> = BinaryHeap::new();
+    // Tight start: a row takes its best column when that is still free.
+    for i in 0..n {
+        if let Some(&(_, j, _)) = sorted[start[i]..start[i + 1]]
+            .iter()
+            .find(|e| e.2 == u[i] && row_of[e.1] == NONE)
+        {
+            row_of[j] = i;
+            col_of[i] = j;
+        }
+    }
+    for root in 0..n {
+        if u[root] <= 0.0 || col_of[root] != NONE {
+            continue;
+        }
+        heap.clear();
+        settled.clear();
+        rows.clear();
+        touched.clear();
+        // End of the search: (distance, free column) or (distance, row leaving the matching).
+        let mut reach = Some((root, 0.0));
+        let (big_d, end) = loop {
+            if let Some((i, d)) = reach.take() {
+                drow[i] = d;
+                rows.push(i);
+                heap.push(Reverse((Key(d + u[i]), 1u8, i)));
+                for &(_, j, w) in &sorted[start[i]..start[i + 1]] {
+                    let nd = d + (u[i] + v[j] - w).max(0.0);
+                    if nd < dist[j] {
+                        if dist[j] == f64::INFINITY {
+                            touched.push(j);
+                        }
+                        dist[j] = nd;
+                        prev[j] = i;
+                        heap.push(Reverse((Key(nd), 0u8, j)));
+                    }
+                }
+            }
+            // The root's exit stays queued until popped, which ends the search.
+            let Some(Reverse((Key(d), kind, k))) = heap.pop() else {
+                unreachable!("the root's exit is queued");
+            };
+            if kind == 1 {
+                break (d, (1u8, k));
+            }
+            if d > dist[k] {
+                continue;
+            }
+            settled.push(k);
+            match row_of[k] {
+                NONE => break (d, (0u8, k)),
+                i => reach = Some((i, d)),
+            }
+        };
+        // Potentials: reached rows down, settled columns up, by how far short of the end.
+        for &i in &rows {
+            if drow[i] < big_d {
+                u[i] -= big_d - drow[i];
+            }
+        }
+        for &j in &settled {
+            if dist[j] < big_d {
+                v[j] += big_d - dist[j];
+            }
+        }
+        u.iter_mut().for_each(|x| *x = x.max(0.0));
+        // Augment: along `prev` back to the root.
+        let (mut j, mut i) = match end {
+            (0, j) => (j, prev[j]),
+            (_, i) => {
+                let j = col_of[i];
+                col_of[i] = NONE;
+                if j == NONE {
+                    // The root itself leaves: nothing to flip.
+                    (NONE, NONE)
+                } else {
+                    row_of[j] = NONE;
+                    (j, prev[j])
+                }
+            }
+        };
+        while j != NONE {
+            let next = col_of[i];
+            row_of[j] = i;
+            col_of[i] = j;
+            if i == root {
+                break;
+            }
+            j = next;
+            i = prev[j];
+        }
+        for &j in &touched {
+            dist[j] = f64::INFINITY;
+            prev[j] = NONE;
+        }
+    }
+    let mut value = 0.0;
+    for i in 0..n {
+        let j = col_of[i];
+        if j != NONE {
+            value += sorted[start[i]..start[i + 1]]
+                .iter()
+                .filter(|e| e.1 == j)
+                .fold(0.0f64, |m, e| m.max(e.2));
+        }
+    }
+    (value, (u, v))
+}
+
+/// Total order on the non-NaN distances of [`assignment_max_sparse`]'s heap.
+#[derive(Clone, Copy, PartialEq)]
+struct Key(f64);
+impl Eq for Key {}
+impl PartialOrd for Key {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Key {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&o.0)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1032,6 +1202,79 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn sparse_assignment_equals_dense_and_brute_force_with_a_nonnegative_certificate() {
+        let mut checked = 0;
+        for n in 1..=9usize {
+            for seed in 0..40u32 {
+                // Symmetric like the double cover (zero diagonal), random sparsity and ties.
+                let mut w = vec![0.0f64; n * n];
+                let mut edges = Vec::new();
+                for i in 0..n {
+                    for j in i + 1..n {
+                        let x = (((i * 31 + j * 7) as f64 + 1.0) * (seed as f64 + 1.7) * 12.9898)
+                            .sin()
+                            * 43758.5;
+                        let f = x - x.floor();
+                        let keep = 0.25 + 0.5 * ((seed % 4) as f64 / 4.0);
+                        if f < keep {
+                            continue;
+                        }
+                        let g = if seed % 3 == 0 {
+                            (10.0 * f).round()
+                        } else {
+                            100.0 * f
+                        };
+                        w[i * n + j] = g;
+                        w[j * n + i] = g;
+                        edges.push((i, j, g));
+                        edges.push((j, i, g));
+                        if seed % 5 == 0 {
+                            edges.push((i, j, 0.5 * g)); // a weaker repeat is ignored
+                        }
+                    }
+                }
+                let (dense, _) = assignment_max(n, &w);
+                let (value, (u, v)) = assignment_max_sparse(n, &edges);
+                assert!(
+                    (value - dense).abs() < 1e-9,
+                    "n {n} seed {seed}: {value} vs {dense}"
+                );
+                if n <= 7 {
+                    fn perms(k: usize, used: &mut Vec<bool>, n: usize, w: &[f64]) -> f64 {
+                        if k == n {
+                            return 0.0;
+                        }
+                        let mut best = f64::NEG_INFINITY;
+                        for j in 0..n {
+                            if !used[j] {
+                                used[j] = true;
+                                best = best.max(w[k * n + j] + perms(k + 1, used, n, w));
+                                used[j] = false;
+                            }
+                        }
+                        best
+                    }
+                    let brute = perms(0, &mut vec![false; n], n, &w);
+                    assert!((value - brute).abs() < 1e-9);
+                }
+                let dual: f64 = u.iter().sum::<f64>() + v.iter().sum::<f64>();
+                assert!(
+                    (dual - value).abs() < 1e-9,
+                    "n {n} seed {seed}: dual {dual}"
+                );
+                for i in 0..n {
+                    assert!(u[i] >= 0.0 && v[i] >= 0.0);
+                    for j in 0..n {
+                        assert!(u[i] + v[j] >= w[i * n + j] - 1e-9);
+                    }
+                }
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 360);
     }
 
     #[test]
