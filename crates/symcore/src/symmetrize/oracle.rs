@@ -291,6 +291,7 @@ pub struct Oracle<'a> {
     /// Per edge, its index in `elist` (LP dual), and the LP's double-cover edges.
     eidx: Vec<u32>,
     wedges: Vec<(usize, usize, f64)>,
+    lp: SparseAssignment,
     /// Per edge, whether the greedy matching used it.
     gused: Vec<bool>,
     /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
@@ -349,6 +350,7 @@ impl<'a> Oracle<'a> {
             eidx: vec![0; m],
             gused: vec![false; m],
             wedges: Vec::new(),
+            lp: SparseAssignment::default(),
         }
     }
 
@@ -656,7 +658,8 @@ impl<'a> Oracle<'a> {
                 self.wedges.push((a, b, g));
                 self.wedges.push((b, a, g));
             }
-            let (_, (u, v)) = assignment_max_sparse(n, &self.wedges);
+            self.lp.solve(n, &self.wedges);
+            let (u, v) = (&self.lp.u, &self.lp.v);
             let mut y: Vec<f64> = (0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)).collect();
             // Exact feasibility: raise one end of any pair the round-off left short.
             for &p in &pairs[k] {
@@ -978,147 +981,200 @@ pub fn assignment_max_sparse(
     n: usize,
     edges: &[(usize, usize, f64)],
 ) -> (f64, (Vec<f64>, Vec<f64>)) {
-    use std::cmp::Reverse;
-    use std::collections::BinaryHeap;
-    // Rows' adjacency (CSR by counting; repeats are harmless to the search).
-    let mut start = vec![0usize; n + 2];
-    for e in edges.iter().filter(|e| e.2 > 0.0) {
-        start[e.0 + 2] += 1;
-    }
-    for i in 0..n {
-        start[i + 2] += start[i + 1];
-    }
-    let mut sorted = vec![(0usize, 0usize, 0.0f64); start[n + 1]];
-    for &e in edges.iter().filter(|e| e.2 > 0.0) {
-        sorted[start[e.0 + 1]] = e;
-        start[e.0 + 1] += 1;
-    }
-    let mut u: Vec<f64> = vec![0.0; n];
-    for e in &sorted {
-        u[e.0] = u[e.0].max(e.2);
-    }
-    let mut v = vec![0.0f64; n];
-    const NONE: usize = usize::MAX;
-    let mut row_of = vec![NONE; n]; // column → matched row
-    let mut col_of = vec![NONE; n]; // row → matched column
-    let mut dist = vec![f64::INFINITY; n]; // columns
-    let mut prev = vec![NONE; n]; // column → row it was reached from
-    let mut drow = vec![0.0f64; n];
-    let mut settled: Vec<usize> = Vec::new(); // columns
-    let mut rows: Vec<usize> = Vec::new(); // reached rows
-    let mut touched: Vec<usize> = Vec::new();
-    // Heap items: (distance, kind, index); kind 0 = column, 1 = a row's zero exit.
-    let mut heap: BinaryHeap<Reverse<(Key, u8, usize)>> = BinaryHeap::new();
-    // Tight start: a row takes its best column when that is still free.
-    for i in 0..n {
-        if let Some(&(_, j, _)) = sorted[start[i]..start[i + 1]]
-            .iter()
-            .find(|e| e.2 == u[i] && row_of[e.1] == NONE)
-        {
-            row_of[j] = i;
-            col_of[i] = j;
-        }
-    }
-    for root in 0..n {
-        if u[root] <= 0.0 || col_of[root] != NONE {
-            continue;
-        }
+    let mut a = SparseAssignment::default();
+    let value = a.solve(n, edges);
+    (value, (a.u, a.v))
+}
+
+/// Reusable buffers of [`assignment_max_sparse`] (the bound evaluates one LP per node).
+#[derive(Clone, Debug, Default)]
+pub struct SparseAssignment {
+    start: Vec<usize>,
+    sorted: Vec<(usize, usize, f64)>,
+    /// Row potentials of the last [`SparseAssignment::solve`].
+    pub u: Vec<f64>,
+    /// Column potentials of the last [`SparseAssignment::solve`].
+    pub v: Vec<f64>,
+    /// Per column its matched row, per row its matched column (`usize::MAX`: none).
+    row_of: Vec<usize>,
+    col_of: Vec<usize>,
+    /// Per column its search distance and the row it was reached from; per row its distance.
+    dist: Vec<f64>,
+    prev: Vec<usize>,
+    drow: Vec<f64>,
+    /// This search's settled columns, reached rows and columns given a distance.
+    settled: Vec<usize>,
+    rows: Vec<usize>,
+    touched: Vec<usize>,
+    /// Items `(distance, kind, index)`; kind 0 = a column, 1 = a row's zero exit.
+    heap: std::collections::BinaryHeap<std::cmp::Reverse<(Key, u8, usize)>>,
+}
+
+impl SparseAssignment {
+    /// [`assignment_max_sparse`] into these buffers: returns the value; the potentials are
+    /// left in [`SparseAssignment::u`] and [`SparseAssignment::v`].
+    pub fn solve(&mut self, n: usize, edges: &[(usize, usize, f64)]) -> f64 {
+        use std::cmp::Reverse;
+        let SparseAssignment {
+            start,
+            sorted,
+            u,
+            v,
+            row_of,
+            col_of,
+            dist,
+            prev,
+            drow,
+            settled,
+            rows,
+            touched,
+            heap,
+        } = self;
         heap.clear();
-        settled.clear();
-        rows.clear();
-        touched.clear();
-        // End of the search: (distance, free column) or (distance, row leaving the matching).
-        let mut reach = Some((root, 0.0));
-        let (big_d, end) = loop {
-            if let Some((i, d)) = reach.take() {
-                drow[i] = d;
-                rows.push(i);
-                heap.push(Reverse((Key(d + u[i]), 1u8, i)));
-                for &(_, j, w) in &sorted[start[i]..start[i + 1]] {
-                    let nd = d + (u[i] + v[j] - w).max(0.0);
-                    if nd < dist[j] {
-                        if dist[j] == f64::INFINITY {
-                            touched.push(j);
-                        }
-                        dist[j] = nd;
-                        prev[j] = i;
-                        heap.push(Reverse((Key(nd), 0u8, j)));
-                    }
-                }
+        // Rows' adjacency (CSR by counting; repeats are harmless to the search).
+        start.clear();
+        start.resize(n + 2, 0);
+        for e in edges.iter().filter(|e| e.2 > 0.0) {
+            start[e.0 + 2] += 1;
+        }
+        for i in 0..n {
+            start[i + 2] += start[i + 1];
+        }
+        sorted.clear();
+        sorted.resize(start[n + 1], (0, 0, 0.0));
+        for &e in edges.iter().filter(|e| e.2 > 0.0) {
+            sorted[start[e.0 + 1]] = e;
+            start[e.0 + 1] += 1;
+        }
+        u.clear();
+        u.resize(n, 0.0);
+        for e in sorted.iter() {
+            u[e.0] = u[e.0].max(e.2);
+        }
+        v.clear();
+        v.resize(n, 0.0);
+        const NONE: usize = usize::MAX;
+        row_of.clear();
+        row_of.resize(n, NONE);
+        col_of.clear();
+        col_of.resize(n, NONE);
+        dist.clear();
+        dist.resize(n, f64::INFINITY);
+        prev.clear();
+        prev.resize(n, NONE);
+        drow.clear();
+        drow.resize(n, 0.0);
+        // Tight start: a row takes its best column when that is still free.
+        for i in 0..n {
+            if let Some(&(_, j, _)) = sorted[start[i]..start[i + 1]]
+                .iter()
+                .find(|e| e.2 == u[i] && row_of[e.1] == NONE)
+            {
+                row_of[j] = i;
+                col_of[i] = j;
             }
-            // The root's exit stays queued until popped, which ends the search.
-            let Some(Reverse((Key(d), kind, k))) = heap.pop() else {
-                unreachable!("the root's exit is queued");
-            };
-            if kind == 1 {
-                break (d, (1u8, k));
-            }
-            if d > dist[k] {
+        }
+        for root in 0..n {
+            if u[root] <= 0.0 || col_of[root] != NONE {
                 continue;
             }
-            settled.push(k);
-            match row_of[k] {
-                NONE => break (d, (0u8, k)),
-                i => reach = Some((i, d)),
-            }
-        };
-        // Potentials: reached rows down, settled columns up, by how far short of the end.
-        for &i in &rows {
-            if drow[i] < big_d {
-                u[i] -= big_d - drow[i];
-            }
-        }
-        for &j in &settled {
-            if dist[j] < big_d {
-                v[j] += big_d - dist[j];
-            }
-        }
-        u.iter_mut().for_each(|x| *x = x.max(0.0));
-        // Augment: along `prev` back to the root.
-        let (mut j, mut i) = match end {
-            (0, j) => (j, prev[j]),
-            (_, i) => {
-                let j = col_of[i];
-                col_of[i] = NONE;
-                if j == NONE {
-                    // The root itself leaves: nothing to flip.
-                    (NONE, NONE)
-                } else {
-                    row_of[j] = NONE;
-                    (j, prev[j])
+            heap.clear();
+            settled.clear();
+            rows.clear();
+            touched.clear();
+            // End of the search: (distance, free column) or (distance, row leaving the matching).
+            let mut reach = Some((root, 0.0));
+            let (big_d, end) = loop {
+                if let Some((i, d)) = reach.take() {
+                    drow[i] = d;
+                    rows.push(i);
+                    heap.push(Reverse((Key(d + u[i]), 1u8, i)));
+                    for &(_, j, w) in &sorted[start[i]..start[i + 1]] {
+                        let nd = d + (u[i] + v[j] - w).max(0.0);
+                        if nd < dist[j] {
+                            if dist[j] == f64::INFINITY {
+                                touched.push(j);
+                            }
+                            dist[j] = nd;
+                            prev[j] = i;
+                            heap.push(Reverse((Key(nd), 0u8, j)));
+                        }
+                    }
+                }
+                // The root's exit stays queued until popped, which ends the search.
+                let Some(Reverse((Key(d), kind, k))) = heap.pop() else {
+                    unreachable!("the root's exit is queued");
+                };
+                if kind == 1 {
+                    break (d, (1u8, k));
+                }
+                if d > dist[k] {
+                    continue;
+                }
+                settled.push(k);
+                match row_of[k] {
+                    NONE => break (d, (0u8, k)),
+                    i => reach = Some((i, d)),
+                }
+            };
+            // Potentials: reached rows down, settled columns up, by how far short of the end.
+            for &i in rows.iter() {
+                if drow[i] < big_d {
+                    u[i] -= big_d - drow[i];
                 }
             }
-        };
-        while j != NONE {
-            let next = col_of[i];
-            row_of[j] = i;
-            col_of[i] = j;
-            if i == root {
-                break;
+            for &j in settled.iter() {
+                if dist[j] < big_d {
+                    v[j] += big_d - dist[j];
+                }
             }
-            j = next;
-            i = prev[j];
+            u.iter_mut().for_each(|x| *x = x.max(0.0));
+            // Augment: along `prev` back to the root.
+            let (mut j, mut i) = match end {
+                (0, j) => (j, prev[j]),
+                (_, i) => {
+                    let j = col_of[i];
+                    col_of[i] = NONE;
+                    if j == NONE {
+                        // The root itself leaves: nothing to flip.
+                        (NONE, NONE)
+                    } else {
+                        row_of[j] = NONE;
+                        (j, prev[j])
+                    }
+                }
+            };
+            while j != NONE {
+                let next = col_of[i];
+                row_of[j] = i;
+                col_of[i] = j;
+                if i == root {
+                    break;
+                }
+                j = next;
+                i = prev[j];
+            }
+            for &j in touched.iter() {
+                dist[j] = f64::INFINITY;
+                prev[j] = NONE;
+            }
         }
-        for &j in &touched {
-            dist[j] = f64::INFINITY;
-            prev[j] = NONE;
+        let mut value = 0.0;
+        for i in 0..n {
+            let j = col_of[i];
+            if j != NONE {
+                value += sorted[start[i]..start[i + 1]]
+                    .iter()
+                    .filter(|e| e.1 == j)
+                    .fold(0.0f64, |m, e| m.max(e.2));
+            }
         }
+        value
     }
-    let mut value = 0.0;
-    for i in 0..n {
-        let j = col_of[i];
-        if j != NONE {
-            value += sorted[start[i]..start[i + 1]]
-                .iter()
-                .filter(|e| e.1 == j)
-                .fold(0.0f64, |m, e| m.max(e.2));
-        }
-    }
-    (value, (u, v))
 }
 
 /// Total order on the non-NaN distances of [`assignment_max_sparse`]'s heap.
-#[derive(Clone, Copy, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Key(f64);
 impl Eq for Key {}
 impl PartialOrd for Key {
