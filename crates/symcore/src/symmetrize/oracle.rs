@@ -976,7 +976,8 @@ pub fn assignment_max(n: usize, w: &[f64]) -> (f64, (Vec<f64>, Vec<f64>)) {
 /// reduced costs `u_i + v_j − w_ij ≥ 0` on the sparse edges only; the search ends at the
 /// nearest free column or at the nearest reached row whose potential would drop to zero
 /// (that row then stays unmatched, as if matched to a private zero-weight column), which
-/// keeps `u ≥ 0` and complementary slackness. `O(n · E log E)`.
+/// keeps `u ≥ 0` and complementary slackness. `O(n · (E + n²))` (the nearest column by a
+/// linear scan, faster than a heap at the LP's component sizes).
 pub fn assignment_max_sparse(
     n: usize,
     edges: &[(usize, usize, f64)],
@@ -1006,15 +1007,14 @@ pub struct SparseAssignment {
     settled: Vec<usize>,
     rows: Vec<usize>,
     touched: Vec<usize>,
-    /// Items `(distance, kind, index)`; kind 0 = a column, 1 = a row's zero exit.
-    heap: std::collections::BinaryHeap<std::cmp::Reverse<(Key, u8, usize)>>,
+    /// Reached columns not yet settled.
+    frontier: Vec<usize>,
 }
 
 impl SparseAssignment {
     /// [`assignment_max_sparse`] into these buffers: returns the value; the potentials are
     /// left in [`SparseAssignment::u`] and [`SparseAssignment::v`].
     pub fn solve(&mut self, n: usize, edges: &[(usize, usize, f64)]) -> f64 {
-        use std::cmp::Reverse;
         let SparseAssignment {
             start,
             sorted,
@@ -1028,9 +1028,8 @@ impl SparseAssignment {
             settled,
             rows,
             touched,
-            heap,
+            frontier,
         } = self;
-        heap.clear();
         // Rows' adjacency (CSR by counting; repeats are harmless to the search).
         start.clear();
         start.resize(n + 2, 0);
@@ -1078,39 +1077,44 @@ impl SparseAssignment {
             if u[root] <= 0.0 || col_of[root] != NONE {
                 continue;
             }
-            heap.clear();
+            frontier.clear();
             settled.clear();
             rows.clear();
             touched.clear();
             // End of the search: (distance, free column) or (distance, row leaving the matching).
             let mut reach = Some((root, 0.0));
+            let mut exit = (f64::INFINITY, NONE);
             let (big_d, end) = loop {
                 if let Some((i, d)) = reach.take() {
                     drow[i] = d;
                     rows.push(i);
-                    heap.push(Reverse((Key(d + u[i]), 1u8, i)));
+                    if d + u[i] < exit.0 {
+                        exit = (d + u[i], i);
+                    }
                     for &(_, j, w) in &sorted[start[i]..start[i + 1]] {
                         let nd = d + (u[i] + v[j] - w).max(0.0);
                         if nd < dist[j] {
                             if dist[j] == f64::INFINITY {
                                 touched.push(j);
+                                frontier.push(j);
                             }
                             dist[j] = nd;
                             prev[j] = i;
-                            heap.push(Reverse((Key(nd), 0u8, j)));
                         }
                     }
                 }
-                // The root's exit stays queued until popped, which ends the search.
-                let Some(Reverse((Key(d), kind, k))) = heap.pop() else {
-                    unreachable!("the root's exit is queued");
-                };
-                if kind == 1 {
-                    break (d, (1u8, k));
+                // Nearest unsettled column (a linear scan: the LP's components are small).
+                let mut best = (f64::INFINITY, usize::MAX);
+                for (slot, &j) in frontier.iter().enumerate() {
+                    if dist[j] < best.0 {
+                        best = (dist[j], slot);
+                    }
                 }
-                if d > dist[k] {
-                    continue;
+                if best.1 == usize::MAX || exit.0 < best.0 {
+                    // The root's exit is finite, so this ends every search.
+                    break (exit.0, (1u8, exit.1));
                 }
+                let (d, k) = (best.0, frontier.swap_remove(best.1));
                 settled.push(k);
                 match row_of[k] {
                     NONE => break (d, (0u8, k)),
@@ -1170,21 +1174,6 @@ impl SparseAssignment {
             }
         }
         value
-    }
-}
-
-/// Total order on the non-NaN distances of [`assignment_max_sparse`]'s heap.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Key(f64);
-impl Eq for Key {}
-impl PartialOrd for Key {
-    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Key {
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&o.0)
     }
 }
 
