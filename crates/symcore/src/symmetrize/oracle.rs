@@ -292,8 +292,6 @@ pub struct Oracle<'a> {
     eidx: Vec<u32>,
     wedges: Vec<(usize, usize, f64)>,
     lp: SparseAssignment,
-    /// Per edge, whether the greedy matching used it.
-    gused: Vec<bool>,
     /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
     cslot: Vec<u32>,
 }
@@ -348,7 +346,6 @@ impl<'a> Oracle<'a> {
             cpar: (0..2 * n as u32).collect(),
             cslot: vec![u32::MAX; 2 * n],
             eidx: vec![0; m],
-            gused: vec![false; m],
             wedges: Vec::new(),
             lp: SparseAssignment::default(),
         }
@@ -548,10 +545,9 @@ impl<'a> Oracle<'a> {
             }
         }
         let mut relief: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
-        // The LP only matters when it can reach the cutoff: its relief is at least a matching's.
-        if self.value() - relief < cutoff
-            && (cutoff == f64::INFINITY || self.value() - self.greedy_matching(cands) >= cutoff)
-        {
+        // The LP whenever coordinate descent does not reach the cutoff: even when it cannot
+        // prune, its optimal dual sharpens reduced-cost fixing and the groups' reliefs.
+        if self.value() - relief < cutoff {
             relief = relief.min(self.lp_dual(cands));
         }
         // Regret branching: the pair whose gain most exceeds the best alternatives of its two
@@ -678,29 +674,6 @@ impl<'a> Oracle<'a> {
                 total += sum;
             } else {
                 total += old;
-            }
-        }
-        total
-    }
-
-    /// A matching's gain (greedy by gain): the LP's relief is at least this.
-    fn greedy_matching(&mut self, cands: &[usize]) -> f64 {
-        let mut ps: Vec<usize> = cands
-            .iter()
-            .copied()
-            .filter(|&p| self.gain[p] > 0.0)
-            .collect();
-        ps.sort_by(|&a, &b| self.gain[b].total_cmp(&self.gain[a]).then(a.cmp(&b)));
-        for &e in &self.elist {
-            self.gused[e] = false;
-        }
-        let mut total = 0.0;
-        for p in ps {
-            let c = &self.problem.candidates[p];
-            if !self.gused[c.edges[0]] && !self.gused[c.edges[1]] {
-                self.gused[c.edges[0]] = true;
-                self.gused[c.edges[1]] = true;
-                total += self.gain[p];
             }
         }
         total
