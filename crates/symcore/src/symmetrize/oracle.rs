@@ -34,7 +34,8 @@
 //! dual `y_e ≥ 0` with `y_i + y_j ≥ (λ − s'_p)⁺` for every open pair: we start from
 //! `y_e = ½ max_{p∋e} (λ − s'_p)⁺` and tighten by coordinate descent; when that does not
 //! reach the caller's cutoff, an optimal dual of the fractional matching LP replaces it (half
-//! the maximum assignment on the bipartite double cover, [`assignment_max`]). `brute_force`
+//! the maximum assignment on the bipartite double cover, solved on its positive-gain pairs
+//! only by [`assignment_max_sparse`]; [`assignment_max`] is the dense reference). `brute_force`
 //! tests check `bound ≤` the optimum of every completion on small instances
 //! (`tests::bound_is_below_every_completion_by_brute_force`).
 //!
@@ -287,11 +288,10 @@ pub struct Oracle<'a> {
     elist: Vec<usize>,
     /// Scratch union-find over super-vertex ids (`x` roots `r`, `y` roots `n + r`).
     cpar: Vec<u32>,
-    /// Per edge, its index in `elist` (LP dual), and the LP's weight matrix.
+    /// Per edge, its index in `elist` (LP dual), and the LP's double-cover edges.
     eidx: Vec<u32>,
-    wmat: Vec<f64>,
-    /// Per edge, whether the greedy matching used it.
-    gused: Vec<bool>,
+    wedges: Vec<(usize, usize, f64)>,
+    lp: SparseAssignment,
     /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
     cslot: Vec<u32>,
 }
@@ -346,8 +346,8 @@ impl<'a> Oracle<'a> {
             cpar: (0..2 * n as u32).collect(),
             cslot: vec![u32::MAX; 2 * n],
             eidx: vec![0; m],
-            gused: vec![false; m],
-            wmat: Vec::new(),
+            wedges: Vec::new(),
+            lp: SparseAssignment::default(),
         }
     }
 
@@ -545,10 +545,9 @@ impl<'a> Oracle<'a> {
             }
         }
         let mut relief: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
-        // The LP only matters when it can reach the cutoff: its relief is at least a matching's.
-        if self.value() - relief < cutoff
-            && (cutoff == f64::INFINITY || self.value() - self.greedy_matching(cands) >= cutoff)
-        {
+        // The LP whenever coordinate descent does not reach the cutoff: even when it cannot
+        // prune, its optimal dual sharpens reduced-cost fixing and the groups' reliefs.
+        if self.value() - relief < cutoff {
             relief = relief.min(self.lp_dual(cands));
         }
         // Regret branching: the pair whose gain most exceeds the best alternatives of its two
@@ -647,16 +646,16 @@ impl<'a> Oracle<'a> {
                 continue;
             }
             let n = mem.len();
-            self.wmat.clear();
-            self.wmat.resize(n * n, 0.0);
+            self.wedges.clear();
             for &p in &pairs[k] {
                 let (a, b) = ends(self, p);
                 let (a, b) = (local[a], local[b]);
                 let g = self.gain[p];
-                self.wmat[a * n + b] = self.wmat[a * n + b].max(g);
-                self.wmat[b * n + a] = self.wmat[b * n + a].max(g);
+                self.wedges.push((a, b, g));
+                self.wedges.push((b, a, g));
             }
-            let (_, (u, v)) = assignment_max(n, &self.wmat);
+            self.lp.solve(n, &self.wedges);
+            let (u, v) = (&self.lp.u, &self.lp.v);
             let mut y: Vec<f64> = (0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)).collect();
             // Exact feasibility: raise one end of any pair the round-off left short.
             for &p in &pairs[k] {
@@ -675,29 +674,6 @@ impl<'a> Oracle<'a> {
                 total += sum;
             } else {
                 total += old;
-            }
-        }
-        total
-    }
-
-    /// A matching's gain (greedy by gain): the LP's relief is at least this.
-    fn greedy_matching(&mut self, cands: &[usize]) -> f64 {
-        let mut ps: Vec<usize> = cands
-            .iter()
-            .copied()
-            .filter(|&p| self.gain[p] > 0.0)
-            .collect();
-        ps.sort_by(|&a, &b| self.gain[b].total_cmp(&self.gain[a]).then(a.cmp(&b)));
-        for &e in &self.elist {
-            self.gused[e] = false;
-        }
-        let mut total = 0.0;
-        for p in ps {
-            let c = &self.problem.candidates[p];
-            if !self.gused[c.edges[0]] && !self.gused[c.edges[1]] {
-                self.gused[c.edges[0]] = true;
-                self.gused[c.edges[1]] = true;
-                total += self.gain[p];
             }
         }
         total
@@ -962,6 +938,218 @@ pub fn assignment_max(n: usize, w: &[f64]) -> (f64, (Vec<f64>, Vec<f64>)) {
     (value, (uu, vv))
 }
 
+/// Maximum-weight matching on a bipartite graph of `n` rows and `n` columns given by its
+/// positive-weight edges `(row, column, weight)` (repeated edges keep the largest weight):
+/// the value and optimal dual potentials `(u, v)`, both `≥ 0`, with `u_i + v_j ≥ w_ij` on
+/// every edge and `Σu + Σv` = the value. With all other entries zero this is the same
+/// optimum as [`assignment_max`] on the dense matrix, and `(u, v)` is also an optimal dual
+/// there (`u, v ≥ 0` covers the zero entries).
+///
+/// Primal-dual shortest augmenting paths: every row in turn is the root of a Dijkstra over
+/// reduced costs `u_i + v_j − w_ij ≥ 0` on the sparse edges only; the search ends at the
+/// nearest free column or at the nearest reached row whose potential would drop to zero
+/// (that row then stays unmatched, as if matched to a private zero-weight column), which
+/// keeps `u ≥ 0` and complementary slackness. `O(n · (E + n²))` (the nearest column by a
+/// linear scan, faster than a heap at the LP's component sizes).
+pub fn assignment_max_sparse(
+    n: usize,
+    edges: &[(usize, usize, f64)],
+) -> (f64, (Vec<f64>, Vec<f64>)) {
+    let mut a = SparseAssignment::default();
+    let value = a.solve(n, edges);
+    (value, (a.u, a.v))
+}
+
+/// Reusable buffers of [`assignment_max_sparse`] (the bound evaluates one LP per node).
+#[derive(Clone, Debug, Default)]
+pub struct SparseAssignment {
+    start: Vec<usize>,
+    sorted: Vec<(usize, usize, f64)>,
+    /// Row potentials of the last [`SparseAssignment::solve`].
+    pub u: Vec<f64>,
+    /// Column potentials of the last [`SparseAssignment::solve`].
+    pub v: Vec<f64>,
+    /// Per column its matched row, per row its matched column (`usize::MAX`: none).
+    row_of: Vec<usize>,
+    col_of: Vec<usize>,
+    /// Per column its search distance and the row it was reached from; per row its distance.
+    dist: Vec<f64>,
+    prev: Vec<usize>,
+    drow: Vec<f64>,
+    /// This search's settled columns, reached rows and columns given a distance.
+    settled: Vec<usize>,
+    rows: Vec<usize>,
+    touched: Vec<usize>,
+    /// Reached columns not yet settled.
+    frontier: Vec<usize>,
+}
+
+impl SparseAssignment {
+    /// [`assignment_max_sparse`] into these buffers: returns the value; the potentials are
+    /// left in [`SparseAssignment::u`] and [`SparseAssignment::v`].
+    pub fn solve(&mut self, n: usize, edges: &[(usize, usize, f64)]) -> f64 {
+        let SparseAssignment {
+            start,
+            sorted,
+            u,
+            v,
+            row_of,
+            col_of,
+            dist,
+            prev,
+            drow,
+            settled,
+            rows,
+            touched,
+            frontier,
+        } = self;
+        // Rows' adjacency (CSR by counting; repeats are harmless to the search).
+        start.clear();
+        start.resize(n + 2, 0);
+        for e in edges.iter().filter(|e| e.2 > 0.0) {
+            start[e.0 + 2] += 1;
+        }
+        for i in 0..n {
+            start[i + 2] += start[i + 1];
+        }
+        sorted.clear();
+        sorted.resize(start[n + 1], (0, 0, 0.0));
+        for &e in edges.iter().filter(|e| e.2 > 0.0) {
+            sorted[start[e.0 + 1]] = e;
+            start[e.0 + 1] += 1;
+        }
+        u.clear();
+        u.resize(n, 0.0);
+        for e in sorted.iter() {
+            u[e.0] = u[e.0].max(e.2);
+        }
+        v.clear();
+        v.resize(n, 0.0);
+        const NONE: usize = usize::MAX;
+        row_of.clear();
+        row_of.resize(n, NONE);
+        col_of.clear();
+        col_of.resize(n, NONE);
+        dist.clear();
+        dist.resize(n, f64::INFINITY);
+        prev.clear();
+        prev.resize(n, NONE);
+        drow.clear();
+        drow.resize(n, 0.0);
+        // Tight start: a row takes its best column when that is still free.
+        for i in 0..n {
+            if let Some(&(_, j, _)) = sorted[start[i]..start[i + 1]]
+                .iter()
+                .find(|e| e.2 == u[i] && row_of[e.1] == NONE)
+            {
+                row_of[j] = i;
+                col_of[i] = j;
+            }
+        }
+        for root in 0..n {
+            if u[root] <= 0.0 || col_of[root] != NONE {
+                continue;
+            }
+            frontier.clear();
+            settled.clear();
+            rows.clear();
+            touched.clear();
+            // End of the search: (distance, free column) or (distance, row leaving the matching).
+            let mut reach = Some((root, 0.0));
+            let mut exit = (f64::INFINITY, NONE);
+            let (big_d, end) = loop {
+                if let Some((i, d)) = reach.take() {
+                    drow[i] = d;
+                    rows.push(i);
+                    if d + u[i] < exit.0 {
+                        exit = (d + u[i], i);
+                    }
+                    for &(_, j, w) in &sorted[start[i]..start[i + 1]] {
+                        let nd = d + (u[i] + v[j] - w).max(0.0);
+                        if nd < dist[j] {
+                            if dist[j] == f64::INFINITY {
+                                touched.push(j);
+                                frontier.push(j);
+                            }
+                            dist[j] = nd;
+                            prev[j] = i;
+                        }
+                    }
+                }
+                // Nearest unsettled column (a linear scan: the LP's components are small).
+                let mut best = (f64::INFINITY, usize::MAX);
+                for (slot, &j) in frontier.iter().enumerate() {
+                    if dist[j] < best.0 {
+                        best = (dist[j], slot);
+                    }
+                }
+                if best.1 == usize::MAX || exit.0 < best.0 {
+                    // The root's exit is finite, so this ends every search.
+                    break (exit.0, (1u8, exit.1));
+                }
+                let (d, k) = (best.0, frontier.swap_remove(best.1));
+                settled.push(k);
+                match row_of[k] {
+                    NONE => break (d, (0u8, k)),
+                    i => reach = Some((i, d)),
+                }
+            };
+            // Potentials: reached rows down, settled columns up, by how far short of the end.
+            for &i in rows.iter() {
+                if drow[i] < big_d {
+                    u[i] -= big_d - drow[i];
+                }
+            }
+            for &j in settled.iter() {
+                if dist[j] < big_d {
+                    v[j] += big_d - dist[j];
+                }
+            }
+            u.iter_mut().for_each(|x| *x = x.max(0.0));
+            // Augment: along `prev` back to the root.
+            let (mut j, mut i) = match end {
+                (0, j) => (j, prev[j]),
+                (_, i) => {
+                    let j = col_of[i];
+                    col_of[i] = NONE;
+                    if j == NONE {
+                        // The root itself leaves: nothing to flip.
+                        (NONE, NONE)
+                    } else {
+                        row_of[j] = NONE;
+                        (j, prev[j])
+                    }
+                }
+            };
+            while j != NONE {
+                let next = col_of[i];
+                row_of[j] = i;
+                col_of[i] = j;
+                if i == root {
+                    break;
+                }
+                j = next;
+                i = prev[j];
+            }
+            for &j in touched.iter() {
+                dist[j] = f64::INFINITY;
+                prev[j] = NONE;
+            }
+        }
+        let mut value = 0.0;
+        for i in 0..n {
+            let j = col_of[i];
+            if j != NONE {
+                value += sorted[start[i]..start[i + 1]]
+                    .iter()
+                    .filter(|e| e.1 == j)
+                    .fold(0.0f64, |m, e| m.max(e.2));
+            }
+        }
+        value
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -1032,6 +1220,79 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn sparse_assignment_equals_dense_and_brute_force_with_a_nonnegative_certificate() {
+        let mut checked = 0;
+        for n in 1..=9usize {
+            for seed in 0..40u32 {
+                // Symmetric like the double cover (zero diagonal), random sparsity and ties.
+                let mut w = vec![0.0f64; n * n];
+                let mut edges = Vec::new();
+                for i in 0..n {
+                    for j in i + 1..n {
+                        let x = (((i * 31 + j * 7) as f64 + 1.0) * (seed as f64 + 1.7) * 12.9898)
+                            .sin()
+                            * 43758.5;
+                        let f = x - x.floor();
+                        let keep = 0.25 + 0.5 * ((seed % 4) as f64 / 4.0);
+                        if f < keep {
+                            continue;
+                        }
+                        let g = if seed % 3 == 0 {
+                            (10.0 * f).round()
+                        } else {
+                            100.0 * f
+                        };
+                        w[i * n + j] = g;
+                        w[j * n + i] = g;
+                        edges.push((i, j, g));
+                        edges.push((j, i, g));
+                        if seed % 5 == 0 {
+                            edges.push((i, j, 0.5 * g)); // a weaker repeat is ignored
+                        }
+                    }
+                }
+                let (dense, _) = assignment_max(n, &w);
+                let (value, (u, v)) = assignment_max_sparse(n, &edges);
+                assert!(
+                    (value - dense).abs() < 1e-9,
+                    "n {n} seed {seed}: {value} vs {dense}"
+                );
+                if n <= 7 {
+                    fn perms(k: usize, used: &mut Vec<bool>, n: usize, w: &[f64]) -> f64 {
+                        if k == n {
+                            return 0.0;
+                        }
+                        let mut best = f64::NEG_INFINITY;
+                        for j in 0..n {
+                            if !used[j] {
+                                used[j] = true;
+                                best = best.max(w[k * n + j] + perms(k + 1, used, n, w));
+                                used[j] = false;
+                            }
+                        }
+                        best
+                    }
+                    let brute = perms(0, &mut vec![false; n], n, &w);
+                    assert!((value - brute).abs() < 1e-9);
+                }
+                let dual: f64 = u.iter().sum::<f64>() + v.iter().sum::<f64>();
+                assert!(
+                    (dual - value).abs() < 1e-9,
+                    "n {n} seed {seed}: dual {dual}"
+                );
+                for i in 0..n {
+                    assert!(u[i] >= 0.0 && v[i] >= 0.0);
+                    for j in 0..n {
+                        assert!(u[i] + v[j] >= w[i * n + j] - 1e-9);
+                    }
+                }
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 360);
     }
 
     #[test]
