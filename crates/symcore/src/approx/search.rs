@@ -315,6 +315,12 @@ struct Searcher<'a> {
     /// Scratch buffers of [`Searcher::extend`].
     perm_buf: Vec<u32>,
     used_buf: Vec<bool>,
+    /// Per point, its admissible images for the current reference images (built lazily,
+    /// valid when `cand_gen[i] == generation`): they do not depend on the fitted map, so
+    /// the refit rounds and both 2D handednesses share them.
+    cands: Vec<Vec<u32>>,
+    cand_gen: Vec<u32>,
+    generation: u32,
 }
 
 /// Finds every permutation of the frame's points that preserves all pairwise distances
@@ -356,6 +362,9 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         band_ref,
         perm_buf: Vec::new(),
         used_buf: Vec::new(),
+        cands: vec![Vec::new(); m],
+        cand_gen: vec![0; m],
+        generation: 0,
     };
     let mut images = Vec::with_capacity(4);
     s.dfs(&mut images);
@@ -544,6 +553,12 @@ impl Searcher<'_> {
             // fewer than three references nothing sensible can be fitted here.
             Vec::new()
         };
+        // New reference images: every cached candidate list is stale.
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.cand_gen.fill(u32::MAX);
+            self.generation = 1;
+        }
         for q in qs {
             self.try_map(q, images);
         }
@@ -641,21 +656,14 @@ impl Searcher<'_> {
         let mut ok = true;
         {
             for i in 0..m {
-                let l = self.band_ref[i] as usize;
-                let row = self.rows[images[l]].as_deref().unwrap_or(&[]);
+                if self.cand_gen[i] != self.generation {
+                    self.fill_candidates(i, images);
+                }
                 let y = q * self.f.pts[i];
-                let target = self.f.d(i, self.refs[l]);
-                let lo = row.partition_point(|e| e.0 < target - self.tau);
                 let mut best: Option<(f64, u32)> = None;
-                for &(dj, j) in &row[lo..] {
-                    if dj > target + self.tau {
-                        break;
-                    }
+                for &j in &self.cands[i] {
                     let d = self.f.pts[j as usize].distance(y);
-                    if d <= self.match_r
-                        && best.is_none_or(|b| (d, j) < b)
-                        && self.admissible(i, j as usize, images)
-                    {
+                    if d <= self.match_r && best.is_none_or(|b| (d, j) < b) {
                         best = Some((d, j));
                     }
                 }
@@ -680,6 +688,26 @@ impl Searcher<'_> {
         }
         self.perm_buf = perm;
         self.matching(q, images)
+    }
+
+    /// The admissible images of point `i` (in the narrowest reference band's row order).
+    fn fill_candidates(&mut self, i: usize, images: &[usize]) {
+        let l = self.band_ref[i] as usize;
+        let mut out = std::mem::take(&mut self.cands[i]);
+        out.clear();
+        let row = self.rows[images[l]].as_deref().unwrap_or(&[]);
+        let target = self.f.d(i, self.refs[l]);
+        let lo = row.partition_point(|e| e.0 < target - self.tau);
+        for &(dj, j) in &row[lo..] {
+            if dj > target + self.tau {
+                break;
+            }
+            if self.admissible(i, j as usize, images) {
+                out.push(j);
+            }
+        }
+        self.cands[i] = out;
+        self.cand_gen[i] = self.generation;
     }
 
     /// Kuhn's augmenting paths over the admissible candidates within the match radius,
