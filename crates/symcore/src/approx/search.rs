@@ -57,7 +57,13 @@ pub struct Frame {
     pub radius: f64,
     /// The median nearest-neighbour distance (the typical point spacing).
     pub spacing: f64,
+    /// Each point's [`NEAR_K`] nearest neighbours (row-major, fewer when `m ≤ NEAR_K`):
+    /// the pairs a wrong permutation (swapped neighbours) usually breaks first.
+    pub near: Vec<u32>,
 }
+
+/// Nearest neighbours per point checked before the full pair-deviation scan.
+pub const NEAR_K: usize = 4;
 
 impl Frame {
     /// Builds the frame from centred points.
@@ -72,14 +78,20 @@ impl Frame {
             }
         }
         let radius = pts.iter().map(|p| p.length()).fold(0.0, f64::max);
-        let mut nn: Vec<f64> = (0..m)
-            .map(|i| {
-                (0..m)
-                    .filter(|&j| j != i)
-                    .map(|j| dist[i * m + j])
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .collect();
+        let k = NEAR_K.min(m.saturating_sub(1));
+        let mut near = Vec::with_capacity(m * k);
+        let mut nn: Vec<f64> = Vec::with_capacity(m);
+        let mut row: Vec<(f64, u32)> = Vec::with_capacity(m);
+        for i in 0..m {
+            row.clear();
+            row.extend((0..m).filter(|&j| j != i).map(|j| (dist[i * m + j], j as u32)));
+            if k > 0 {
+                row.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                row[..k].sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            }
+            nn.push(row.first().map_or(f64::INFINITY, |e| e.0));
+            near.extend(row[..k].iter().map(|e| e.1));
+        }
         nn.sort_by(f64::total_cmp);
         let spacing = nn
             .get(m / 2)
@@ -92,7 +104,23 @@ impl Frame {
             dist,
             radius,
             spacing,
+            near,
         }
+    }
+
+    /// Whether some point's distance to one of its nearest neighbours changes by more than
+    /// `tau` under `perm`: an O(m) test that rejects most wrong permutations before
+    /// [`Frame::pair_deviation`] (it implies a pair deviation above `tau`).
+    pub fn breaks_near_pairs(&self, perm: &[u32], tau: f64) -> bool {
+        let m = self.pts.len();
+        let k = if m == 0 { 0 } else { self.near.len() / m };
+        (0..m).any(|i| {
+            let pi = perm[i] as usize;
+            self.near[i * k..(i + 1) * k].iter().any(|&j| {
+                let pj = perm[j as usize] as usize;
+                (self.dist[i * m + j as usize] - self.dist[pi * m + pj]).abs() > tau
+            })
+        })
     }
 
     fn d(&self, i: usize, j: usize) -> f64 {
@@ -586,6 +614,10 @@ impl Searcher<'_> {
         }
         let m = self.f.pts.len() as u64;
         if !self.tick(m * m / 16 + 1) {
+            return;
+        }
+        if self.f.breaks_near_pairs(&perm, self.tau) {
+            self.seen.insert(perm);
             return;
         }
         let dev = self.f.pair_deviation(&perm, self.tau);
