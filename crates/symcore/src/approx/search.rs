@@ -84,7 +84,11 @@ impl Frame {
         let mut row: Vec<(f64, u32)> = Vec::with_capacity(m);
         for i in 0..m {
             row.clear();
-            row.extend((0..m).filter(|&j| j != i).map(|j| (dist[i * m + j], j as u32)));
+            row.extend(
+                (0..m)
+                    .filter(|&j| j != i)
+                    .map(|j| (dist[i * m + j], j as u32)),
+            );
             if k > 0 {
                 row.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
                 row[..k].sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
@@ -113,7 +117,7 @@ impl Frame {
     /// [`Frame::pair_deviation`] (it implies a pair deviation above `tau`).
     pub fn breaks_near_pairs(&self, perm: &[u32], tau: f64) -> bool {
         let m = self.pts.len();
-        let k = if m == 0 { 0 } else { self.near.len() / m };
+        let k = self.near.len().checked_div(m).unwrap_or(0);
         (0..m).any(|i| {
             let pi = perm[i] as usize;
             self.near[i * k..(i + 1) * k].iter().any(|&j| {
