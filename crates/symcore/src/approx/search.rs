@@ -57,7 +57,13 @@ pub struct Frame {
     pub radius: f64,
     /// The median nearest-neighbour distance (the typical point spacing).
     pub spacing: f64,
+    /// Each point's [`NEAR_K`] nearest neighbours (row-major, fewer when `m ≤ NEAR_K`):
+    /// the pairs a wrong permutation (swapped neighbours) usually breaks first.
+    pub near: Vec<u32>,
 }
+
+/// Nearest neighbours per point checked before the full pair-deviation scan.
+pub const NEAR_K: usize = 4;
 
 impl Frame {
     /// Builds the frame from centred points.
@@ -72,14 +78,24 @@ impl Frame {
             }
         }
         let radius = pts.iter().map(|p| p.length()).fold(0.0, f64::max);
-        let mut nn: Vec<f64> = (0..m)
-            .map(|i| {
+        let k = NEAR_K.min(m.saturating_sub(1));
+        let mut near = Vec::with_capacity(m * k);
+        let mut nn: Vec<f64> = Vec::with_capacity(m);
+        let mut row: Vec<(f64, u32)> = Vec::with_capacity(m);
+        for i in 0..m {
+            row.clear();
+            row.extend(
                 (0..m)
                     .filter(|&j| j != i)
-                    .map(|j| dist[i * m + j])
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .collect();
+                    .map(|j| (dist[i * m + j], j as u32)),
+            );
+            if k > 0 {
+                row.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+                row[..k].sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            }
+            nn.push(row.first().map_or(f64::INFINITY, |e| e.0));
+            near.extend(row[..k].iter().map(|e| e.1));
+        }
         nn.sort_by(f64::total_cmp);
         let spacing = nn
             .get(m / 2)
@@ -92,7 +108,23 @@ impl Frame {
             dist,
             radius,
             spacing,
+            near,
         }
+    }
+
+    /// Whether some point's distance to one of its nearest neighbours changes by more than
+    /// `tau` under `perm`: an O(m) test that rejects most wrong permutations before
+    /// [`Frame::pair_deviation`] (it implies a pair deviation above `tau`).
+    pub fn breaks_near_pairs(&self, perm: &[u32], tau: f64) -> bool {
+        let m = self.pts.len();
+        let k = self.near.len().checked_div(m).unwrap_or(0);
+        (0..m).any(|i| {
+            let pi = perm[i] as usize;
+            self.near[i * k..(i + 1) * k].iter().any(|&j| {
+                let pj = perm[j as usize] as usize;
+                (self.dist[i * m + j as usize] - self.dist[pi * m + pj]).abs() > tau
+            })
+        })
     }
 
     fn d(&self, i: usize, j: usize) -> f64 {
@@ -315,6 +347,12 @@ struct Searcher<'a> {
     /// Scratch buffers of [`Searcher::extend`].
     perm_buf: Vec<u32>,
     used_buf: Vec<bool>,
+    /// Per point, its admissible images for the current reference images (built lazily,
+    /// valid when `cand_gen[i] == generation`): they do not depend on the fitted map, so
+    /// the refit rounds and both 2D handednesses share them.
+    cands: Vec<Vec<u32>>,
+    cand_gen: Vec<u32>,
+    generation: u32,
 }
 
 /// Finds every permutation of the frame's points that preserves all pairwise distances
@@ -356,6 +394,9 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         band_ref,
         perm_buf: Vec::new(),
         used_buf: Vec::new(),
+        cands: vec![Vec::new(); m],
+        cand_gen: vec![0; m],
+        generation: 0,
     };
     let mut images = Vec::with_capacity(4);
     s.dfs(&mut images);
@@ -544,6 +585,12 @@ impl Searcher<'_> {
             // fewer than three references nothing sensible can be fitted here.
             Vec::new()
         };
+        // New reference images: every cached candidate list is stale.
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.cand_gen.fill(u32::MAX);
+            self.generation = 1;
+        }
         for q in qs {
             self.try_map(q, images);
         }
@@ -571,6 +618,10 @@ impl Searcher<'_> {
         }
         let m = self.f.pts.len() as u64;
         if !self.tick(m * m / 16 + 1) {
+            return;
+        }
+        if self.f.breaks_near_pairs(&perm, self.tau) {
+            self.seen.insert(perm);
             return;
         }
         let dev = self.f.pair_deviation(&perm, self.tau);
@@ -641,21 +692,14 @@ impl Searcher<'_> {
         let mut ok = true;
         {
             for i in 0..m {
-                let l = self.band_ref[i] as usize;
-                let row = self.rows[images[l]].as_deref().unwrap_or(&[]);
+                if self.cand_gen[i] != self.generation {
+                    self.fill_candidates(i, images);
+                }
                 let y = q * self.f.pts[i];
-                let target = self.f.d(i, self.refs[l]);
-                let lo = row.partition_point(|e| e.0 < target - self.tau);
                 let mut best: Option<(f64, u32)> = None;
-                for &(dj, j) in &row[lo..] {
-                    if dj > target + self.tau {
-                        break;
-                    }
+                for &j in &self.cands[i] {
                     let d = self.f.pts[j as usize].distance(y);
-                    if d <= self.match_r
-                        && best.is_none_or(|b| (d, j) < b)
-                        && self.admissible(i, j as usize, images)
-                    {
+                    if d <= self.match_r && best.is_none_or(|b| (d, j) < b) {
                         best = Some((d, j));
                     }
                 }
@@ -680,6 +724,26 @@ impl Searcher<'_> {
         }
         self.perm_buf = perm;
         self.matching(q, images)
+    }
+
+    /// The admissible images of point `i` (in the narrowest reference band's row order).
+    fn fill_candidates(&mut self, i: usize, images: &[usize]) {
+        let l = self.band_ref[i] as usize;
+        let mut out = std::mem::take(&mut self.cands[i]);
+        out.clear();
+        let row = self.rows[images[l]].as_deref().unwrap_or(&[]);
+        let target = self.f.d(i, self.refs[l]);
+        let lo = row.partition_point(|e| e.0 < target - self.tau);
+        for &(dj, j) in &row[lo..] {
+            if dj > target + self.tau {
+                break;
+            }
+            if self.admissible(i, j as usize, images) {
+                out.push(j);
+            }
+        }
+        self.cands[i] = out;
+        self.cand_gen[i] = self.generation;
     }
 
     /// Kuhn's augmenting paths over the admissible candidates within the match radius,
