@@ -28,7 +28,7 @@ pub struct Mirror {
     /// Axis angle ψ in radians.
     pub angle: f64,
     /// Claimed permutation of `s`.
-    pub perm: Vec<u32>,
+    pub perm: Perm,
 }
 
 /// A candidate group: C_k (no mirror) or D_k.
@@ -37,9 +37,94 @@ pub struct Candidate {
     /// Rotation order.
     pub k: usize,
     /// Claimed permutation of the rotation by +2π/k.
-    pub perm_r: Vec<u32>,
+    pub perm_r: Perm,
     /// The mirror, for D_k.
     pub mirror: Option<Mirror>,
+}
+
+/// A vertex permutation: a table, or (for a polygon ring) the index arithmetic of a cyclic
+/// shift `i ↦ (i + shift) mod n` or a reversal `i ↦ (c − i) mod n` — no 4 bytes a vertex.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Perm {
+    /// `i ↦ t[i]`.
+    Table(Vec<u32>),
+    /// `i ↦ (i + shift) mod n`, `shift < n`.
+    Shift {
+        /// Number of points.
+        n: usize,
+        /// The shift.
+        shift: usize,
+    },
+    /// `i ↦ (c − i) mod n`, `c < n`.
+    Reversal {
+        /// Number of points.
+        n: usize,
+        /// The index sum `i + image`.
+        c: usize,
+    },
+}
+
+impl From<Vec<u32>> for Perm {
+    fn from(t: Vec<u32>) -> Self {
+        Perm::Table(t)
+    }
+}
+
+impl Perm {
+    /// `i ↦ (i + shift) mod n`.
+    pub fn shift(n: usize, shift: usize) -> Self {
+        Perm::Shift {
+            n,
+            shift: shift % n.max(1),
+        }
+    }
+
+    /// `i ↦ (c − i) mod n`.
+    pub fn reversal(n: usize, c: usize) -> Self {
+        Perm::Reversal { n, c: c % n.max(1) }
+    }
+
+    /// The number of points it acts on.
+    pub fn len(&self) -> usize {
+        match self {
+            Perm::Table(t) => t.len(),
+            Perm::Shift { n, .. } | Perm::Reversal { n, .. } => *n,
+        }
+    }
+
+    /// Whether it acts on no points.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The image of `i < n` (an arithmetic form maps into `0..n` by construction).
+    #[inline]
+    pub fn get(&self, i: usize) -> usize {
+        match *self {
+            Perm::Table(ref t) => t[i] as usize,
+            Perm::Shift { n, shift } => shift_index(i, shift, n),
+            Perm::Reversal { n, c } => reversal_index(i, c, n),
+        }
+    }
+
+    /// Whether it permutes-or-maps `0..n` into `0..n` (the table form can hold anything).
+    fn in_range(&self, n: usize) -> bool {
+        match self {
+            Perm::Table(t) => t.len() == n && t.iter().all(|&j| (j as usize) < n),
+            Perm::Shift { n: m, shift: x } | Perm::Reversal { n: m, c: x } => *m == n && *x < n,
+        }
+    }
+}
+
+#[inline]
+fn shift_index(i: usize, shift: usize, n: usize) -> usize {
+    let j = i + shift;
+    if j >= n { j - n } else { j }
+}
+
+#[inline]
+fn reversal_index(i: usize, c: usize, n: usize) -> usize {
+    if i <= c { c - i } else { c + n - i }
 }
 
 /// Rotates the xy part by `angle` (cos/sin given).
@@ -65,29 +150,87 @@ pub fn identity(n: usize) -> Vec<u32> {
 pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
     let n = local.len();
     let k = cand.k.max(1);
-    if cand.perm_r.len() != n || cand.perm_r.iter().any(|&j| j as usize >= n) {
+    if !cand.perm_r.in_range(n) {
         return None;
     }
-    let r = &cand.perm_r;
-    let mirror = match &cand.mirror {
-        Some(m) => {
-            if m.perm.len() != n || m.perm.iter().any(|&j| j as usize >= n) {
-                return None;
-            }
-            let s = &m.perm;
+    if let Some(m) = &cand.mirror
+        && !m.perm.in_range(n)
+    {
+        return None;
+    }
+    // One monomorphised walk per pair of forms (the form is matched once, not per vertex).
+    match &cand.perm_r {
+        Perm::Table(t) => verify_r(local, k, |i| t[i] as usize, cand.mirror.as_ref(), tol),
+        &Perm::Shift { shift, .. } => verify_r(
+            local,
+            k,
+            |i| shift_index(i, shift, n),
+            cand.mirror.as_ref(),
+            tol,
+        ),
+        &Perm::Reversal { c, .. } => verify_r(
+            local,
+            k,
+            |i| reversal_index(i, c, n),
+            cand.mirror.as_ref(),
+            tol,
+        ),
+    }
+}
+
+fn verify_r(
+    local: &[DVec3],
+    k: usize,
+    r: impl Fn(usize) -> usize,
+    mirror: Option<&Mirror>,
+    tol: f64,
+) -> Option<f64> {
+    let n = local.len();
+    let Some(m) = mirror else {
+        return verify_walk(local, k, r, None::<(fn(usize) -> usize, f64)>, tol);
+    };
+    match &m.perm {
+        Perm::Table(t) => verify_walk(local, k, r, Some((|i| t[i] as usize, m.angle)), tol),
+        &Perm::Shift { shift, .. } => verify_walk(
+            local,
+            k,
+            r,
+            Some((|i| shift_index(i, shift, n), m.angle)),
+            tol,
+        ),
+        &Perm::Reversal { c, .. } => verify_walk(
+            local,
+            k,
+            r,
+            Some((|i| reversal_index(i, c, n), m.angle)),
+            tol,
+        ),
+    }
+}
+
+/// The checks of [`verify`] on permutations given as functions with images in `0..n`.
+fn verify_walk(
+    local: &[DVec3],
+    k: usize,
+    r: impl Fn(usize) -> usize,
+    mirror: Option<(impl Fn(usize) -> usize, f64)>,
+    tol: f64,
+) -> Option<f64> {
+    let n = local.len();
+    let mirror = match mirror {
+        Some((s, angle)) => {
             for i in 0..n {
-                let si = s[i] as usize;
-                if s[si] as usize != i {
+                let si = s(i);
+                if s(si) != i {
                     return None;
                 }
                 // (r s)² = id  ⇔  s r s = r⁻¹
-                let x = r[s[r[si] as usize] as usize] as usize;
-                if x != i {
+                if r(s(r(si))) != i {
                     return None;
                 }
             }
-            let (s2, c2) = (2.0 * m.angle).sin_cos();
-            Some((s.as_slice(), c2, s2))
+            let (s2, c2) = (2.0 * angle).sin_cos();
+            Some((s, c2, s2))
         }
         None => None,
     };
@@ -110,11 +253,11 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
             visited[j] = true;
             let q = rot(local[j], c, s);
             (lo, hi) = (lo.min(q), hi.max(q));
-            if let Some((sp, c2, s2)) = mirror {
-                let q = rot(refl(local[sp[j] as usize], c2, s2), c, s);
+            if let Some((sp, c2, s2)) = &mirror {
+                let q = rot(refl(local[sp(j)], *c2, *s2), c, s);
                 (lo, hi) = (lo.min(q), hi.max(q));
             }
-            j = r[j] as usize;
+            j = r(j);
             (c, s) = (c * cd - s * sd, s * cd + c * sd);
         }
         if j != start {
@@ -142,7 +285,7 @@ impl Found {
         Found {
             cand: Candidate {
                 k: 1,
-                perm_r: identity(n),
+                perm_r: Perm::shift(n, 0),
                 mirror: None,
             },
             bound: 0.0,
@@ -166,8 +309,8 @@ pub fn sample_stride(n: usize) -> usize {
 pub fn verify_rotation_and_mirrors(
     local: &[DVec3],
     k: usize,
-    perm_r: Vec<u32>,
-    mirrors: impl Iterator<Item = Vec<u32>>,
+    perm_r: Perm,
+    mirrors: impl Iterator<Item = Perm>,
     tol: f64,
 ) -> Option<Found> {
     let n = local.len();
@@ -186,7 +329,7 @@ pub fn verify_rotation_and_mirrors(
             fit_mirror_angle(
                 (0..n)
                     .step_by(stride)
-                    .map(|i| (local[i], local[perm_s[i] as usize])),
+                    .map(|i| (local[i], local[perm_s.get(i)])),
             )
         };
         let coarse = fit(sample_stride(n));
@@ -202,7 +345,7 @@ pub fn verify_rotation_and_mirrors(
             return Some(Found { cand, bound });
         }
         if let Some(m) = &mut cand.mirror {
-            let full = fit_mirror_angle((0..n).map(|i| (local[i], local[m.perm[i] as usize])));
+            let full = fit_mirror_angle((0..n).map(|i| (local[i], local[m.perm.get(i)])));
             if full != coarse {
                 m.angle = full;
                 if let Some(bound) = verify(local, &cand, tol) {
@@ -240,7 +383,7 @@ pub struct Powers {
 
 impl Powers {
     /// Decomposes a permutation (assumed valid, as after [`verify`]).
-    pub fn new(perm: &[u32]) -> Self {
+    pub fn new(perm: &Perm) -> Self {
         let n = perm.len();
         let mut cycle_of = vec![u32::MAX; n];
         let mut pos = vec![0u32; n];
@@ -256,7 +399,7 @@ impl Powers {
                 cycle_of[j] = id;
                 pos[j] = cyc.len() as u32;
                 cyc.push(j as u32);
-                j = perm[j] as usize;
+                j = perm.get(j);
             }
             cycles.push(cyc);
         }
@@ -280,7 +423,7 @@ pub fn element_perm(cand: &Candidate, powers: &Powers, e: Element) -> Vec<usize>
     (0..n)
         .map(|i| {
             let base = match (&cand.mirror, e.reflect) {
-                (Some(m), true) => m.perm[i] as usize,
+                (Some(m), true) => m.perm.get(i),
                 _ => i,
             };
             powers.apply(base, e.m)
@@ -388,34 +531,34 @@ mod tests {
         let s = vec![0, 3, 2, 1]; // mirror in the x axis
         let cand = Candidate {
             k: 4,
-            perm_r: r.clone(),
+            perm_r: r.clone().into(),
             mirror: Some(Mirror {
                 angle: 0.0,
-                perm: s,
+                perm: s.into(),
             }),
         };
         assert!(verify(&pts, &cand, 1e-9).is_some());
         // wrong direction of rotation
         let bad = Candidate {
             k: 4,
-            perm_r: vec![3, 0, 1, 2],
+            perm_r: vec![3, 0, 1, 2].into(),
             mirror: None,
         };
         assert!(verify(&pts, &bad, 1e-9).is_none());
         // not a permutation
         let bad = Candidate {
             k: 4,
-            perm_r: vec![1, 1, 3, 0],
+            perm_r: vec![1, 1, 3, 0].into(),
             mirror: None,
         };
         assert!(verify(&pts, &bad, 1e-9).is_none());
         // mirror at the wrong angle
         let bad = Candidate {
             k: 4,
-            perm_r: r,
+            perm_r: r.into(),
             mirror: Some(Mirror {
                 angle: 0.1,
-                perm: vec![0, 3, 2, 1],
+                perm: vec![0, 3, 2, 1].into(),
             }),
         };
         assert!(verify(&pts, &bad, 1e-3).is_none());
@@ -427,10 +570,10 @@ mod tests {
         pts[1].x += 1e-4;
         let cand = Candidate {
             k: 4,
-            perm_r: vec![1, 2, 3, 0],
+            perm_r: vec![1, 2, 3, 0].into(),
             mirror: Some(Mirror {
                 angle: 0.0,
-                perm: vec![0, 3, 2, 1],
+                perm: vec![0, 3, 2, 1].into(),
             }),
         };
         let bound = verify(&pts, &cand, 1e-2).unwrap();

@@ -240,6 +240,8 @@ pub fn search(
             .filter(|perm_s| extra(perm_s));
         // The axis is refitted on all points: the reference ring's own axis can be far off
         // (a ring of one point near the centre has a poorly defined angle).
+        let mirrors = mirrors.map(group::Perm::Table);
+        let perm_r = group::Perm::Table(perm_r);
         if let Some(found) = group::verify_rotation_and_mirrors(local, k, perm_r, mirrors, tol) {
             return found;
         }

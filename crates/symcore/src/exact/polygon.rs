@@ -20,7 +20,7 @@
 //! `angle_tol + 2·asin(2·tol/ℓ_min)` — the most a turning angle can move when its vertices
 //! move by `tol`. Every candidate is then verified geometrically.
 
-use super::group::{self, Found};
+use super::group::{self, Found, Perm};
 use super::kmp;
 use super::labels::{circular_labels_with_period, linear_labels};
 use glam::{DVec2, DVec3};
@@ -86,22 +86,6 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize
     (s, turns.into_iter().map(|_| 0usize).collect())
 }
 
-/// `i ↦ (i + shift) mod n` as a permutation.
-fn shift_perm(n: usize, shift: usize) -> Vec<u32> {
-    let shift = shift % n;
-    (shift..n).chain(0..shift).map(|j| j as u32).collect()
-}
-
-/// `i ↦ (c − i) mod n` as a permutation.
-fn reversal_perm(n: usize, c: usize) -> Vec<u32> {
-    let c = c % n;
-    (0..=c)
-        .rev()
-        .chain((c + 1..n).rev())
-        .map(|j| j as u32)
-        .collect()
-}
-
 /// The angle by which the shift `i ↦ i + dk` turns the ring about the centre, estimated
 /// from every `stride`-th vertex (weighted by |p|·|q|).
 fn shift_angle(local: &[DVec3], dk: usize, stride: usize) -> f64 {
@@ -161,8 +145,8 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
             let mirrors = first_mirror
                 .into_iter()
                 .flat_map(|c0| (0..dk / d).map(move |j| (c0 + n - (j * d) % n) % n))
-                .map(|c| reversal_perm(n, c));
-            let perm_r = shift_perm(n, gen_shift);
+                .map(|c| Perm::reversal(n, c));
+            let perm_r = Perm::shift(n, gen_shift);
             if let Some(found) = group::verify_rotation_and_mirrors(local, k, perm_r, mirrors, tol)
             {
                 return found;
