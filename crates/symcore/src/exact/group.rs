@@ -160,11 +160,14 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
     }
     // One monomorphised walk per pair of forms (the form is matched once, not per vertex).
     match &cand.perm_r {
-        Perm::Table(t) => verify_r(local, k, |i| t[i] as usize, cand.mirror.as_ref(), tol),
+        Perm::Table(t) => verify_r(local, k, |i| t[i] as usize, None, cand.mirror.as_ref(), tol),
+        // The orbits of i ↦ i + shift are the residues mod gcd(shift, n): one start each,
+        // no visited marks.
         &Perm::Shift { shift, .. } => verify_r(
             local,
             k,
             |i| shift_index(i, shift, n),
+            Some(gcd(shift, n)),
             cand.mirror.as_ref(),
             tol,
         ),
@@ -172,6 +175,7 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
             local,
             k,
             |i| reversal_index(i, c, n),
+            None,
             cand.mirror.as_ref(),
             tol,
         ),
@@ -182,19 +186,21 @@ fn verify_r(
     local: &[DVec3],
     k: usize,
     r: impl Fn(usize) -> usize,
+    starts: Option<usize>,
     mirror: Option<&Mirror>,
     tol: f64,
 ) -> Option<f64> {
     let n = local.len();
     let Some(m) = mirror else {
-        return verify_walk(local, k, r, None::<(fn(usize) -> usize, f64)>, tol);
+        return verify_walk(local, k, r, starts, None::<(fn(usize) -> usize, f64)>, tol);
     };
     match &m.perm {
-        Perm::Table(t) => verify_walk(local, k, r, Some((|i| t[i] as usize, m.angle)), tol),
+        Perm::Table(t) => verify_walk(local, k, r, starts, Some((|i| t[i] as usize, m.angle)), tol),
         &Perm::Shift { shift, .. } => verify_walk(
             local,
             k,
             r,
+            starts,
             Some((|i| shift_index(i, shift, n), m.angle)),
             tol,
         ),
@@ -202,17 +208,20 @@ fn verify_r(
             local,
             k,
             r,
+            starts,
             Some((|i| reversal_index(i, c, n), m.angle)),
             tol,
         ),
     }
 }
 
-/// The checks of [`verify`] on permutations given as functions with images in `0..n`.
+/// The checks of [`verify`] on permutations given as functions with images in `0..n`;
+/// `starts: Some(g)` when `0..g` holds exactly one vertex of each orbit of `r`.
 fn verify_walk(
     local: &[DVec3],
     k: usize,
     r: impl Fn(usize) -> usize,
+    starts: Option<usize>,
     mirror: Option<(impl Fn(usize) -> usize, f64)>,
     tol: f64,
 ) -> Option<f64> {
@@ -235,10 +244,14 @@ fn verify_walk(
         None => None,
     };
     let (sd, cd) = (-2.0 * PI / k as f64).sin_cos();
-    let mut visited = vec![false; n];
+    let mut visited = if starts.is_none() {
+        vec![false; n]
+    } else {
+        Vec::new()
+    };
     let mut bound = 0.0f64;
-    for start in 0..n {
-        if visited[start] {
+    for start in 0..starts.unwrap_or(n) {
+        if starts.is_none() && visited[start] {
             continue;
         }
         let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
@@ -250,7 +263,9 @@ fn verify_walk(
                 (s, c) = (-2.0 * PI * m as f64 / k as f64).sin_cos();
             }
             // A point on the axis is its own cycle, walked k times.
-            visited[j] = true;
+            if starts.is_none() {
+                visited[j] = true;
+            }
             let q = rot(local[j], c, s);
             (lo, hi) = (lo.min(q), hi.max(q));
             if let Some((sp, c2, s2)) = &mirror {
@@ -562,6 +577,43 @@ mod tests {
             }),
         };
         assert!(verify(&pts, &bad, 1e-3).is_none());
+    }
+
+    #[test]
+    fn arithmetic_forms_match_their_tables_and_verify_alike() {
+        for n in 1..12usize {
+            for x in 0..n {
+                let sh = Perm::shift(n, x);
+                let rv = Perm::reversal(n, x);
+                for i in 0..n {
+                    assert_eq!(sh.get(i), (i + x) % n);
+                    assert_eq!(rv.get(i), (x + n - i) % n);
+                }
+            }
+        }
+        let pts = square();
+        let d4 = |r: Perm, s: Perm| Candidate {
+            k: 4,
+            perm_r: r,
+            mirror: Some(Mirror {
+                angle: 0.0,
+                perm: s,
+            }),
+        };
+        let table = d4(vec![1, 2, 3, 0].into(), vec![0, 3, 2, 1].into());
+        let arith = d4(Perm::shift(4, 1), Perm::reversal(4, 0));
+        assert_eq!(verify(&pts, &table, 1e-9), verify(&pts, &arith, 1e-9));
+        assert!(verify(&pts, &arith, 1e-9).is_some());
+        // wrong direction, wrong mirror, wrong size, C2 claimed as a quarter turn
+        assert!(verify(&pts, &d4(Perm::shift(4, 3), Perm::reversal(4, 0)), 1e-9).is_none());
+        assert!(verify(&pts, &d4(Perm::shift(4, 1), Perm::reversal(4, 1)), 1e-9).is_none());
+        assert!(verify(&pts, &d4(Perm::shift(5, 1), Perm::reversal(4, 0)), 1e-9).is_none());
+        let c2 = Candidate {
+            k: 4,
+            perm_r: Perm::shift(4, 2),
+            mirror: None,
+        };
+        assert!(verify(&pts, &c2, 1e-9).is_none());
     }
 
     #[test]
