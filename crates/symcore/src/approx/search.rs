@@ -353,6 +353,11 @@ struct Searcher<'a> {
     cands: Vec<Vec<u32>>,
     cand_gen: Vec<u32>,
     generation: u32,
+    /// The order in which [`Searcher::extend`] visits the points: a point whose image had
+    /// no admissible match moves to the front, so the next wrong frame (which usually fails
+    /// on the same few points) is rejected after one or two candidate lists instead of
+    /// several. Any order gives the same answer; this one only fails sooner.
+    order: Vec<u32>,
 }
 
 /// Finds every permutation of the frame's points that preserves all pairwise distances
@@ -376,6 +381,7 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
             v
         })
         .collect();
+    let order = (0..m as u32).collect();
     let mut s = Searcher {
         f,
         tau,
@@ -397,6 +403,7 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         cands: vec![Vec::new(); m],
         cand_gen: vec![0; m],
         generation: 0,
+        order,
     };
     let mut images = Vec::with_capacity(4);
     s.dfs(&mut images);
@@ -688,10 +695,13 @@ impl Searcher<'_> {
         let mut used = std::mem::take(&mut self.used_buf);
         used.clear();
         used.resize(m, false);
+        perm.resize(m, u32::MAX);
         let mut clash = false;
         let mut ok = true;
+        let mut done = 0u64;
         {
-            for i in 0..m {
+            for o in 0..m {
+                let i = self.order[o] as usize;
                 if self.cand_gen[i] != self.generation {
                     self.fill_candidates(i, images);
                 }
@@ -704,16 +714,18 @@ impl Searcher<'_> {
                     }
                 }
                 let Some((_, j)) = best else {
+                    self.order[..=o].rotate_right(1);
                     ok = false;
                     break;
                 };
-                perm.push(j);
+                perm[i] = j;
+                done += 1;
                 if std::mem::replace(&mut used[j as usize], true) {
                     clash = true;
                 }
             }
         }
-        let work = perm.len() as u64 + 1;
+        let work = done + 1;
         self.used_buf = used;
         if !ok || !self.tick(work) {
             self.perm_buf = perm;
