@@ -11,47 +11,9 @@
 //! With shapes given, only those (and the gear if `gear192` is among them) are run;
 //! `--scaling` runs only the scaling curve (default node limit 1,000,000 per size).
 
-use glam::DVec2;
-use rand::rngs::SmallRng;
-use rand::{Rng, SeedableRng};
 use std::collections::BTreeMap;
-use symcore::Shape;
 use symcore::symmetrize::{AxisMode, Settings, symmetrize};
-
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
-
-fn load(path: &str) -> Shape {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    symcore::formats::obj::read(&text).unwrap()
-}
-
-/// A noisy star-like polygon with `2h` edges, symmetric about an axis at `alpha` radians.
-pub fn planted(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
-    let mut rng = SmallRng::seed_from_u64(seed);
-    let half: Vec<DVec2> = (0..=h)
-        .map(|k| {
-            let phi = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / h as f64;
-            let r = if k == 0 || k == h {
-                1.0
-            } else {
-                rng.random_range(0.6..1.0)
-            };
-            r * DVec2::new(phi.cos(), phi.sin())
-        })
-        .collect();
-    let mut pts = half.clone();
-    pts.extend(half[1..h].iter().rev().map(|p| DVec2::new(-p.x, p.y)));
-    let (s, c) = alpha.sin_cos();
-    Shape::polygon(
-        pts.into_iter()
-            .map(|p| {
-                let q = DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
-                let n = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
-                40.0 * q + noise * n
-            })
-            .collect(),
-    )
-}
+use symmetry::fixtures::{SHARED, load_obj, planted_mirror_polygon};
 
 #[derive(Default)]
 struct Ref {
@@ -105,7 +67,7 @@ fn main() {
         if name == "gear192" {
             continue;
         }
-        let shape = load(&format!("{SHARED}data/paper/{name}.obj"));
+        let shape = load_obj(&format!("{SHARED}data/paper/{name}.obj"));
         // Best of 3 runs per angle to tame the shared machine's noise.
         let mut best: Vec<f64> = vec![f64::INFINITY; 18];
         let mut optimal = true;
@@ -145,7 +107,7 @@ fn main() {
     if explicit && !shapes.iter().any(|s| s == "gear192") {
         return;
     }
-    let gear = load(&format!("{SHARED}anchors/miqp/gear192.obj"));
+    let gear = load_obj(&format!("{SHARED}anchors/miqp/gear192.obj"));
     let s = Settings {
         axis: AxisMode::Angle { angle_deg: 0.0 },
         node_limit: 1_000_000,
@@ -168,7 +130,7 @@ fn scaling(node_limit: u64) {
     println!("\n| edges | candidates | status | gap | nodes | time, ms |");
     println!("|---|---|---|---|---|---|");
     for h in [25, 50, 100, 250, 500] {
-        let shape = planted(h, 7, 0.0, 0.5);
+        let shape = planted_mirror_polygon(h, 7, 0.0, 0.5);
         let s = Settings {
             axis: AxisMode::Angle { angle_deg: 0.0 },
             threads: Some(1),

@@ -11,6 +11,7 @@ use symcore::formats::{Format, read_shape};
 use symcore::symmetrize::{
     AngleResult, Residual, Settings, SolveStatus, SymmetrizeReport, Symmetrized, symmetrize,
 };
+use symmetry::fixtures::{paper_shape, planted_mirror_polygon};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -18,41 +19,6 @@ fn asset(name: &str) -> Shape {
     let path = format!("{ROOT}/assets/{name}");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     read_shape(&text, Format::from_path(&path).unwrap()).unwrap()
-}
-
-fn shared(name: &str) -> Shape {
-    let path = format!("{ROOT}/../shared/data/paper/{name}.obj");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    symcore::formats::obj::read(&text).unwrap()
-}
-
-/// A noisy polygon with `2h` edges, mirror symmetric about the axis at `alpha` (radians)
-/// before the noise.
-fn planted(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
-    let mut rng = SmallRng::seed_from_u64(seed);
-    let half: Vec<DVec2> = (0..=h)
-        .map(|k| {
-            let phi = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / h as f64;
-            let r = if k == 0 || k == h {
-                1.0
-            } else {
-                rng.random_range(0.6..1.0)
-            };
-            r * DVec2::new(phi.cos(), phi.sin())
-        })
-        .collect();
-    let mut pts = half.clone();
-    pts.extend(half[1..h].iter().rev().map(|p| DVec2::new(-p.x, p.y)));
-    let (s, c) = alpha.sin_cos();
-    Shape::polygon(
-        pts.into_iter()
-            .map(|p| {
-                let q = DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
-                let n = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
-                40.0 * q + noise * n
-            })
-            .collect(),
-    )
 }
 
 fn run(shape: &Shape, s: &Settings) -> Symmetrized {
@@ -137,14 +103,14 @@ fn pruning_never_changes_the_answer() {
     .map(|n| (n.to_string(), asset(n)))
     .collect();
     for n in ["bird", "butterfly", "self_intersection"] {
-        shapes.push((format!("paper/{n}"), shared(n)));
+        shapes.push((format!("paper/{n}"), paper_shape(n)));
     }
     let mut rng = SmallRng::seed_from_u64(8);
     for seed in 0..4 {
         let alpha: f64 = rng.random_range(0.0..180.0);
         shapes.push((
             format!("planted {seed} at {alpha:.1}°"),
-            planted(5, 70 + seed, alpha.to_radians(), 2.0),
+            planted_mirror_polygon(5, 70 + seed, alpha.to_radians(), 2.0),
         ));
     }
     let (mut pruned, mut nodes, mut full_nodes) = (0, 0, 0);
@@ -178,7 +144,7 @@ fn pruning_never_changes_the_answer() {
 
 #[test]
 fn paper_mode_and_all_angles_prove_every_angle() {
-    let shape = shared("bird");
+    let shape = paper_shape("bird");
     for s in [
         Settings::paper(),
         Settings {
@@ -206,7 +172,7 @@ fn paper_mode_and_all_angles_prove_every_angle() {
 fn thread_count_does_not_change_the_report() {
     // leaf.txt has an angle whose search the cutoff shapes (it is re-solved without it).
     for shape in [
-        shared("church"),
+        paper_shape("church"),
         asset("leaf.txt"),
         asset("house_facade.geojson"),
     ] {
@@ -288,7 +254,7 @@ fn exactly_symmetric_gear_is_fast_and_a_fixed_point() {
 fn solve_cutoff_prunes_exactly_below_the_optimum() {
     use symcore::symmetrize::hypotheses::{RingLayout, build_problem};
     use symcore::symmetrize::solve::{SolveLimits, solve};
-    let shape = planted(5, 3, 0.2, 2.0);
+    let shape = planted_mirror_polygon(5, 3, 0.2, 2.0);
     let pts: Vec<DVec2> = shape.vertices().collect();
     for angle in [0.2f64, 0.9, 1.6] {
         let (s, c) = angle.sin_cos();

@@ -1,0 +1,54 @@
+//! Shapes shared by the integration tests, benches and examples: the paper's shapes and the
+//! reference gear from `../shared` (read by path, never copied into the project), and
+//! generated noisy mirror-symmetric polygons with a known axis.
+
+use glam::DVec2;
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+use symcore::Shape;
+
+/// The shared read-only data folder (`../shared/` from the workspace root).
+pub const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
+
+/// Reads an OBJ polygon; panics with the path on failure (test and bench support only).
+pub fn load_obj(path: &str) -> Shape {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    symcore::formats::obj::read(&text).unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// One of the symmetrization paper's shapes, `../shared/data/paper/{name}.obj`.
+pub fn paper_shape(name: &str) -> Shape {
+    load_obj(&format!("{SHARED}data/paper/{name}.obj"))
+}
+
+/// A noisy star-like polygon with `2h` edges, mirror symmetric before the noise about the
+/// axis at `alpha` radians (0 = the Y axis, counter-clockwise) through the origin: vertex 0
+/// at the bottom and vertex `h` at the top lie on the axis, edge `k` mirrors edge
+/// `2h − 1 − k`; radius about 40, each coordinate then moved by up to `noise`. The same
+/// `(h, seed, alpha, noise)` always gives the same polygon.
+pub fn planted_mirror_polygon(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
+    let mut rng = SmallRng::seed_from_u64(seed);
+    let half: Vec<DVec2> = (0..=h)
+        .map(|k| {
+            let phi = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / h as f64;
+            let r = if k == 0 || k == h {
+                1.0
+            } else {
+                rng.random_range(0.6..1.0)
+            };
+            r * DVec2::new(phi.cos(), phi.sin())
+        })
+        .collect();
+    let mut pts = half.clone();
+    pts.extend(half[1..h].iter().rev().map(|p| DVec2::new(-p.x, p.y)));
+    let (s, c) = alpha.sin_cos();
+    Shape::polygon(
+        pts.into_iter()
+            .map(|p| {
+                let q = DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
+                let n = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+                40.0 * q + noise * n
+            })
+            .collect(),
+    )
+}
