@@ -52,3 +52,22 @@ pub fn planted_mirror_polygon(h: usize, seed: u64, alpha: f64, noise: f64) -> Sh
             .collect(),
     )
 }
+
+/// Runs the `sym` command line in-process (`args` without the program name) and returns
+/// what it wrote to stdout; a parse failure is a [`symcli::CliError::Usage`].
+pub fn sym(args: &[&str]) -> Result<String, symcli::CliError> {
+    use clap::Parser as _;
+    let cli = symcli::Cli::try_parse_from(std::iter::once("sym").chain(args.iter().copied()))
+        .map_err(|e| symcli::CliError::Usage(e.to_string()))?;
+    let mut out = Vec::new();
+    symcli::run(cli, &mut out)?;
+    Ok(String::from_utf8_lossy(&out).into_owned())
+}
+
+/// A path for a scratch file `name` in a folder of its own per test binary (`tag`) and
+/// process, under the system's temporary directory.
+pub fn scratch_path(tag: &str, name: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("{tag}_{}", std::process::id()));
+    let _ = std::fs::create_dir_all(&dir);
+    dir.join(name).to_string_lossy().into_owned()
+}

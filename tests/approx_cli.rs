@@ -1,23 +1,12 @@
 //! `sym detect --approx` and `sym rectify` end to end: outputs, the JSON envelope, the
 //! picture, exit codes for bad input, and determinism.
 
-use clap::Parser as _;
-use symcli::{Cli, CliError, run};
+use symmetry::fixtures::{scratch_path, sym};
 
 const SETS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/pointsets/");
 
-fn sym(args: &[&str]) -> Result<String, CliError> {
-    let cli = Cli::try_parse_from(std::iter::once("sym").chain(args.iter().copied()))
-        .map_err(|e| CliError::Usage(e.to_string()))?;
-    let mut out = Vec::new();
-    run(cli, &mut out)?;
-    Ok(String::from_utf8_lossy(&out).into_owned())
-}
-
 fn tmp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("approx_cli_{}", std::process::id()));
-    let _ = std::fs::create_dir_all(&dir);
-    dir.join(name).to_string_lossy().into_owned()
+    scratch_path("approx_cli", name)
 }
 
 fn json(args: &[&str]) -> serde_json::Value {

@@ -2,23 +2,13 @@
 //! (envelope, axis convention, per-angle rows, the exact detector's certificate), the
 //! before/after picture, and exit codes for bad options and input.
 
-use clap::Parser as _;
-use symcli::{Cli, CliError, run};
+use symcli::CliError;
+use symmetry::fixtures::{scratch_path, sym};
 
 const ASSETS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/");
 
-fn sym(args: &[&str]) -> Result<String, CliError> {
-    let cli = Cli::try_parse_from(std::iter::once("sym").chain(args.iter().copied()))
-        .map_err(|e| CliError::Usage(e.to_string()))?;
-    let mut out = Vec::new();
-    run(cli, &mut out)?;
-    Ok(String::from_utf8_lossy(&out).into_owned())
-}
-
 fn tmp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("symmetrize_cli_{}", std::process::id()));
-    let _ = std::fs::create_dir_all(&dir);
-    dir.join(name).to_string_lossy().into_owned()
+    scratch_path("symmetrize_cli", name)
 }
 
 #[test]
