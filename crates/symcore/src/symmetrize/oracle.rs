@@ -1183,22 +1183,25 @@ mod tests {
         )
     }
 
+    /// Brute-force maximum assignment value of the dense `n × n` weights `w` (rows `k..n`,
+    /// columns not `used`): the oracle for the assignment solvers.
+    fn perms(k: usize, used: &mut Vec<bool>, n: usize, w: &[f64]) -> f64 {
+        if k == n {
+            return 0.0;
+        }
+        let mut best = f64::NEG_INFINITY;
+        for j in 0..n {
+            if !used[j] {
+                used[j] = true;
+                best = best.max(w[k * n + j] + perms(k + 1, used, n, w));
+                used[j] = false;
+            }
+        }
+        best
+    }
+
     #[test]
     fn assignment_matches_brute_force_and_duals_certify_it() {
-        fn perms(k: usize, used: &mut Vec<bool>, n: usize, w: &[f64]) -> f64 {
-            if k == n {
-                return 0.0;
-            }
-            let mut best = f64::NEG_INFINITY;
-            for j in 0..n {
-                if !used[j] {
-                    used[j] = true;
-                    best = best.max(w[k * n + j] + perms(k + 1, used, n, w));
-                    used[j] = false;
-                }
-            }
-            best
-        }
         for n in 1..=6 {
             for seed in 0..5u32 {
                 let w: Vec<f64> = (0..n * n)
@@ -1261,20 +1264,6 @@ mod tests {
                     "n {n} seed {seed}: {value} vs {dense}"
                 );
                 if n <= 7 {
-                    fn perms(k: usize, used: &mut Vec<bool>, n: usize, w: &[f64]) -> f64 {
-                        if k == n {
-                            return 0.0;
-                        }
-                        let mut best = f64::NEG_INFINITY;
-                        for j in 0..n {
-                            if !used[j] {
-                                used[j] = true;
-                                best = best.max(w[k * n + j] + perms(k + 1, used, n, w));
-                                used[j] = false;
-                            }
-                        }
-                        best
-                    }
                     let brute = perms(0, &mut vec![false; n], n, &w);
                     assert!((value - brute).abs() < 1e-9);
                 }
