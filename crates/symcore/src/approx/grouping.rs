@@ -115,7 +115,8 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
             pairs.push((points[i].distance(points[j]), i as u32, j as u32));
         }
     }
-    pairs.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    // The keys are distinct (each pair once), so the unstable sort gives the same order.
+    pairs.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
     let mut out = Vec::new();
     let first = pairs.first().map_or(f64::INFINITY, |p| p.0);
     let emit_ok = |classes: usize, lo: f64, out: &Vec<Grouping>| {

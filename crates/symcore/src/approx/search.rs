@@ -10,8 +10,8 @@
 //! distances to the centroid and to the reference images match within τ; they lie in a
 //! band of the first reference image's sorted distance row, found by binary search, so no
 //! spatial query is needed), the result must be a bijection (a small augmenting-path
-//! matching over a uniform grid's radius query repairs near ties), `Q` is refitted by least squares on
-//! all points and the match redone until it is stable. The permutation is kept if every
+//! matching over the same admissible images within the match radius repairs near ties), `Q`
+//! is refitted by least squares on all points and the match redone until it is stable. The permutation is kept if every
 //! pairwise distance is preserved within τ.
 //!
 //! One search at the top of a tolerance range finds every permutation any smaller tolerance
@@ -131,18 +131,32 @@ impl Frame {
         self.dist[i * self.pts.len() + j]
     }
 
-    /// `max |d(i,j) − d(π i, π j)|` over all pairs.
+    /// `max |d(i,j) − d(π i, π j)|` over all pairs (stops early once above `stop_above`).
     pub fn pair_deviation(&self, perm: &[u32], stop_above: f64) -> f64 {
         let m = self.pts.len();
         let mut worst: f64 = 0.0;
         for i in 0..m {
             let pi = perm[i] as usize;
-            let row = &self.dist[i * m..(i + 1) * m];
+            let row = &self.dist[i * m + i + 1..(i + 1) * m];
             let prow = &self.dist[pi * m..(pi + 1) * m];
-            for j in i + 1..m {
-                let dev = (row[j] - prow[perm[j] as usize]).abs();
-                worst = worst.max(dev);
+            let pj = &perm[i + 1..];
+            // Four independent running maxima: the max is exact in any order, and one
+            // chain of dependent maxima would be the bottleneck of this O(m²) loop.
+            let mut acc = [0.0f64; 4];
+            let (rc, pc) = (row.chunks_exact(4), pj.chunks_exact(4));
+            let (rr, pr) = (rc.remainder(), pc.remainder());
+            for (r, p) in rc.zip(pc) {
+                for t in 0..4 {
+                    let dev = (r[t] - prow[p[t] as usize]).abs();
+                    if dev > acc[t] {
+                        acc[t] = dev;
+                    }
+                }
             }
+            for (r, &p) in rr.iter().zip(pr) {
+                worst = worst.max((r - prow[p as usize]).abs());
+            }
+            worst = worst.max(acc[0].max(acc[1]).max(acc[2].max(acc[3])));
             if worst > stop_above {
                 return worst;
             }
@@ -175,116 +189,6 @@ pub struct Outcome {
     pub nodes: u64,
     /// Whether it finished.
     pub status: SearchStatus,
-}
-
-/// Radius queries: a dense uniform grid in compressed-row form (cells about one point
-/// spacing, at most [`GRID_CELLS_PER_POINT`] cells per point).
-struct Index {
-    cell: f64,
-    lo: DVec3,
-    dims: [i64; 3],
-    /// `start[c]..start[c + 1]` indexes `items` for cell `c`.
-    start: Vec<u32>,
-    items: Vec<u32>,
-}
-
-/// Upper bound on grid cells per point: sparse sets (points on a sphere) get coarser cells
-/// instead of a mostly empty grid.
-const GRID_CELLS_PER_POINT: f64 = 8.0;
-
-impl Index {
-    fn new(pts: &[DVec3], planar: bool, spacing: f64) -> Self {
-        let lo = pts.iter().copied().fold(DVec3::INFINITY, DVec3::min);
-        let hi = pts.iter().copied().fold(DVec3::NEG_INFINITY, DVec3::max);
-        let ext = (hi - lo).max(DVec3::ZERO);
-        let mut cell = spacing
-            .max(1e-12 * ext.max_element())
-            .max(f64::MIN_POSITIVE);
-        let budget = GRID_CELLS_PER_POINT * pts.len() as f64 + 64.0;
-        let count = |c: f64| {
-            let d = |e: f64| (e / c).floor() + 1.0;
-            d(ext.x) * d(ext.y) * if planar { 1.0 } else { d(ext.z) }
-        };
-        while count(cell) > budget {
-            cell *= 1.25;
-        }
-        let d = |e: f64| (e / cell).floor() as i64 + 1;
-        let dims = [d(ext.x), d(ext.y), if planar { 1 } else { d(ext.z) }];
-        let ncells = (dims[0] * dims[1] * dims[2]) as usize;
-        let cell_of = |p: DVec3| -> usize {
-            let k = |v: f64, l: f64, n: i64| (((v - l) / cell).floor() as i64).clamp(0, n - 1);
-            let (x, y, z) = (
-                k(p.x, lo.x, dims[0]),
-                k(p.y, lo.y, dims[1]),
-                if planar { 0 } else { k(p.z, lo.z, dims[2]) },
-            );
-            ((z * dims[1] + y) * dims[0] + x) as usize
-        };
-        let mut start = vec![0u32; ncells + 1];
-        let cells: Vec<usize> = pts.iter().map(|&p| cell_of(p)).collect();
-        for &c in &cells {
-            start[c + 1] += 1;
-        }
-        for c in 0..ncells {
-            start[c + 1] += start[c];
-        }
-        let mut fill = start.clone();
-        let mut items = vec![0u32; pts.len()];
-        for (i, &c) in cells.iter().enumerate() {
-            items[fill[c] as usize] = i as u32;
-            fill[c] += 1;
-        }
-        Self {
-            cell,
-            lo,
-            dims,
-            start,
-            items,
-        }
-    }
-
-    /// Grid coordinates of `y` (may lie outside the grid).
-    fn key(&self, y: DVec3) -> [i64; 3] {
-        let f = |v: f64, l: f64| ((v - l) / self.cell).floor().clamp(-1e15, 1e15) as i64;
-        [f(y.x, self.lo.x), f(y.y, self.lo.y), f(y.z, self.lo.z)]
-    }
-
-    /// Visits the points of the cells at Chebyshev distance exactly `s` from cell `k`
-    /// (`s = None`: every cell within `reach`).
-    fn visit(&self, k: [i64; 3], s: i64, shell_only: bool, mut f: impl FnMut(u32)) {
-        let rng = |a: usize| (k[a] - s).max(0)..=(k[a] + s).min(self.dims[a] - 1);
-        for z in rng(2) {
-            for y in rng(1) {
-                let row = (z * self.dims[1] + y) * self.dims[0];
-                let on_face = (z - k[2]).abs() == s || (y - k[1]).abs() == s;
-                for x in rng(0) {
-                    if shell_only && !on_face && (x - k[0]).abs() != s {
-                        continue;
-                    }
-                    let c = (row + x) as usize;
-                    for &j in &self.items[self.start[c] as usize..self.start[c + 1] as usize] {
-                        f(j);
-                    }
-                }
-            }
-        }
-    }
-
-    fn reach(&self, r: f64) -> i64 {
-        ((r / self.cell).ceil() as i64).clamp(1, 1 << 20)
-    }
-
-    /// Indices within `r` of `y`, sorted by distance then index.
-    fn within(&self, pts: &[DVec3], y: DVec3, r: f64, out: &mut Vec<(f64, u32)>) {
-        out.clear();
-        self.visit(self.key(y), self.reach(r), false, |j| {
-            let d = pts[j as usize].distance(y);
-            if d <= r {
-                out.push((d, j));
-            }
-        });
-        out.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    }
 }
 
 /// For each point, which reference's distance band (points at its distance from that
@@ -329,7 +233,6 @@ struct Searcher<'a> {
     f: &'a Frame,
     tau: f64,
     match_r: f64,
-    index: Index,
     refs: Vec<usize>,
     bands: Vec<Vec<usize>>,
     /// Rows of the distance matrix sorted by distance, built on first use.
@@ -339,7 +242,6 @@ struct Searcher<'a> {
     status: SearchStatus,
     seen: HashSet<Vec<u32>, BuildHasherDefault<FxHasher>>,
     found: Vec<Found>,
-    buf: Vec<(f64, u32)>,
     /// Distances to the centroid.
     norms: Vec<f64>,
     /// Per point, the reference whose distance band holds the fewest candidates.
@@ -367,7 +269,6 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
     let refs = reference_points(f, tau);
     let band_ref = narrowest_bands(f, &refs, tau);
     let match_r = MATCH_RADIUS_TAUS * tau;
-    let index = Index::new(&f.pts, f.planar, f.spacing);
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
     by_norm.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
     let bands = refs
@@ -386,7 +287,6 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         f,
         tau,
         match_r,
-        index,
         refs,
         bands,
         rows: vec![None; m],
@@ -395,7 +295,6 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         status: SearchStatus::Complete,
         seen: HashSet::default(),
         found: Vec::new(),
-        buf: Vec::new(),
         norms: f.pts.iter().map(|p| p.length()).collect(),
         band_ref,
         perm_buf: Vec::new(),
@@ -735,7 +634,7 @@ impl Searcher<'_> {
             return Some(perm);
         }
         self.perm_buf = perm;
-        self.matching(q, images)
+        self.matching(q)
     }
 
     /// The admissible images of point `i` (in the narrowest reference band's row order).
@@ -759,32 +658,34 @@ impl Searcher<'_> {
     }
 
     /// Kuhn's augmenting paths over the admissible candidates within the match radius,
-    /// nearest first.
-    fn matching(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
+    /// nearest first (ties to the lower index). Called after [`Searcher::extend`] filled
+    /// every point's admissible images for these reference images, so the candidates are
+    /// read from those lists: no spatial query is needed.
+    fn matching(&mut self, q: DMat3) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
         let mut cand: Vec<Vec<u32>> = Vec::with_capacity(m);
+        let mut near: Vec<(f64, u32)> = Vec::new();
         for i in 0..m {
             let y = q * self.f.pts[i];
-            self.index
-                .within(&self.f.pts, y, self.match_r, &mut self.buf);
-            let c: Vec<u32> = self
-                .buf
-                .iter()
-                .map(|e| e.1)
-                .filter(|&k| self.admissible(i, k as usize, images))
-                .collect();
-            if c.is_empty() {
+            near.clear();
+            near.extend(self.cands[i].iter().filter_map(|&j| {
+                let d = self.f.pts[j as usize].distance(y);
+                (d <= self.match_r).then_some((d, j))
+            }));
+            if near.is_empty() {
                 return None;
             }
-            cand.push(c);
+            near.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            cand.push(near.iter().map(|e| e.1).collect());
         }
         let work: u64 = cand.iter().map(|c| c.len() as u64).sum();
         if !self.tick(work) {
             return None;
         }
         let mut owner = vec![u32::MAX; m];
+        let mut visited = vec![false; m];
         for i in 0..m {
-            let mut visited = vec![false; m];
+            visited.fill(false);
             if !augment(i, &cand, &mut owner, &mut visited) {
                 return None;
             }
