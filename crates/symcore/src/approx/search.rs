@@ -220,6 +220,68 @@ fn narrowest_bands(f: &Frame, refs: &[usize], tau: f64) -> Vec<u8> {
         .collect()
 }
 
+/// Each point's *distance signature*: its [`SIGNATURE_LEN`] smallest distances to the
+/// points, sorted. A permutation with pair deviation at most τ maps every point `i` to a
+/// point whose signature matches `i`'s within τ entry by entry (two multisets paired within
+/// τ have their sorted sequences within τ, and so their smallest entries), so a reference
+/// point can only go to the points [`Signatures::compatible`] with it. On a noisy set with
+/// few symmetries most points have few such partners, although nearly all lie at the same
+/// distance from the centroid.
+struct Signatures {
+    k: usize,
+    /// Row-major, `k` sorted distances per point.
+    sorted: Vec<f64>,
+}
+
+/// Entries of a signature: the nearest neighbours discriminate most (on the shared sets 32
+/// entries give the same fewest-partner counts as the whole sorted row) and a prefix costs
+/// a selection instead of a sort of the row.
+pub const SIGNATURE_LEN: usize = 32;
+
+/// Signature entries compared first when choosing the first reference point (a cheap
+/// upper bound on its number of compatible points); the [`FIRST_REF_FULL`] best are then
+/// counted exactly.
+const PROBES: [usize; 8] = [1, 2, 3, 4, 8, 16, 24, 31];
+
+/// First-reference choices whose compatible points are counted exactly.
+const FIRST_REF_FULL: usize = 4;
+
+impl Signatures {
+    fn new(f: &Frame) -> Self {
+        let m = f.pts.len();
+        let k = SIGNATURE_LEN.min(m);
+        let mut sorted = Vec::with_capacity(m * k);
+        let mut row = Vec::with_capacity(m);
+        for i in 0..m {
+            row.clear();
+            row.extend_from_slice(&f.dist[i * m..(i + 1) * m]);
+            if k < m {
+                row.select_nth_unstable_by(k - 1, f64::total_cmp);
+            }
+            row[..k].sort_unstable_by(f64::total_cmp);
+            sorted.extend_from_slice(&row[..k]);
+        }
+        Self { k, sorted }
+    }
+
+    fn row(&self, i: usize) -> &[f64] {
+        &self.sorted[i * self.k..(i + 1) * self.k]
+    }
+
+    /// Whether `j`'s signature matches `i`'s within `tau` at every entry.
+    fn compatible(&self, i: usize, j: usize, tau: f64) -> bool {
+        self.row(i)
+            .iter()
+            .zip(self.row(j))
+            .all(|(a, b)| (a - b).abs() <= tau)
+    }
+
+    /// [`PROBES`] inside the signature, for a quick test.
+    fn probes(&self) -> Vec<usize> {
+        PROBES.iter().copied().filter(|&t| t < self.k).collect()
+    }
+}
+
 /// Limits for one search.
 #[derive(Clone, Copy, Debug)]
 pub struct Limits<'a> {
@@ -235,6 +297,8 @@ struct Searcher<'a> {
     match_r: f64,
     refs: Vec<usize>,
     bands: Vec<Vec<usize>>,
+    /// Per reference level, which points' signatures are compatible with the reference's.
+    ref_ok: Vec<Vec<bool>>,
     /// Rows of the distance matrix sorted by distance, built on first use.
     rows: Vec<Option<Vec<(f64, u32)>>>,
     nodes: u64,
@@ -266,7 +330,12 @@ struct Searcher<'a> {
 /// within `tau` and comes from an orthogonal map about the centroid.
 pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
     let m = f.pts.len();
-    let refs = reference_points(f, tau);
+    let sig = Signatures::new(f);
+    let refs = reference_points(f, tau, &sig);
+    let ref_ok: Vec<Vec<bool>> = refs
+        .iter()
+        .map(|&r| (0..m).map(|j| sig.compatible(r, j, tau)).collect())
+        .collect();
     let band_ref = narrowest_bands(f, &refs, tau);
     let match_r = MATCH_RADIUS_TAUS * tau;
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
@@ -289,8 +358,9 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         match_r,
         refs,
         bands,
+        ref_ok,
         rows: vec![None; m],
-        nodes: 0,
+        nodes: (m * m) as u64,
         limits,
         status: SearchStatus::Complete,
         seen: HashSet::default(),
@@ -333,6 +403,47 @@ fn pick(scores: &[f64], count: impl Fn(usize) -> usize) -> (usize, f64) {
     (pick.1.min(scores.len().saturating_sub(1)), best)
 }
 
+/// The first reference point: among the points at least [`REF_SCORE_FRACTION`] of the
+/// largest distance from the centroid, the one with the fewest points whose signatures are
+/// compatible with its own (ties to the farther point, then the lower index). The count is
+/// bounded first on a few signature entries ([`Signatures::probes`]) for every choice, then
+/// taken exactly for the [`FIRST_REF_FULL`] choices with the smallest bounds. Returns it
+/// with the largest distance.
+fn pick_first(norm: &[f64], sig: &Signatures, tau: f64) -> (usize, f64) {
+    let m = norm.len();
+    let best = norm.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let probes = sig.probes();
+    let near = |a: f64, b: f64| (a - b).abs() <= tau;
+    let mut choices: Vec<(usize, usize)> = (0..m)
+        .filter(|&i| norm[i] >= REF_SCORE_FRACTION * best)
+        .map(|i| {
+            let (ri, bound) = (sig.row(i), &probes);
+            let c = (0..m)
+                .filter(|&j| {
+                    near(norm[j], norm[i]) && {
+                        let rj = sig.row(j);
+                        bound.iter().all(|&t| near(ri[t], rj[t]))
+                    }
+                })
+                .count();
+            (c, i)
+        })
+        .collect();
+    let key = |&(c, i): &(usize, usize)| (c, std::cmp::Reverse(norm[i].to_bits()), i);
+    choices.sort_unstable_by_key(key);
+    let exact = choices
+        .iter()
+        .take(FIRST_REF_FULL)
+        .map(|&(_, i)| {
+            let c = (0..m)
+                .filter(|&j| near(norm[j], norm[i]) && sig.compatible(i, j, tau))
+                .count();
+            (c, i)
+        })
+        .min_by_key(key);
+    (exact.map_or(0, |e| e.1), best)
+}
+
 /// A reference point must score (distance from the centroid, triangle area, tetrahedron
 /// volume) at least this fraction of the best: enough for a well-conditioned frame.
 pub const REF_SCORE_FRACTION: f64 = 0.5;
@@ -343,13 +454,11 @@ pub const REF_SCORE_FRACTION: f64 = 0.5;
 /// distances from the centroid and the earlier references), which keeps the depth-first
 /// search narrow: on a spherical set the farthest point is no better than any other, but a
 /// point whose distance to the first reference is rare has few candidate images.
-fn reference_points(f: &Frame, tau: f64) -> Vec<usize> {
+fn reference_points(f: &Frame, tau: f64, sig: &Signatures) -> Vec<usize> {
     let m = f.pts.len();
     let norm: Vec<f64> = f.pts.iter().map(|p| p.length()).collect();
     let near = |a: f64, b: f64| (a - b).abs() <= tau;
-    let (r1, n1) = pick(&norm, |i| {
-        (0..m).filter(|&j| near(norm[j], norm[i])).count()
-    });
+    let (r1, n1) = pick_first(&norm, sig, tau);
     let mut refs = vec![r1];
     let a = f.pts[r1];
     let areas: Vec<f64> = f.pts.iter().map(|p| a.cross(*p).length()).collect();
@@ -406,7 +515,8 @@ impl Searcher<'_> {
         }
         let r = self.refs[level];
         let cands: Vec<usize> = if level == 0 {
-            self.bands[0].clone()
+            let ok = &self.ref_ok[0];
+            self.bands[0].iter().copied().filter(|&j| ok[j]).collect()
         } else {
             // Candidates at the right distance from the first image, from its sorted row.
             let j0 = images[0];
@@ -418,10 +528,11 @@ impl Searcher<'_> {
             let lo = row.partition_point(|e| e.0 < target - self.tau);
             let hi = row.partition_point(|e| e.0 <= target + self.tau);
             let nr = self.norms[r];
+            let ok = &self.ref_ok[level];
             row[lo..hi]
                 .iter()
                 .map(|e| e.1 as usize)
-                .filter(|&j| (self.norms[j] - nr).abs() <= self.tau)
+                .filter(|&j| ok[j] && (self.norms[j] - nr).abs() <= self.tau)
                 .collect()
         };
         for j in cands {
