@@ -29,6 +29,10 @@ use std::hash::BuildHasherDefault;
 /// from three or four reference points can be off by a few τ at the far side of the set.
 pub const MATCH_RADIUS_TAUS: f64 = 3.0;
 
+/// Points an extension matches before it sorts the reference images' distance rows (until
+/// then each band is a scan of the unsorted row).
+const ROWS_AFTER: usize = 8;
+
 /// Refit-and-rematch rounds after the frame fit; the match is stable after one or two.
 const REFIT_ROUNDS: usize = 3;
 
@@ -518,20 +522,14 @@ impl Searcher<'_> {
             let ok = &self.ref_ok[0];
             self.bands[0].iter().copied().filter(|&j| ok[j]).collect()
         } else {
-            // Candidates at the right distance from the first image, from its sorted row.
-            let j0 = images[0];
+            // Candidates at the right distance from the first image.
             let target = self.f.d(r, self.refs[0]);
-            if !self.ensure_row(j0) {
-                return;
-            }
-            let row = self.rows[j0].as_deref().unwrap_or(&[]);
-            let lo = row.partition_point(|e| e.0 < target - self.tau);
-            let hi = row.partition_point(|e| e.0 <= target + self.tau);
+            let mut band = Vec::new();
+            self.band(images[0], target, &mut band);
             let nr = self.norms[r];
             let ok = &self.ref_ok[level];
-            row[lo..hi]
-                .iter()
-                .map(|e| e.1 as usize)
+            band.into_iter()
+                .map(|j| j as usize)
                 .filter(|&j| ok[j] && (self.norms[j] - nr).abs() <= self.tau)
                 .collect()
         };
@@ -549,6 +547,26 @@ impl Searcher<'_> {
                 self.dfs(images);
                 images.pop();
             }
+        }
+    }
+
+    /// The points whose distance to `j` is within τ of `target`, into `out`: from `j`'s
+    /// sorted row by binary search once it is built, else by a scan of its distances (a
+    /// wrong frame is usually rejected after one or two bands, cheaper than sorting).
+    fn band(&mut self, j: usize, target: f64, out: &mut Vec<u32>) {
+        let (lo, hi) = (target - self.tau, target + self.tau);
+        out.clear();
+        if let Some(row) = self.rows[j].as_deref() {
+            let a = row.partition_point(|e| e.0 < lo);
+            out.extend(row[a..].iter().take_while(|e| e.0 <= hi).map(|e| e.1));
+        } else {
+            let m = self.f.pts.len();
+            self.nodes += (m / 16) as u64;
+            let d = &self.f.dist[j * m..(j + 1) * m];
+            out.extend((0..m as u32).filter(|&k| {
+                let x = d[k as usize];
+                x >= lo && x <= hi
+            }));
         }
     }
 
@@ -695,11 +713,6 @@ impl Searcher<'_> {
     /// spatial query is needed.
     fn extend(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
-        for &j in images {
-            if !self.ensure_row(j) {
-                return None;
-            }
-        }
         let mut perm = std::mem::take(&mut self.perm_buf);
         perm.clear();
         let mut used = std::mem::take(&mut self.used_buf);
@@ -712,6 +725,16 @@ impl Searcher<'_> {
         {
             for o in 0..m {
                 let i = self.order[o] as usize;
+                if o == ROWS_AFTER {
+                    // The frame got this far: sort the images' rows for the other bands.
+                    for &j in images {
+                        if !self.ensure_row(j) {
+                            self.perm_buf = perm;
+                            self.used_buf = used;
+                            return None;
+                        }
+                    }
+                }
                 if self.cand_gen[i] != self.generation {
                     self.fill_candidates(i, images);
                 }
@@ -752,18 +775,8 @@ impl Searcher<'_> {
     fn fill_candidates(&mut self, i: usize, images: &[usize]) {
         let l = self.band_ref[i] as usize;
         let mut out = std::mem::take(&mut self.cands[i]);
-        out.clear();
-        let row = self.rows[images[l]].as_deref().unwrap_or(&[]);
-        let target = self.f.d(i, self.refs[l]);
-        let lo = row.partition_point(|e| e.0 < target - self.tau);
-        for &(dj, j) in &row[lo..] {
-            if dj > target + self.tau {
-                break;
-            }
-            if self.admissible(i, j as usize, images) {
-                out.push(j);
-            }
-        }
+        self.band(images[l], self.f.d(i, self.refs[l]), &mut out);
+        out.retain(|&j| self.admissible(i, j as usize, images));
         self.cands[i] = out;
         self.cand_gen[i] = self.generation;
     }
