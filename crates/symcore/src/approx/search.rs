@@ -637,13 +637,11 @@ impl Searcher<'_> {
             let Some(p) = self.extend(q, images) else {
                 return;
             };
-            let q2 = self.refit(&p);
-            let stable = perm.as_ref() == Some(&p);
-            perm = Some(p);
-            q = q2;
-            if stable {
-                break;
+            if perm.as_ref() == Some(&p) {
+                break; // stable: `q` is already the refit of `p`
             }
+            q = self.refit(&p);
+            perm = Some(p);
         }
         let Some(perm) = perm else {
             return;
