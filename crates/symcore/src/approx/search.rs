@@ -1,10 +1,11 @@
 //! Stage 2: the symmetries of one grouping (the proto-symmetry search).
 //!
 //! The points are ordered as reference points: the centroid `c` (fixed by every symmetry),
-//! the point farthest from it, the point making the largest triangle with those two, and in
-//! 3D the point making the largest tetrahedron. A depth-first search tries every image of the
-//! reference points that keeps all their pairwise distances (and their distances to `c`)
-//! within the tolerance τ. Each complete assignment fixes an orthogonal map `Q` about `c`
+//! a far point, a point making a large triangle with those two, and in 3D a point making a
+//! large tetrahedron (among the well-conditioned choices, those with the fewest possible
+//! images). A depth-first search tries every image of the reference points that keeps all
+//! their pairwise distances (and their distances to `c`) within the tolerance τ and whose
+//! distance signature (sorted nearest distances) matches the reference's within τ. Each complete assignment fixes an orthogonal map `Q` about `c`
 //! (in 3D the orthogonal polar factor, proper or improper; in 2D both handednesses are tried);
 //! every point is then sent to the nearest *admissible* point of its image (one whose
 //! distances to the centroid and to the reference images match within τ; they lie in a
