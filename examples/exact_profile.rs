@@ -2,8 +2,10 @@
 //! of a change without a whole criterion run (the benches give the reported numbers).
 //!
 //! `cargo run --release --example exact_profile -- [n] [repeats]` (default 10⁶, 9):
-//! prints the minimum and median wall and CPU time of `detect_shape` on a regular n-gon and on a
-//! D8 star polygon, and of `detect_points_2d` on a D6 point set.
+//! prints the minimum and median wall time, CPU time of the calling thread and CPU time of
+//! all threads (with the `parallel` feature the rayon workers do part of the work) of
+//! `detect_shape` on a regular n-gon and on a D8 star polygon, and of `detect_points_2d` on
+//! a D6 point set. `RAYON_NUM_THREADS=1` runs it on one thread.
 
 use glam::DVec2;
 use std::f64::consts::TAU;
@@ -68,20 +70,35 @@ fn cpu_ms() -> Option<f64> {
     Some(ns / 1e6)
 }
 
-/// Minimum and median of `reps` runs of `f`, wall and CPU time in milliseconds.
-fn time(reps: usize, mut f: impl FnMut() -> usize) -> ([f64; 4], usize) {
+/// CPU time all threads of this process have run, in ms (the sum of
+/// `/proc/self/task/*/schedstat`): with the `parallel` feature, the worker threads' share.
+fn process_cpu_ms() -> Option<f64> {
+    let mut total = 0.0;
+    for task in std::fs::read_dir("/proc/self/task").ok()? {
+        let s = std::fs::read_to_string(task.ok()?.path().join("schedstat")).ok()?;
+        total += s.split_whitespace().next()?.parse::<f64>().ok()? / 1e6;
+    }
+    Some(total)
+}
+
+/// Minimum and median of `reps` runs of `f`: wall, thread CPU and process CPU time in ms.
+fn time(reps: usize, mut f: impl FnMut() -> usize) -> ([f64; 6], usize) {
     let mut out = 0;
-    let (mut wall, mut cpu): (Vec<f64>, Vec<f64>) = (0..reps)
+    let mut runs: Vec<[f64; 3]> = (0..reps)
         .map(|_| {
-            let (start, c0) = (Instant::now(), cpu_ms());
+            let (start, c0, p0) = (Instant::now(), cpu_ms(), process_cpu_ms());
             out = black_box(f());
             let w = start.elapsed().as_secs_f64() * 1e3;
-            (w, cpu_ms().zip(c0).map_or(f64::NAN, |(a, b)| a - b))
+            let diff = |a: Option<f64>, b: Option<f64>| a.zip(b).map_or(f64::NAN, |(a, b)| a - b);
+            [w, diff(cpu_ms(), c0), diff(process_cpu_ms(), p0)]
         })
-        .unzip();
-    wall.sort_by(f64::total_cmp);
-    cpu.sort_by(f64::total_cmp);
-    ([wall[0], wall[reps / 2], cpu[0], cpu[reps / 2]], out)
+        .collect();
+    let mut stat = [0.0; 6];
+    for c in 0..3 {
+        runs.sort_by(|a, b| a[c].total_cmp(&b[c]));
+        (stat[2 * c], stat[2 * c + 1]) = (runs[0][c], runs[reps / 2][c]);
+    }
+    (stat, out)
 }
 
 /// One timed case: runs the detector once, returns the group order.
@@ -113,9 +130,10 @@ fn main() {
         ),
     ];
     for (name, f) in cases {
-        let ([w0, w1, c0, c1], order) = time(reps, f);
+        let ([w0, w1, c0, c1, p0, p1], order) = time(reps, f);
         println!(
-            "{name:16} n={n:8} order {order:8}  wall min {w0:7.2} med {w1:7.2} ms  cpu min {c0:7.2} med {c1:7.2} ms"
+            "{name:16} n={n:8} order {order:8}  wall min {w0:7.2} med {w1:7.2} ms  \
+             thread cpu min {c0:7.2} med {c1:7.2} ms  process cpu min {p0:7.2} med {p1:7.2} ms"
         );
     }
 }

@@ -19,6 +19,7 @@
 //! fresh `sin_cos` every 256 steps, so its round-off stays ~10⁻¹⁴ of the radius).
 //! Group elements are `r^m` and `r^m ∘ s` (the mirror at angle ψ + πm/k).
 
+use super::par;
 use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
 
@@ -158,16 +159,31 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
     {
         return None;
     }
+    // A shift and a reversal form a group action by construction (s² = id and
+    // (r s)² = id hold identically), so only tables need the per-vertex check.
+    let known_action = matches!(
+        (&cand.perm_r, cand.mirror.as_ref().map(|m| &m.perm)),
+        (Perm::Shift { .. }, None | Some(Perm::Reversal { .. }))
+    );
     // One monomorphised walk per pair of forms (the form is matched once, not per vertex).
     match &cand.perm_r {
-        Perm::Table(t) => verify_r(local, k, |i| t[i] as usize, None, cand.mirror.as_ref(), tol),
+        Perm::Table(t) => verify_r(
+            local,
+            k,
+            |i| t[i] as usize,
+            Orbits::Marked,
+            known_action,
+            cand.mirror.as_ref(),
+            tol,
+        ),
         // The orbits of i ↦ i + shift are the residues mod gcd(shift, n): one start each,
-        // no visited marks.
+        // no visited marks, and the j-th vertex of an orbit is known without walking to it.
         &Perm::Shift { shift, .. } => verify_r(
             local,
             k,
             |i| shift_index(i, shift, n),
-            Some(gcd(shift, n)),
+            Orbits::Shift { shift },
+            known_action,
             cand.mirror.as_ref(),
             tol,
         ),
@@ -175,32 +191,62 @@ pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
             local,
             k,
             |i| reversal_index(i, c, n),
-            None,
+            Orbits::Marked,
+            known_action,
             cand.mirror.as_ref(),
             tol,
         ),
     }
 }
 
+/// How [`verify_walk`] finds the orbits of `r`.
+#[derive(Clone, Copy)]
+enum Orbits {
+    /// By walking from every unvisited vertex (a table of visited marks).
+    Marked,
+    /// `r = i ↦ (i + shift) mod n`: the orbits start at `0..gcd(shift, n)`, and the vertex
+    /// `m` steps into an orbit is `(start + m·shift) mod n`, so long orbits are cut into
+    /// pieces (walked in parallel, see [`super::par`]).
+    Shift { shift: usize },
+}
+
 fn verify_r(
     local: &[DVec3],
     k: usize,
-    r: impl Fn(usize) -> usize,
-    starts: Option<usize>,
+    r: impl Fn(usize) -> usize + Sync,
+    orbits: Orbits,
+    known_action: bool,
     mirror: Option<&Mirror>,
     tol: f64,
 ) -> Option<f64> {
     let n = local.len();
     let Some(m) = mirror else {
-        return verify_walk(local, k, r, starts, None::<(fn(usize) -> usize, f64)>, tol);
+        return verify_walk(
+            local,
+            k,
+            r,
+            orbits,
+            known_action,
+            None::<(fn(usize) -> usize, f64)>,
+            tol,
+        );
     };
     match &m.perm {
-        Perm::Table(t) => verify_walk(local, k, r, starts, Some((|i| t[i] as usize, m.angle)), tol),
+        Perm::Table(t) => verify_walk(
+            local,
+            k,
+            r,
+            orbits,
+            known_action,
+            Some((|i| t[i] as usize, m.angle)),
+            tol,
+        ),
         &Perm::Shift { shift, .. } => verify_walk(
             local,
             k,
             r,
-            starts,
+            orbits,
+            known_action,
             Some((|i| shift_index(i, shift, n), m.angle)),
             tol,
         ),
@@ -208,34 +254,83 @@ fn verify_r(
             local,
             k,
             r,
-            starts,
+            orbits,
+            known_action,
             Some((|i| reversal_index(i, c, n), m.angle)),
             tol,
         ),
     }
 }
 
-/// The checks of [`verify`] on permutations given as functions with images in `0..n`;
-/// `starts: Some(g)` when `0..g` holds exactly one vertex of each orbit of `r`.
-fn verify_walk(
+/// The mirror of a walk: its permutation and (cos 2ψ, sin 2ψ).
+type WalkMirror<S> = Option<(S, f64, f64)>;
+
+/// The bounding box of the `q_g` of steps `ms` of the orbit through `j` (the vertex at step
+/// `ms.start`), calling `visit` on each vertex; also returns the vertex after the last step.
+/// `ms.start` must be a multiple of 256 (where the rotation is re-synchronised), so that a
+/// piece gives the same bits as the whole walk.
+#[inline]
+fn walk_piece<S: Fn(usize) -> usize>(
     local: &[DVec3],
     k: usize,
-    r: impl Fn(usize) -> usize,
-    starts: Option<usize>,
-    mirror: Option<(impl Fn(usize) -> usize, f64)>,
+    mut j: usize,
+    ms: std::ops::Range<usize>,
+    r: &impl Fn(usize) -> usize,
+    mirror: &WalkMirror<S>,
+    mut visit: impl FnMut(usize),
+) -> (DVec3, DVec3, usize) {
+    let (sd, cd) = (-2.0 * PI / k as f64).sin_cos();
+    let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+    let (mut c, mut s) = (1.0f64, 0.0f64);
+    for m in ms {
+        if m % 256 == 0 {
+            // Re-synchronise the incremental rotation to keep round-off at 1 ulp-ish.
+            (s, c) = (-2.0 * PI * m as f64 / k as f64).sin_cos();
+        }
+        // A point on the axis is its own cycle, walked k times.
+        visit(j);
+        let q = rot(local[j], c, s);
+        (lo, hi) = (lo.min(q), hi.max(q));
+        if let Some((sp, c2, s2)) = mirror {
+            let q = rot(refl(local[sp(j)], *c2, *s2), c, s);
+            (lo, hi) = (lo.min(q), hi.max(q));
+        }
+        j = r(j);
+        (c, s) = (c * cd - s * sd, s * cd + c * sd);
+    }
+    (lo, hi, j)
+}
+
+/// The diagonal of a box, `None` when it exceeds `tol` (or is NaN).
+fn diagonal_within(lo: DVec3, hi: DVec3, tol: f64) -> Option<f64> {
+    let d = (hi - lo).length();
+    (d <= tol).then_some(d)
+}
+
+/// The checks of [`verify`] on permutations given as functions with images in `0..n`
+/// (`known_action`: the group-action relations hold by construction).
+fn verify_walk<S: Fn(usize) -> usize + Sync>(
+    local: &[DVec3],
+    k: usize,
+    r: impl Fn(usize) -> usize + Sync,
+    orbits: Orbits,
+    known_action: bool,
+    mirror: Option<(S, f64)>,
     tol: f64,
 ) -> Option<f64> {
     let n = local.len();
-    let mirror = match mirror {
+    let mirror: WalkMirror<S> = match mirror {
         Some((s, angle)) => {
-            for i in 0..n {
-                let si = s(i);
-                if s(si) != i {
-                    return None;
-                }
-                // (r s)² = id  ⇔  s r s = r⁻¹
-                if r(s(r(si))) != i {
-                    return None;
+            if !known_action {
+                for i in 0..n {
+                    let si = s(i);
+                    if s(si) != i {
+                        return None;
+                    }
+                    // (r s)² = id  ⇔  s r s = r⁻¹
+                    if r(s(r(si))) != i {
+                        return None;
+                    }
                 }
             }
             let (s2, c2) = (2.0 * angle).sin_cos();
@@ -243,47 +338,74 @@ fn verify_walk(
         }
         None => None,
     };
-    let (sd, cd) = (-2.0 * PI / k as f64).sin_cos();
-    let mut visited = if starts.is_none() {
-        vec![false; n]
-    } else {
-        Vec::new()
-    };
-    let mut bound = 0.0f64;
-    for start in 0..starts.unwrap_or(n) {
-        if starts.is_none() && visited[start] {
-            continue;
-        }
-        let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
-        let mut j = start;
-        let (mut c, mut s) = (1.0f64, 0.0f64);
-        for m in 0..k {
-            if m % 256 == 0 {
-                // Re-synchronise the incremental rotation to keep round-off at 1 ulp-ish.
-                (s, c) = (-2.0 * PI * m as f64 / k as f64).sin_cos();
+    match orbits {
+        Orbits::Shift { shift } => walk_shift_orbits(local, k, shift, &r, &mirror, tol),
+        Orbits::Marked => {
+            let mut visited = vec![false; n];
+            let mut bound = 0.0f64;
+            for start in 0..n {
+                if visited[start] {
+                    continue;
+                }
+                let (lo, hi, j) = walk_piece(local, k, start, 0..k, &r, &mirror, |j| {
+                    visited[j] = true;
+                });
+                if j != start {
+                    return None;
+                }
+                bound = bound.max(diagonal_within(lo, hi, tol)?);
             }
-            // A point on the axis is its own cycle, walked k times.
-            if starts.is_none() {
-                visited[j] = true;
-            }
-            let q = rot(local[j], c, s);
-            (lo, hi) = (lo.min(q), hi.max(q));
-            if let Some((sp, c2, s2)) = &mirror {
-                let q = rot(refl(local[sp(j)], *c2, *s2), c, s);
-                (lo, hi) = (lo.min(q), hi.max(q));
-            }
-            j = r(j);
-            (c, s) = (c * cd - s * sd, s * cd + c * sd);
-        }
-        if j != start {
-            return None;
-        }
-        bound = bound.max((hi - lo).length());
-        if bound.is_nan() || bound > tol {
-            return None;
+            Some(bound)
         }
     }
-    Some(bound)
+}
+
+/// [`verify_walk`] for `r = i ↦ (i + shift) mod n`: the orbits start at `0..gcd(shift, n)`;
+/// an orbit of at least [`par::CHUNK`] steps is cut into pieces of that many steps, shorter
+/// ones are taken [`par::CHUNK`] steps' worth at a time. Boxes merge by min/max, exact in any
+/// order, so the bound is the same bits as one walk.
+fn walk_shift_orbits<S: Fn(usize) -> usize + Sync>(
+    local: &[DVec3],
+    k: usize,
+    shift: usize,
+    r: &(impl Fn(usize) -> usize + Sync),
+    mirror: &WalkMirror<S>,
+    tol: f64,
+) -> Option<f64> {
+    let n = local.len();
+    // Every orbit closes after k steps iff k·shift ≡ 0 (mod n).
+    if (k as u128 * shift as u128) % n as u128 != 0 {
+        return None;
+    }
+    let at =
+        |start: usize, m: usize| ((start as u128 + m as u128 * shift as u128) % n as u128) as usize;
+    let g = gcd(shift, n);
+    let none = |_| {};
+    if k >= par::CHUNK {
+        let mut bound = 0.0f64;
+        for start in 0..g {
+            let boxes = par::map_chunks(k, |ms| {
+                let (lo, hi, _) = walk_piece(local, k, at(start, ms.start), ms, r, mirror, none);
+                (lo, hi)
+            });
+            let (lo, hi) = boxes.into_iter().fold(
+                (DVec3::INFINITY, DVec3::NEG_INFINITY),
+                |(a, b), (lo, hi)| (a.min(lo), b.max(hi)),
+            );
+            bound = bound.max(diagonal_within(lo, hi, tol)?);
+        }
+        return Some(bound);
+    }
+    let per = par::CHUNK / k;
+    let parts = par::map_chunks_of(g, per, g * k >= par::PAR_MIN, |starts| {
+        let mut bound = 0.0f64;
+        for start in starts {
+            let (lo, hi, _) = walk_piece(local, k, start, 0..k, r, mirror, none);
+            bound = bound.max(diagonal_within(lo, hi, tol)?);
+        }
+        Some(bound)
+    });
+    parts.into_iter().try_fold(0.0f64, |b, p| Some(b.max(p?)))
 }
 
 /// The outcome of a search: a verified candidate and its residual bound.

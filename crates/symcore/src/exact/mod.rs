@@ -65,6 +65,7 @@ pub mod group;
 pub mod kmp;
 pub mod labels;
 pub mod multiring;
+mod par;
 pub mod points2d;
 pub mod polygon;
 
@@ -73,6 +74,7 @@ pub use certify::{MirrorCertificate, certify_mirror};
 
 use crate::error::{Error, GeometryError, OptionError};
 use crate::geometry::min_enclosing_circle;
+
 use crate::shape::Shape;
 use glam::{DVec2, DVec3};
 pub use group::Element;
@@ -396,34 +398,51 @@ fn check_shape(shape: &Shape) -> Result<(DVec2, Extremes), Error> {
     let (mut sum, mut count) = (DVec2::ZERO, 0usize);
     let mut ext = Extremes::new();
     for (r, ring) in shape.rings.iter().enumerate() {
-        let mut distinct = 0usize;
-        let mut last: Option<DVec2> = None;
-        for (j, &p) in ring.points.iter().enumerate() {
-            if !p.is_finite() {
-                return Err(GeometryError::NonFinite { ring: r, vertex: j }.into());
-            }
-            let m = p.abs().max_element();
-            if m > crate::validate::MAX_COORDINATE {
-                return Err(GeometryError::TooLarge {
-                    ring: r,
-                    vertex: j,
-                    value: m,
-                    limit: crate::validate::MAX_COORDINATE,
+        let pts = &ring.points;
+        // Fixed chunks, combined in order (see `par`): the same sum on any thread count.
+        let parts = par::map_chunks(pts.len(), |range| {
+            let mut part = RingScan::new();
+            let mut last = range.start.checked_sub(1).map(|j| pts[j]);
+            for (j, &p) in range.clone().zip(&pts[range]) {
+                if !p.is_finite() {
+                    part.error = Some(GeometryError::NonFinite { ring: r, vertex: j });
+                    break;
                 }
-                .into());
+                let m = p.abs().max_element();
+                if m > crate::validate::MAX_COORDINATE {
+                    part.error = Some(GeometryError::TooLarge {
+                        ring: r,
+                        vertex: j,
+                        value: m,
+                        limit: crate::validate::MAX_COORDINATE,
+                    });
+                    break;
+                }
+                if last != Some(p) {
+                    part.distinct += 1;
+                }
+                last = Some(p);
+                part.lo = part.lo.min(p);
+                part.hi = part.hi.max(p);
+                part.sum += p;
+                part.ext.note(count + j, p);
             }
-            if last != Some(p) {
-                distinct += 1;
+            part
+        });
+        let mut distinct = 0usize;
+        for part in parts {
+            if let Some(e) = part.error {
+                return Err(e.into());
             }
-            last = Some(p);
-            lo = lo.min(p);
-            hi = hi.max(p);
-            sum += p;
-            ext.note(count + j, p);
+            distinct += part.distinct;
+            lo = lo.min(part.lo);
+            hi = hi.max(part.hi);
+            sum += part.sum;
+            ext.merge(&part.ext);
         }
-        count += ring.points.len();
+        count += pts.len();
         // validate drops a closing vertex equal to the first (repeats already merged).
-        if ring.closed && distinct > 1 && ring.points.first() == last.as_ref() {
+        if ring.closed && distinct > 1 && pts.first() == pts.last() {
             distinct -= 1;
         }
         let (min, what) = if ring.closed {
@@ -445,6 +464,29 @@ fn check_shape(shape: &Shape) -> Result<(DVec2, Extremes), Error> {
         return Err(GeometryError::ZeroExtent.into());
     }
     Ok((sum / count as f64, ext))
+}
+
+/// What [`check_shape`] gathers from one chunk of a ring.
+struct RingScan {
+    error: Option<GeometryError>,
+    distinct: usize,
+    lo: DVec2,
+    hi: DVec2,
+    sum: DVec2,
+    ext: Extremes,
+}
+
+impl RingScan {
+    fn new() -> Self {
+        RingScan {
+            error: None,
+            distinct: 0,
+            lo: DVec2::splat(f64::INFINITY),
+            hi: DVec2::splat(f64::NEG_INFINITY),
+            sum: DVec2::ZERO,
+            ext: Extremes::new(),
+        }
+    }
 }
 
 /// Directions along which [`planar_setup`] records the extreme points.
@@ -479,6 +521,18 @@ impl Extremes {
         }
     }
 
+    /// Merges the extremes of later points (ties keep the earlier point, as [`Self::note`]).
+    fn merge(&mut self, later: &Extremes) {
+        for (e, l) in self.0.iter_mut().zip(&later.0) {
+            if l.0 < e.0 {
+                (e.0, e.1) = (l.0, l.1);
+            }
+            if l.2 > e.2 {
+                (e.2, e.3) = (l.2, l.3);
+            }
+        }
+    }
+
     fn indices(&self) -> impl Iterator<Item = usize> + '_ {
         self.0.iter().flat_map(|e| [e.1, e.3])
     }
@@ -501,19 +555,33 @@ fn enclosing_radius(local: &[DVec3], mut sample: Vec<DVec2>) -> f64 {
         // The same containment slack as `min_enclosing_circle`.
         let lim = c.radius * (1.0 + 1e-12) + 1e-300;
         let lim2 = lim * lim;
+        // Per chunk: the first 16 points outside, how many, and the farthest (the first of
+        // equals), merged in order, as one pass in order would find them.
+        let parts = par::map_chunks(local.len(), |range| {
+            let mut far = (lim2, None);
+            let (mut first, mut outside) = (Vec::new(), 0usize);
+            for p in &local[range] {
+                let p = p.truncate();
+                let d2 = p.distance_squared(c.center);
+                if d2 > lim2 && p.distance(c.center) > lim {
+                    if outside < 16 {
+                        first.push(p);
+                    }
+                    outside += 1;
+                    if d2 > far.0 {
+                        far = (d2, Some(p));
+                    }
+                }
+            }
+            (far, first, outside)
+        });
         let mut far = (lim2, None);
         let mut outside = 0usize;
-        for p in local {
-            let p = p.truncate();
-            let d2 = p.distance_squared(c.center);
-            if d2 > lim2 && p.distance(c.center) > lim {
-                if outside < 16 {
-                    sample.push(p);
-                }
-                outside += 1;
-                if d2 > far.0 {
-                    far = (d2, Some(p));
-                }
+        for (f, first, count) in parts {
+            sample.extend(first.into_iter().take(16usize.saturating_sub(outside)));
+            outside += count;
+            if f.1.is_some() && f.0 > far.0 {
+                far = f;
             }
         }
         match far.1 {
@@ -689,7 +757,12 @@ fn planar_setup(
     ext: &Extremes,
     opts: &ExactOptions,
 ) -> (Vec<DVec3>, ToleranceUsed) {
-    let local: Vec<DVec3> = points.iter().map(|&p| (p - mean).extend(0.0)).collect();
+    let mut local = vec![DVec3::ZERO; points.len()];
+    par::for_chunks_mut(&mut local, |start, part| {
+        for (l, &p) in part.iter_mut().zip(&points[start..]) {
+            *l = (p - mean).extend(0.0);
+        }
+    });
     let sample = ext.indices().map(|i| local[i].truncate()).collect();
     let radius = enclosing_radius(&local, sample);
     let tolerance = ToleranceUsed {

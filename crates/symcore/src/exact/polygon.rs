@@ -23,6 +23,7 @@
 use super::group::{self, Found, Perm};
 use super::kmp;
 use super::labels::{circular_labels_with_period, linear_labels};
+use super::par;
 use glam::{DVec2, DVec3};
 use std::f64::consts::{PI, TAU};
 
@@ -59,23 +60,32 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize
         let j = if i + 1 == n { 0 } else { i + 1 };
         (local[j] - local[i]).truncate()
     };
-    let mut prev = edge(n - 1);
-    let (lengths, turns): (Vec<f64>, Vec<f64>) = (0..n)
-        .map(|i| {
+    // Each chunk starts from the edge before it: the same values on any thread count.
+    let (mut lengths, mut turns) = (vec![0.0f64; n], vec![0.0f64; n]);
+    par::for_chunks_mut2(&mut lengths, &mut turns, |start, ls, ts| {
+        let mut prev = edge(if start == 0 { n - 1 } else { start - 1 });
+        for (i, (l, t)) in (start..).zip(ls.iter_mut().zip(ts.iter_mut())) {
             let e = edge(i);
-            let t = pseudo_angle(prev.dot(e), prev.perp_dot(e));
+            *t = pseudo_angle(prev.dot(e), prev.perp_dot(e));
+            *l = e.length();
             prev = e;
-            (e.length(), t)
-        })
-        .unzip();
-    let l_min = lengths.iter().copied().fold(f64::INFINITY, f64::min);
+        }
+    });
+    let l_min = par::map_chunks(n, |r| {
+        lengths[r].iter().copied().fold(f64::INFINITY, f64::min)
+    })
+    .into_iter()
+    .fold(f64::INFINITY, f64::min);
     let turn = if l_min > 2.0 * tol {
         (2.0 * tol / l_min).asin()
     } else {
         PI
     };
-    let la = linear_labels(&lengths, 2.0 * tol);
-    let aa = circular_labels_with_period(&turns, angle_tol + 2.0 * turn, 4.0);
+    let (la, aa) = par::join(
+        n,
+        || linear_labels(&lengths, 2.0 * tol),
+        || circular_labels_with_period(&turns, angle_tol + 2.0 * turn, 4.0),
+    );
     // Written over the lengths' buffer (same size and alignment: collected in place), and
     // the turns' buffer handed on for the KMP table: fewer fresh pages, fewer page faults.
     let s = lengths
@@ -122,7 +132,10 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
         (len_label << 32) | ang_label
     };
     // rotate(rev, k) = S ⇔ the reflection i ↦ (n − k) − i. The matches are k₀ + j·d.
-    let first_mirror = kmp::first_cyclic_match_by(n, rev, &s, &fail, eq).map(|k0| (n - k0) % n);
+    // S and R both have period d, so the shifts that match are those of their first periods
+    // (and the failure table of S[..d] is the start of S's): O(d), not O(n).
+    let first_mirror =
+        kmp::first_cyclic_match_by(d, rev, &s[..d], &fail[..d], eq).map(|k0| (n - k0) % n);
 
     for k in group::divisors_desc(big_k) {
         let dk = n / k;

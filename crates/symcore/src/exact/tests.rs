@@ -1067,3 +1067,79 @@ fn large_planted_groups_are_exact_with_sampled_estimates() {
         }
     }
 }
+
+/// Runs `f` on a rayon pool of `threads` threads (with the `parallel` feature; without it,
+/// on this thread).
+fn on_threads<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> R {
+    #[cfg(feature = "parallel")]
+    {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(f)
+    }
+    #[cfg(not(feature = "parallel"))]
+    {
+        let _ = threads;
+        f()
+    }
+}
+
+/// Inputs above `par::PAR_MIN` are cut into fixed chunks whatever the thread count: the
+/// result (group, centre, tolerance, residual bound, the verified action) is bit-identical
+/// on 1 and 2 threads, for long orbits (a regular n-gon: one orbit cut into pieces), short
+/// ones (a D8 star), a failing candidate (perturbed → C1), errors, and point sets.
+#[test]
+fn large_inputs_give_the_same_bits_on_any_thread_count() {
+    let n = 3 * par::PAR_MIN + 17;
+    let regular: Vec<DVec2> = (0..n)
+        .map(|i| DVec2::from_angle(TAU * i as f64 / n as f64) * 10.0 + DVec2::new(3.0, -2.0))
+        .collect();
+    let k = 8;
+    let m = 3 * par::PAR_MIN / (2 * k) + 5;
+    let half = TAU / (2 * k) as f64;
+    let dom: Vec<(f64, f64)> = (0..m)
+        .map(|i| {
+            let a = half * (i as f64 + 0.5) / m as f64;
+            (a, 1.0 + 0.3 * ((i * 7919 % 101) as f64 / 101.0))
+        })
+        .collect();
+    let mut sector: Vec<(f64, f64)> = dom.iter().map(|&(a, r)| (half - a, r)).rev().collect();
+    sector.extend(dom.iter().map(|&(a, r)| (half + a, r)));
+    let star: Vec<DVec2> = (0..k)
+        .flat_map(|j| {
+            sector
+                .iter()
+                .map(move |&(a, r)| DVec2::from_angle(a + 2.0 * half * j as f64) * r)
+        })
+        .collect();
+    let mut bent = star.clone();
+    bent[100_000] *= 1.01;
+    let mut broken = star.clone();
+    broken[150_001].y = f64::NAN;
+    let opts = ExactOptions::with_eps(1e-9);
+    let run = |threads: usize| {
+        on_threads(threads, || {
+            let shapes = [&regular, &star, &bent, &broken];
+            let polys: Vec<_> = shapes
+                .iter()
+                .map(|p| detect_shape(&Shape::polygon((*p).clone()), &opts))
+                .collect();
+            (polys, detect_points_2d(&star, &opts))
+        })
+    };
+    let (one, two) = (run(1), run(2));
+    assert_eq!(one, two);
+    let names: Vec<String> = one
+        .0
+        .iter()
+        .map(|r| {
+            r.as_ref()
+                .map_or_else(|e| e.to_string(), |r| r.group.name.clone())
+        })
+        .collect();
+    assert_eq!(names[..3], [format!("D{n}"), "D8".into(), "C1".into()]);
+    assert!(names[3].contains("150001"), "{}", names[3]);
+    assert_eq!(one.1.unwrap().group.name, "D8");
+}
