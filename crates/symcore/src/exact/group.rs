@@ -633,6 +633,25 @@ pub fn divisors_desc(n: usize) -> Vec<usize> {
     large
 }
 
+/// The distinct prime factors of `n`, increasing (none for `n ≤ 1`).
+pub fn prime_factors(mut n: usize) -> Vec<usize> {
+    let mut out = Vec::new();
+    let mut p = 2;
+    while p * p <= n {
+        if n.is_multiple_of(p) {
+            out.push(p);
+            while n.is_multiple_of(p) {
+                n /= p;
+            }
+        }
+        p += 1;
+    }
+    if n > 1 {
+        out.push(n);
+    }
+    out
+}
+
 /// Inverse of `a` modulo `m` (`None` unless gcd(a, m) = 1).
 pub fn inv_mod(a: usize, m: usize) -> Option<usize> {
     if m == 1 {
@@ -771,6 +790,10 @@ mod tests {
         assert_eq!(inv_mod(2, 4), None);
         assert_eq!(inv_mod(0, 1), Some(0));
         assert_eq!(gcd(12, 18), 6);
+        assert_eq!(prime_factors(1_000_000), vec![2, 5]);
+        assert_eq!(prime_factors(97), vec![97]);
+        assert_eq!(prime_factors(360), vec![2, 3, 5]);
+        assert!(prime_factors(1).is_empty());
         assert!((dist_to_multiple(-0.1, 1.0) - 0.1).abs() < 1e-12);
     }
 }

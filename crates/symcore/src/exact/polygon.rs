@@ -96,6 +96,37 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize
     (s, turns.into_iter().map(|_| 0usize).collect())
 }
 
+/// The smallest cyclic period `d` of `s` (`rotate(s, d) = s`, a divisor of `n`; `n` if
+/// none is smaller) — what the first match of `S` in `S[1..] + S` gives — by descending
+/// through the prime factors of `n`: while `s` has period `d`, it has period `d/q` iff its
+/// first `d` symbols do, an O(d) comparison (in parallel chunks). Periods dividing `n` are
+/// the multiples of the smallest one, so the descent cannot stop early. O(n·ω(n)) at worst
+/// (ω ≤ 8 distinct primes below 10⁷), about 2n comparisons for a periodic string, and no
+/// table of n words.
+pub(crate) fn min_cyclic_period(s: &[u64]) -> usize {
+    let n = s.len();
+    let mut d = n;
+    for q in group::prime_factors(n) {
+        while d.is_multiple_of(q) && has_period(&s[..d], d / q) {
+            d /= q;
+        }
+    }
+    d.max(1)
+}
+
+/// Whether `s[i] = s[i + p]` for all `i < len − p` (the first chunk checked alone first, so
+/// that a mismatch near the start costs no parallel pass).
+fn has_period(s: &[u64], p: usize) -> bool {
+    let m = s.len() - p;
+    let head = m.min(par::CHUNK);
+    s[..head] == s[p..p + head]
+        && par::map_chunks(m - head, |r| {
+            s[head + r.start..head + r.end] == s[head + p + r.start..head + p + r.end]
+        })
+        .into_iter()
+        .all(|eq| eq)
+}
+
 /// The angle by which the shift `i ↦ i + dk` turns the ring about the centre, estimated
 /// from every `stride`-th vertex (weighted by |p|·|q|).
 fn shift_angle(local: &[DVec3], dk: usize, stride: usize) -> f64 {
@@ -122,8 +153,9 @@ pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
     let n = local.len();
     let (s, scratch) = encode(local, tol, angle_tol);
     let eq = |a: &u64, b: &u64| a == b;
-    let fail = kmp::failure_in(&s, &eq, scratch);
-    let d = kmp::period_from_failure(&fail).max(1);
+    let d = min_cyclic_period(&s);
+    // The failure table of one period only (the mirror match below needs no more).
+    let fail = kmp::failure_in(&s[..d], &eq, scratch);
     let big_k = n / d;
     // The reversed encoding R_j, read from S by index (not stored).
     let rev = |j: usize| -> u64 {

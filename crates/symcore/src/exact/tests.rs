@@ -1143,3 +1143,36 @@ fn large_inputs_give_the_same_bits_on_any_thread_count() {
     assert!(names[3].contains("150001"), "{}", names[3]);
     assert_eq!(one.1.unwrap().group.name, "D8");
 }
+
+/// The prime-factor descent finds the same smallest cyclic period as KMP (the first match
+/// of S in S[1..] + S), on random and block-periodic strings, short and beyond one chunk.
+#[test]
+fn cyclic_period_by_prime_factors_matches_kmp() {
+    let mut rng = Rng(5);
+    for case in 0..4000 {
+        let n = if case % 100 == 0 {
+            par::CHUNK * (1 + rng.below(6)) + rng.below(3) * 720
+        } else {
+            1 + rng.below(72)
+        };
+        let alphabet = 1 + rng.below(3) as u64;
+        let p = if case % 2 == 0 {
+            let divs = group::divisors_desc(n);
+            divs[rng.below(divs.len())]
+        } else {
+            n
+        };
+        let block: Vec<u64> = (0..p).map(|_| rng.next_u64() % alphabet).collect();
+        let mut s: Vec<u64> = (0..n).map(|i| block[i % p]).collect();
+        if case % 7 == 0 {
+            // One late mismatch.
+            let i = n - 1 - rng.below(n.min(3));
+            s[i] += 1;
+        }
+        assert_eq!(
+            polygon::min_cyclic_period(&s),
+            kmp::min_period(&s, |a, b| a == b),
+            "{n} {p}"
+        );
+    }
+}
