@@ -147,7 +147,9 @@ pub fn identity(n: usize) -> Vec<u32> {
 /// operation of the group (the largest bounding-box diagonal of an orbit's `q_g`), or
 /// `None` if the permutations are not a group action or the bound exceeds `tol`.
 ///
-/// One pass over each orbit, nothing stored: O(n) time, O(n) bits of extra memory.
+/// One pass over each orbit, nothing stored: O(n) time, O(n) bits of extra memory (none
+/// for a shift `r`, whose orbits are known; their walks run in parallel chunks with the
+/// `parallel` feature and give the same bits on any thread count, see [`super::par`]).
 pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
     let n = local.len();
     let k = cand.k.max(1);
@@ -374,7 +376,7 @@ fn walk_shift_orbits<S: Fn(usize) -> usize + Sync>(
 ) -> Option<f64> {
     let n = local.len();
     // Every orbit closes after k steps iff k·shift ≡ 0 (mod n).
-    if (k as u128 * shift as u128) % n as u128 != 0 {
+    if !(k as u128 * shift as u128).is_multiple_of(n as u128) {
         return None;
     }
     let at =

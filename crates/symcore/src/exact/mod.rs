@@ -40,6 +40,12 @@
 //! number of divisors), O(n) when the first candidate holds. Point sets sort each ring by
 //! angle: O(n log n).
 //!
+//! With the `parallel` feature (default; off in the wasm build), the per-vertex passes of
+//! large inputs (the input check, centring, the enclosing circle, a polygon's encoding and
+//! period test, and the verification of shift orbits) run on rayon's pool. They are cut
+//! into fixed chunks whatever the thread count and combined in chunk order, so results are
+//! bit-identical on one thread, on many, and without the feature.
+//!
 //! The result keeps the verified group (generator permutations and points), and builds an
 //! operation's permutation and exact residual only when asked ([`ExactResult::operations`],
 //! [`ExactResult::operation`], or serialising the report), so detecting a D₁₀₀₀₀₀₀ does not

@@ -3,11 +3,13 @@
 //! Each vertex `i` becomes the symbol `(ℓ_i, θ_i)`: the length of the edge to the next
 //! vertex and the signed turning angle at the vertex (the Manacher encoding — lengths plus
 //! radii alone do not determine a polygon). With `S` the symbol string:
-//! - rotations are the shifts `d` with `rotate(S, d) = S`: the first match of `S` in
-//!   `S[1..] + S` gives the minimal shift `d`, and the rotation order `K = n / d`;
+//! - rotations are the shifts `d` with `rotate(S, d) = S`: the minimal shift `d` (what the
+//!   first match of `S` in `S[1..] + S` gives; found here by testing periods down the prime
+//!   factors of `n`, see [`min_cyclic_period`]) and the rotation order `K = n / d`;
 //! - reflections come from the reversed encoding `R_j = (ℓ_{n−1−j}, θ_{n−j})`, built by
 //!   rearranging `S` (not by re-encoding the reversed polygon): `S_i = R_{i−c}` for all `i`
-//!   means the reflection `i ↦ c − i`. Its axis passes through vertex `c/2` when `c` is even
+//!   means the reflection `i ↦ c − i`; both strings have period `d`, so KMP matches their
+//!   first periods only (O(d)). Its axis passes through vertex `c/2` when `c` is even
 //!   (or `(c + n)/2` for odd `n`) and through the midpoint of edge `(c − 1)/2` otherwise;
 //!   the `K` axes are `π/K` apart through the centroid.
 //!
@@ -53,7 +55,8 @@ pub fn pseudo_angle(x: f64, y: f64) -> f64 {
 /// itself, since the pseudo-angle moves no faster than the angle): cheaper than `atan2`,
 /// and merging slightly more symbols only adds candidates, which are verified.
 ///
-/// Also returns a scratch buffer of `n` words (for the KMP failure table).
+/// Also returns a scratch buffer of `n` words (for the KMP failure table). With the
+/// `parallel` feature the edge pass runs in chunks and the two labellings concurrently.
 pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize>) {
     let n = local.len();
     let edge = |i: usize| -> DVec2 {
