@@ -100,10 +100,10 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize
 }
 
 /// The smallest cyclic period `d` of `s` (`rotate(s, d) = s`, a divisor of `n`; `n` if
-/// none is smaller) — what the first match of `S` in `S[1..] + S` gives — by descending
+/// none is smaller, 0 if `s` is empty) — what the first match of `S` in `S[1..] + S` gives — by descending
 /// through the prime factors of `n`: while `s` has period `d`, it has period `d/q` iff its
 /// first `d` symbols do, an O(d) comparison (in parallel chunks). Periods dividing `n` are
-/// the multiples of the smallest one, so the descent cannot stop early. O(n·ω(n)) at worst
+/// the multiples of the smallest one, so the descent cannot stop above it. O(n·ω(n)) at worst
 /// (ω ≤ 8 distinct primes below 10⁷), about 2n comparisons for a periodic string, and no
 /// table of n words.
 pub(crate) fn min_cyclic_period(s: &[u64]) -> usize {
@@ -114,7 +114,7 @@ pub(crate) fn min_cyclic_period(s: &[u64]) -> usize {
             d /= q;
         }
     }
-    d.max(1)
+    d
 }
 
 /// Whether `s[i] = s[i + p]` for all `i < len − p` (the first chunk checked alone first, so
