@@ -55,9 +55,9 @@ pub fn pseudo_angle(x: f64, y: f64) -> f64 {
 /// itself, since the pseudo-angle moves no faster than the angle): cheaper than `atan2`,
 /// and merging slightly more symbols only adds candidates, which are verified.
 ///
-/// Also returns a scratch buffer of `n` words (for the KMP failure table). With the
+/// Also returns a spent buffer of `n` words (reused for the KMP failure table). With the
 /// `parallel` feature the edge pass runs in chunks and the two labellings concurrently.
-pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize>) {
+pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<f64>) {
     let n = local.len();
     let edge = |i: usize| -> DVec2 {
         let j = if i + 1 == n { 0 } else { i + 1 };
@@ -96,7 +96,18 @@ pub fn encode(local: &[DVec3], tol: f64, angle_tol: f64) -> (Vec<u64>, Vec<usize
         .zip(la.iter().zip(&aa))
         .map(|(_, (&l, &a))| ((l as u64) << 32) | a as u64)
         .collect();
-    (s, turns.into_iter().map(|_| 0usize).collect())
+    (s, turns)
+}
+
+/// A buffer for a KMP table of `len` words: the spent `n`-word buffer of [`encode`] when
+/// the table fills much of it (its pages are already mapped), a fresh one when it is short
+/// (cheaper than rewriting all `n` words).
+fn kmp_scratch(spent: Vec<f64>, len: usize) -> Vec<usize> {
+    if 4 * len > spent.len() {
+        spent.into_iter().map(|_| 0usize).collect()
+    } else {
+        Vec::new()
+    }
 }
 
 /// The smallest cyclic period `d` of `s` (`rotate(s, d) = s`, a divisor of `n`; `n` if
@@ -154,11 +165,11 @@ fn generator_shift(phi: f64, k: usize, dk: usize) -> Option<usize> {
 /// The group of a single closed ring (`local` = its vertices minus the centroid).
 pub fn detect_ring(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
     let n = local.len();
-    let (s, scratch) = encode(local, tol, angle_tol);
+    let (s, spent) = encode(local, tol, angle_tol);
     let eq = |a: &u64, b: &u64| a == b;
     let d = min_cyclic_period(&s);
     // The failure table of one period only (the mirror match below needs no more).
-    let fail = kmp::failure_in(&s[..d], &eq, scratch);
+    let fail = kmp::failure_in(&s[..d], &eq, kmp_scratch(spent, d));
     let big_k = n / d;
     // The reversed encoding R_j, read from S by index (not stored).
     let rev = |j: usize| -> u64 {
