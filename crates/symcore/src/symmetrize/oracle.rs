@@ -267,7 +267,6 @@ pub struct Oracle<'a> {
     pub edge_used: Vec<bool>,
     /// Number of selected pairs.
     pub selected: usize,
-    edge_cands: Vec<Vec<usize>>,
     // scratch
     gain: Vec<f64>,
     dual: Vec<f64>,
@@ -294,6 +293,55 @@ pub struct Oracle<'a> {
     lp: SparseAssignment,
     /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
     cslot: Vec<u32>,
+    /// Vertices touched by the last bound evaluation.
+    vlist: Vec<usize>,
+    /// Incremental standalone costs: per vertex the inputs `s'_p` reads of it ([`VKey`]) as
+    /// of the last evaluation that touched it and the evaluation (`tick`) that last changed
+    /// them; per candidate its cached `s'_p` and the evaluation that computed it. A cached
+    /// `s'_p` is reused while none of its four vertices' keys changed since.
+    vkey: Vec<VKey>,
+    vtime: Vec<u64>,
+    qcost: Vec<f64>,
+    ctime: Vec<u64>,
+    tick: u64,
+    /// Per alive edge (index in `elist`), its open positive-gain pairs as `(other end's
+    /// index, gain)` in CSR form (`adj[adj_start[i]..adj_start[i + 1]]`).
+    adj_start: Vec<usize>,
+    adj: Vec<(u32, f64)>,
+    lps: LpScratch,
+}
+
+/// Everything `s'_p` reads of one of its vertices: per coordinate the vertex's component
+/// root, (in `x`) its parity, the component's weight, mean and conflict flag, and the
+/// number of alive edges touching the component.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct VKey {
+    xr: u32,
+    xp: bool,
+    xw: f64,
+    xmu: f64,
+    xc: bool,
+    xn: u32,
+    yr: u32,
+    yw: f64,
+    ymu: f64,
+    yc: bool,
+    yn: u32,
+}
+
+/// Reused buffers of the LP dual (per alive edge index unless stated).
+#[derive(Clone, Debug, Default)]
+struct LpScratch {
+    par: Vec<usize>,
+    /// Component of each alive edge, its index within the component, and per component
+    /// (CSR) its members and its positive-gain pairs.
+    comp: Vec<usize>,
+    local: Vec<usize>,
+    mstart: Vec<usize>,
+    members: Vec<usize>,
+    pstart: Vec<usize>,
+    pairs: Vec<usize>,
+    y: Vec<f64>,
 }
 
 /// What a bound evaluation found.
@@ -329,7 +377,6 @@ impl<'a> Oracle<'a> {
             state: vec![CandState::Free; k],
             edge_used: vec![false; m],
             selected: 0,
-            edge_cands: problem.edge_candidates(),
             gain: vec![0.0; k],
             dual: vec![0.0; m],
             rx: vec![(0, false); n],
@@ -348,6 +395,15 @@ impl<'a> Oracle<'a> {
             eidx: vec![0; m],
             wedges: Vec::new(),
             lp: SparseAssignment::default(),
+            vlist: Vec::new(),
+            vkey: vec![VKey::default(); n],
+            vtime: vec![0; n],
+            qcost: vec![0.0; k],
+            ctime: vec![0; k],
+            tick: 0,
+            adj_start: Vec::new(),
+            adj: Vec::new(),
+            lps: LpScratch::default(),
         }
     }
 
@@ -458,6 +514,9 @@ impl<'a> Oracle<'a> {
             self.stamp = 1;
         }
         let stamp = self.stamp;
+        self.tick += 1;
+        let tick = self.tick;
+        self.vlist.clear();
         // Super-vertices of the vertices `cands` touch (counts reset).
         for &p in cands {
             for e in pr.candidates[p].edges {
@@ -467,6 +526,7 @@ impl<'a> Oracle<'a> {
                         continue;
                     }
                     self.v_stamp[v] = stamp;
+                    self.vlist.push(v);
                     self.rx[v] = self.dx.find(v);
                     self.ry[v] = self.dy.find(v).0;
                     self.cx[self.rx[v].0] = 0;
@@ -499,6 +559,29 @@ impl<'a> Oracle<'a> {
                 }
             }
         }
+        // What changed since each vertex's last evaluation.
+        for &v in &self.vlist {
+            let ((xr, xp), yr) = (self.rx[v], self.ry[v]);
+            let (xw, xmu, xc) = self.dx.root_info(xr);
+            let (yw, ymu, yc) = self.dy.root_info(yr);
+            let key = VKey {
+                xr: xr as u32,
+                xp,
+                xw,
+                xmu,
+                xc,
+                xn: self.cx[xr],
+                yr: yr as u32,
+                yw,
+                ymu,
+                yc,
+                yn: self.cy[yr],
+            };
+            if key != self.vkey[v] {
+                self.vkey[v] = key;
+                self.vtime[v] = tick;
+            }
+        }
         let mut best: Option<(f64, usize)> = None;
         for &p in cands {
             self.g_stamp[p] = stamp;
@@ -507,7 +590,19 @@ impl<'a> Oracle<'a> {
                 self.slack[p] = f64::NEG_INFINITY;
                 continue;
             }
-            let s = self.quotient_cost(&pr.candidates[p]);
+            let c = &pr.candidates[p];
+            let (e0, e1) = (pr.edge_vertices[c.edges[0]], pr.edge_vertices[c.edges[1]]);
+            let changed = [e0.0, e0.1, e1.0, e1.1]
+                .iter()
+                .any(|&v| self.vtime[v] > self.ctime[p]);
+            let s = if self.ctime[p] == 0 || changed {
+                let s = self.quotient_cost(c);
+                self.qcost[p] = s;
+                self.ctime[p] = tick;
+                s
+            } else {
+                self.qcost[p]
+            };
             self.slack[p] = lambda - s;
             let g = (lambda - s).max(0.0);
             self.gain[p] = g;
@@ -515,31 +610,46 @@ impl<'a> Oracle<'a> {
                 best = Some((g, p));
             }
         }
-        let gain_of = |g_stamp: &[u32], gain: &[f64], p: usize| {
-            if g_stamp[p] == stamp { gain[p] } else { 0.0 }
-        };
-        // Dual of the matching: y_i + y_j ≥ g_p.
-        for &e in &self.elist {
-            let mut m: f64 = 0.0;
-            for &p in &self.edge_cands[e] {
-                m = m.max(gain_of(&self.g_stamp, &self.gain, p));
+        // The positive-gain pairs per alive edge (CSR over `elist` indices).
+        let m = self.elist.len();
+        for (i, &e) in self.elist.iter().enumerate() {
+            self.eidx[e] = i as u32;
+        }
+        self.adj_start.clear();
+        self.adj_start.resize(m + 2, 0);
+        for &p in cands {
+            if self.gain[p] > 0.0 {
+                for e in pr.candidates[p].edges {
+                    self.adj_start[self.eidx[e] as usize + 2] += 1;
+                }
             }
-            self.dual[e] = 0.5 * m;
+        }
+        for i in 0..m {
+            self.adj_start[i + 2] += self.adj_start[i + 1];
+        }
+        self.adj.clear();
+        self.adj.resize(self.adj_start[m + 1], (0, 0.0));
+        for &p in cands {
+            let g = self.gain[p];
+            if g > 0.0 {
+                let [a, b] = pr.candidates[p].edges.map(|e| self.eidx[e] as usize);
+                self.adj[self.adj_start[a + 1]] = (b as u32, g);
+                self.adj_start[a + 1] += 1;
+                self.adj[self.adj_start[b + 1]] = (a as u32, g);
+                self.adj_start[b + 1] += 1;
+            }
+        }
+        self.adj_start.truncate(m + 1);
+        // Dual of the matching: y_i + y_j ≥ g_p.
+        for (i, &e) in self.elist.iter().enumerate() {
+            let nb = &self.adj[self.adj_start[i]..self.adj_start[i + 1]];
+            self.dual[e] = 0.5 * nb.iter().fold(0.0f64, |m, a| m.max(a.1));
         }
         for _sweep in 0..2 {
-            for &e in &self.elist {
+            for (i, &e) in self.elist.iter().enumerate() {
                 let mut need: f64 = 0.0;
-                for &p in &self.edge_cands[e] {
-                    let g = gain_of(&self.g_stamp, &self.gain, p);
-                    if g > 0.0 {
-                        let c = pr.candidates[p];
-                        let other = if c.edges[0] == e {
-                            c.edges[1]
-                        } else {
-                            c.edges[0]
-                        };
-                        need = need.max(g - self.dual[other]);
-                    }
+                for &(j, g) in &self.adj[self.adj_start[i]..self.adj_start[i + 1]] {
+                    need = need.max(g - self.dual[self.elist[j as usize]]);
                 }
                 self.dual[e] = need;
             }
@@ -594,11 +704,23 @@ impl<'a> Oracle<'a> {
     fn lp_dual(&mut self, cands: &[usize]) -> f64 {
         let pr = self.problem;
         let m = self.elist.len();
-        for (i, &e) in self.elist.iter().enumerate() {
-            self.eidx[e] = i as u32;
-        }
+        let Self {
+            elist,
+            eidx,
+            adj,
+            adj_start,
+            gain,
+            dual,
+            wedges,
+            lp,
+            lps,
+            ..
+        } = self;
+        let ends = |p: usize| {
+            let c = &pr.candidates[p];
+            (eidx[c.edges[0]] as usize, eidx[c.edges[1]] as usize)
+        };
         // The LP splits over the connected components of the positive-gain pairs.
-        let mut par: Vec<usize> = (0..m).collect();
         fn find(par: &mut [usize], mut v: usize) -> usize {
             while par[v] != v {
                 par[v] = par[par[v]];
@@ -606,62 +728,99 @@ impl<'a> Oracle<'a> {
             }
             v
         }
-        let ends = |o: &Self, p: usize| {
-            let c = &pr.candidates[p];
-            (o.eidx[c.edges[0]] as usize, o.eidx[c.edges[1]] as usize)
-        };
-        for &p in cands {
-            if self.gain[p] > 0.0 {
-                let (a, b) = ends(self, p);
-                let (ra, rb) = (find(&mut par, a), find(&mut par, b));
+        let par = &mut lps.par;
+        par.clear();
+        par.extend(0..m);
+        for i in 0..m {
+            for &(j, _) in &adj[adj_start[i]..adj_start[i + 1]] {
+                let (ra, rb) = (find(par, i), find(par, j as usize));
                 if ra != rb {
                     par[ra.max(rb)] = ra.min(rb);
                 }
             }
         }
-        let mut local = vec![0usize; m];
-        let mut members: Vec<Vec<usize>> = Vec::new();
-        let mut slot = vec![usize::MAX; m];
-        for (i, l) in local.iter_mut().enumerate() {
-            let r = find(&mut par, i);
-            if slot[r] == usize::MAX {
-                slot[r] = members.len();
-                members.push(Vec::new());
+        // Components in order of their smallest edge index (the root is the smallest).
+        let (comp, local) = (&mut lps.comp, &mut lps.local);
+        comp.clear();
+        comp.resize(m, usize::MAX);
+        local.clear();
+        local.resize(m, 0);
+        let mstart = &mut lps.mstart;
+        mstart.clear();
+        for i in 0..m {
+            let r = find(par, i);
+            if r == i {
+                comp[i] = mstart.len();
+                mstart.push(0);
             }
-            *l = members[slot[r]].len();
-            members[slot[r]].push(i);
+            let k = comp[r];
+            comp[i] = k;
+            local[i] = mstart[k];
+            mstart[k] += 1;
         }
-        let mut pairs: Vec<Vec<usize>> = vec![Vec::new(); members.len()];
+        let nc = mstart.len();
+        // Members (ascending) and positive pairs (in `cands` order) per component, CSR.
+        let mut acc = 0;
+        for c in mstart.iter_mut() {
+            let n = *c;
+            *c = acc;
+            acc += n;
+        }
+        mstart.push(acc);
+        let members = &mut lps.members;
+        members.clear();
+        members.resize(m, 0);
+        for i in 0..m {
+            members[mstart[comp[i]] + local[i]] = i;
+        }
+        let (pstart, pairs) = (&mut lps.pstart, &mut lps.pairs);
+        pstart.clear();
+        pstart.resize(nc + 2, 0);
         for &p in cands {
-            if self.gain[p] > 0.0 {
-                let (a, _) = ends(self, p);
-                pairs[slot[find(&mut par, a)]].push(p);
+            if gain[p] > 0.0 {
+                pstart[comp[ends(p).0] + 2] += 1;
             }
         }
+        for k in 0..nc {
+            pstart[k + 2] += pstart[k + 1];
+        }
+        pairs.clear();
+        pairs.resize(pstart[nc + 1], 0);
+        for &p in cands {
+            if gain[p] > 0.0 {
+                let k = comp[ends(p).0];
+                pairs[pstart[k + 1]] = p;
+                pstart[k + 1] += 1;
+            }
+        }
+        let y = &mut lps.y;
         let mut total = 0.0;
-        for (k, mem) in members.iter().enumerate() {
-            let old: f64 = mem.iter().map(|&i| self.dual[self.elist[i]]).sum();
-            if mem.len() < 2 || pairs[k].is_empty() {
+        for k in 0..nc {
+            let mem = &members[mstart[k]..mstart[k + 1]];
+            let prs = &pairs[pstart[k]..pstart[k + 1]];
+            let old: f64 = mem.iter().map(|&i| dual[elist[i]]).sum();
+            if mem.len() < 2 || prs.is_empty() {
                 total += old;
                 continue;
             }
             let n = mem.len();
-            self.wedges.clear();
-            for &p in &pairs[k] {
-                let (a, b) = ends(self, p);
+            wedges.clear();
+            for &p in prs {
+                let (a, b) = ends(p);
                 let (a, b) = (local[a], local[b]);
-                let g = self.gain[p];
-                self.wedges.push((a, b, g));
-                self.wedges.push((b, a, g));
+                let g = gain[p];
+                wedges.push((a, b, g));
+                wedges.push((b, a, g));
             }
-            self.lp.solve(n, &self.wedges);
-            let (u, v) = (&self.lp.u, &self.lp.v);
-            let mut y: Vec<f64> = (0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)).collect();
+            lp.solve(n, wedges);
+            let (u, v) = (&lp.u, &lp.v);
+            y.clear();
+            y.extend((0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)));
             // Exact feasibility: raise one end of any pair the round-off left short.
-            for &p in &pairs[k] {
-                let (a, b) = ends(self, p);
+            for &p in prs {
+                let (a, b) = ends(p);
                 let (a, b) = (local[a], local[b]);
-                let short = self.gain[p] - y[a] - y[b];
+                let short = gain[p] - y[a] - y[b];
                 if short > 0.0 {
                     y[a] += short;
                 }
@@ -669,7 +828,7 @@ impl<'a> Oracle<'a> {
             let sum: f64 = y.iter().sum();
             if sum < old {
                 for (j, &i) in mem.iter().enumerate() {
-                    self.dual[self.elist[i]] = y[j];
+                    dual[elist[i]] = y[j];
                 }
                 total += sum;
             } else {
@@ -1282,6 +1441,65 @@ mod tests {
             }
         }
         assert_eq!(checked, 360);
+    }
+
+    /// The incremental standalone costs (cached per candidate, keyed by its vertices'
+    /// inputs) give exactly the bound of a fresh oracle in the same state, along a walk of
+    /// selections, exclusions and take-backs like the search's.
+    #[test]
+    fn incremental_bound_equals_a_fresh_evaluation() {
+        let mut steps = 0;
+        for (n, seed) in [(8, 0.7), (10, 2.3), (12, 3.1)] {
+            let s = polygon(n, seed);
+            let pts: Vec<DVec2> = s.vertices().collect();
+            let pr = build_problem(&RingLayout::of(&s), &pts, 300.0, None);
+            let k = pr.candidates.len();
+            let mut o = Oracle::new(&pr);
+            let mut stack: Vec<(usize, (usize, usize))> = Vec::new();
+            let mut rng = (seed * 1e6) as u64 | 1;
+            let mut next = move || {
+                rng ^= rng << 13;
+                rng ^= rng >> 7;
+                rng ^= rng << 17;
+                rng
+            };
+            for _ in 0..200 {
+                let r = next() % 10;
+                let p = (next() % k as u64) as usize;
+                if r < 4 && o.is_open(p) {
+                    stack.push((p, o.mark()));
+                    o.select(p);
+                } else if r < 7 && o.state[p] == CandState::Free {
+                    o.state[p] = CandState::Zero;
+                } else if r < 8 && o.state[p] == CandState::Zero {
+                    o.state[p] = CandState::Free;
+                } else if let Some((q, m)) = stack.pop() {
+                    o.deselect(q, m);
+                }
+                let got = o.bound();
+                let mut fresh = Oracle::new(&pr);
+                for &(q, _) in &stack {
+                    fresh.select(q);
+                }
+                for q in 0..k {
+                    if o.state[q] == CandState::Zero {
+                        fresh.state[q] = CandState::Zero;
+                    }
+                }
+                let want = fresh.bound();
+                assert_eq!(
+                    got.bound.to_bits(),
+                    want.bound.to_bits(),
+                    "n {n} step {steps}"
+                );
+                assert_eq!(got.branch, want.branch);
+                for q in 0..k {
+                    assert_eq!(o.reduced_cost(q).to_bits(), fresh.reduced_cost(q).to_bits());
+                }
+                steps += 1;
+            }
+        }
+        assert_eq!(steps, 600);
     }
 
     #[test]
