@@ -39,6 +39,16 @@
 //! tests check `bound ≤` the optimum of every completion on small instances
 //! (`tests::bound_is_below_every_completion_by_brute_force`).
 //!
+//! # Incremental evaluation
+//! A child node differs from its parent by one selected pair, a re-bound after fixing by a
+//! few excluded pairs, so most `s'_p` are unchanged: each vertex keeps the inputs `s'_p`
+//! reads of it (component root, parity, weight, mean, conflict flag and alive-edge count,
+//! per coordinate) and when they last changed, and a pair's cached `s'_p` is reused while
+//! none of its four vertices changed since it was computed (exact: the same inputs give the
+//! same value). A re-bound after exclusions whose open pairs all keep their gains, and whose
+//! excluded pairs all had positive reduced cost, reuses the last LP-optimal dual (still
+//! feasible, and still optimal since no optimal LP solution uses such a pair).
+//!
 //! # Reduced costs and independent groups
 //! The dual also bounds completions that select a given open pair `p`: they cost at least
 //! `bound + y_{e₀} + y_{e₁} − (λ − s'_p)` ([`Oracle::reduced_cost`]). And the open pairs fall
@@ -309,6 +319,15 @@ pub struct Oracle<'a> {
     adj_start: Vec<usize>,
     adj: Vec<(u32, f64)>,
     lps: LpScratch,
+    /// Selections and take-backs so far (identifies the component structure), and of the
+    /// last bound evaluation: this count, its candidates, and whether its dual was
+    /// LP-optimal (see [`Oracle::bound_on`] on re-bounding after fixing).
+    moves: u64,
+    last_moves: u64,
+    last_cands: Vec<usize>,
+    last_lp: bool,
+    /// Evaluations that reused the last dual.
+    reuses: u64,
 }
 
 /// Everything `s'_p` reads of one of its vertices: per coordinate the vertex's component
@@ -404,6 +423,11 @@ impl<'a> Oracle<'a> {
             adj_start: Vec::new(),
             adj: Vec::new(),
             lps: LpScratch::default(),
+            moves: 0,
+            last_moves: u64::MAX,
+            last_cands: Vec::new(),
+            last_lp: false,
+            reuses: 0,
         }
     }
 
@@ -443,6 +467,7 @@ impl<'a> Oracle<'a> {
         }
         self.state[p] = CandState::One;
         self.selected += 1;
+        self.moves += 1;
     }
 
     /// Takes back [`Oracle::select`] of `p` done at `mark`.
@@ -455,6 +480,7 @@ impl<'a> Oracle<'a> {
         }
         self.state[p] = CandState::Free;
         self.selected -= 1;
+        self.moves += 1;
     }
 
     /// Energy increase if `p` were added now (exact), leaving the state unchanged.
@@ -582,10 +608,22 @@ impl<'a> Oracle<'a> {
                 self.vtime[v] = tick;
             }
         }
+        // Re-bounding after fixing (same structure and candidates, only exclusions since):
+        // when every open pair keeps its gain and every pair closed since had slack in the
+        // last (LP-optimal) dual, that dual stays feasible, and optimal — the LP's optimal
+        // primal never uses a pair with positive reduced cost, so removing such pairs leaves
+        // the LP optimum unchanged — and the dual is reused instead of re-solved.
+        let mut reuse =
+            self.last_lp && self.moves == self.last_moves && self.last_cands.as_slice() == cands;
         let mut best: Option<(f64, usize)> = None;
         for &p in cands {
             self.g_stamp[p] = stamp;
+            let (old_slack, old_gain) = (self.slack[p], self.gain[p]);
             if !self.open_now(p) {
+                if reuse && old_slack != f64::NEG_INFINITY && old_gain > 0.0 {
+                    let [e0, e1] = pr.candidates[p].edges;
+                    reuse &= self.dual[e0] + self.dual[e1] > old_gain;
+                }
                 self.gain[p] = 0.0;
                 self.slack[p] = f64::NEG_INFINITY;
                 continue;
@@ -605,11 +643,65 @@ impl<'a> Oracle<'a> {
             };
             self.slack[p] = lambda - s;
             let g = (lambda - s).max(0.0);
+            reuse &= old_slack != f64::NEG_INFINITY && g == old_gain;
             self.gain[p] = g;
             if g > 0.0 && best.is_none_or(|(bg, _)| g > bg) {
                 best = Some((g, p));
             }
         }
+        let relief = if reuse {
+            self.reuses += 1;
+            self.elist.iter().map(|&e| self.dual[e]).sum()
+        } else {
+            self.fresh_dual(cands, cutoff)
+        };
+        self.last_lp = reuse || self.value() - relief < cutoff;
+        self.last_moves = self.moves;
+        self.last_cands.clear();
+        self.last_cands.extend_from_slice(cands);
+        // Regret branching: the pair whose gain most exceeds the best alternatives of its two
+        // edges (`top[e]` = best gain on `e`, its pair, second-best gain).
+        for &e in &self.elist {
+            self.top[e] = (0.0, usize::MAX, 0.0);
+        }
+        for &p in cands {
+            let g = self.gain[p];
+            if g <= 0.0 {
+                continue;
+            }
+            for e in pr.candidates[p].edges {
+                let t = &mut self.top[e];
+                if g > t.0 {
+                    *t = (g, p, t.0);
+                } else if g > t.2 {
+                    t.2 = g;
+                }
+            }
+        }
+        let top = &self.top;
+        let mut pick: Option<(f64, usize)> = None;
+        for &p in cands {
+            let g = self.gain[p];
+            if g <= 0.0 {
+                continue;
+            }
+            let c = &pr.candidates[p];
+            let alt = |e: usize| if top[e].1 == p { top[e].2 } else { top[e].0 };
+            let score = 1.5 * g - alt(c.edges[0]) - alt(c.edges[1]);
+            if pick.is_none_or(|(b, _)| score > b) {
+                pick = Some((score, p));
+            }
+        }
+        NodeBound {
+            bound: self.value() - relief,
+            branch: pick.or(best).map(|(_, p)| p),
+        }
+    }
+
+    /// The matching dual on the alive edges of the current evaluation from scratch:
+    /// coordinate descent, then the LP unless that already reaches `cutoff`; returns its sum.
+    fn fresh_dual(&mut self, cands: &[usize], cutoff: f64) -> f64 {
+        let pr = self.problem;
         // The positive-gain pairs per alive edge (CSR over `elist` indices).
         let m = self.elist.len();
         for (i, &e) in self.elist.iter().enumerate() {
@@ -660,43 +752,7 @@ impl<'a> Oracle<'a> {
         if self.value() - relief < cutoff {
             relief = relief.min(self.lp_dual(cands));
         }
-        // Regret branching: the pair whose gain most exceeds the best alternatives of its two
-        // edges (`top[e]` = best gain on `e`, its pair, second-best gain).
-        for &e in &self.elist {
-            self.top[e] = (0.0, usize::MAX, 0.0);
-        }
-        for &p in cands {
-            let g = self.gain[p];
-            if g <= 0.0 {
-                continue;
-            }
-            for e in pr.candidates[p].edges {
-                let t = &mut self.top[e];
-                if g > t.0 {
-                    *t = (g, p, t.0);
-                } else if g > t.2 {
-                    t.2 = g;
-                }
-            }
-        }
-        let top = &self.top;
-        let mut pick: Option<(f64, usize)> = None;
-        for &p in cands {
-            let g = self.gain[p];
-            if g <= 0.0 {
-                continue;
-            }
-            let c = &pr.candidates[p];
-            let alt = |e: usize| if top[e].1 == p { top[e].2 } else { top[e].0 };
-            let score = 1.5 * g - alt(c.edges[0]) - alt(c.edges[1]);
-            if pick.is_none_or(|(b, _)| score > b) {
-                pick = Some((score, p));
-            }
-        }
-        NodeBound {
-            bound: self.value() - relief,
-            branch: pick.or(best).map(|(_, p)| p),
-        }
+        relief
     }
 
     /// Replaces `dual` on the alive edges by an optimal dual of the fractional matching LP
@@ -1448,7 +1504,7 @@ mod tests {
     /// selections, exclusions and take-backs like the search's.
     #[test]
     fn incremental_bound_equals_a_fresh_evaluation() {
-        let mut steps = 0;
+        let (mut steps, mut reused) = (0, 0);
         for (n, seed) in [(8, 0.7), (10, 2.3), (12, 3.1)] {
             let s = polygon(n, seed);
             let pts: Vec<DVec2> = s.vertices().collect();
@@ -1470,6 +1526,8 @@ mod tests {
                     stack.push((p, o.mark()));
                     o.select(p);
                 } else if r < 7 && o.state[p] == CandState::Free {
+                    // Exclude `p` after a bound, as the search's fixing does.
+                    o.bound();
                     o.state[p] = CandState::Zero;
                 } else if r < 8 && o.state[p] == CandState::Zero {
                     o.state[p] = CandState::Free;
@@ -1477,6 +1535,7 @@ mod tests {
                     o.deselect(q, m);
                 }
                 let got = o.bound();
+                reused = reused.max(o.reuses);
                 let mut fresh = Oracle::new(&pr);
                 for &(q, _) in &stack {
                     fresh.select(q);
@@ -1487,19 +1546,21 @@ mod tests {
                     }
                 }
                 let want = fresh.bound();
-                assert_eq!(
-                    got.bound.to_bits(),
-                    want.bound.to_bits(),
-                    "n {n} step {steps}"
+                // A reused LP dual (re-bounding after exclusions) is optimal too: the bound
+                // agrees up to round-off (its reduced costs may differ: another optimum).
+                let tol = 1e-9 * want.bound.abs().max(1.0);
+                assert!(
+                    (got.bound - want.bound).abs() <= tol,
+                    "n {n} step {steps}: {} vs {}",
+                    got.bound,
+                    want.bound
                 );
                 assert_eq!(got.branch, want.branch);
-                for q in 0..k {
-                    assert_eq!(o.reduced_cost(q).to_bits(), fresh.reduced_cost(q).to_bits());
-                }
                 steps += 1;
             }
         }
         assert_eq!(steps, 600);
+        assert!(reused > 0, "no step re-bounded with the same structure");
     }
 
     #[test]
