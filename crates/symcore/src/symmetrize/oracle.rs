@@ -512,6 +512,7 @@ impl<'a> Oracle<'a> {
     }
 
     /// Whether candidate `p` is free and both its edges are unused.
+    #[inline]
     fn open_now(&self, p: usize) -> bool {
         let c = &self.problem.candidates[p];
         self.state[p] == CandState::Free
@@ -622,7 +623,8 @@ impl<'a> Oracle<'a> {
             if !self.open_now(p) {
                 if reuse && old_slack != f64::NEG_INFINITY && old_gain > 0.0 {
                     let [e0, e1] = pr.candidates[p].edges;
-                    reuse &= self.dual[e0] + self.dual[e1] > old_gain;
+                    // (Beyond round-off: a pair an optimal LP solution uses has slack ≈ 0.)
+                    reuse &= self.dual[e0] + self.dual[e1] - old_gain > 1e-9 * lambda.max(1.0);
                 }
                 self.gain[p] = 0.0;
                 self.slack[p] = f64::NEG_INFINITY;
@@ -982,104 +984,162 @@ impl<'a> Oracle<'a> {
     /// points are the current components (weight `W / c`, position = the component's mean,
     /// pinned at 0 on a parity conflict), using `rx/ry/cx/cy` of the current node.
     fn quotient_cost(&self, cand: &Candidate) -> f64 {
+        (0..2)
+            .map(|coord| {
+                self.quotient_fast(cand, coord)
+                    .unwrap_or_else(|| self.quotient_general(cand, coord))
+            })
+            .sum()
+    }
+
+    /// [`Oracle::quotient_cost`]'s part in one coordinate (`0`: x, `1`: y) when the pair's
+    /// four vertices are in four distinct super-vertices (the common case), else `None`.
+    fn quotient_fast(&self, cand: &Candidate, coord: usize) -> Option<f64> {
+        let matches = &cand.matches;
+        let mut total = 0.0;
+        // Fast path: four distinct super-vertices, so each is touched by one of the
+        // pair's edges (a claim of `W / c`) and the two matches are independent
+        // two-point problems: `ω_a ω_b / (ω_a + ω_b) · (μ_a ∓ μ_b)²`, or `Σ ω μ²` of the
+        // free ends when one is pinned at the axis.
+        let info = |v: usize| {
+            if coord == 0 {
+                let (r, par) = self.rx[v];
+                let (w, mu, pinned) = self.dx.root_info(r);
+                (r, par, w, mu, pinned, self.cx[r])
+            } else {
+                let r = self.ry[v];
+                let (w, mu, pinned) = self.dy.root_info(r);
+                (r, false, w, mu, pinned, self.cy[r])
+            }
+        };
+        let [(a, b), (c, d)] = *matches;
+        let q = [info(a), info(b), info(c), info(d)];
+        let distinct = (0..4).all(|i| (i + 1..4).all(|j| q[i].0 != q[j].0));
+        if distinct {
+            for (i, j) in [(0, 1), (2, 3)] {
+                let (qa, qb) = (q[i], q[j]);
+                let om = |x: (usize, bool, f64, f64, bool, u32)| {
+                    if x.5 == 0 { 0.0 } else { x.2 / x.5 as f64 }
+                };
+                let (oa, ob) = (om(qa), om(qb));
+                total += if qa.4 || qb.4 {
+                    let free = |x: (usize, bool, f64, f64, bool, u32), o: f64| {
+                        if x.4 { 0.0 } else { o * x.3 * x.3 }
+                    };
+                    free(qa, oa) + free(qb, ob)
+                } else if oa + ob > 0.0 {
+                    // x: `x_a = −x_b` (odd) unless the parities flip it; y: `y_a = y_b`.
+                    let flip = coord == 0 && !(qa.1 ^ qb.1);
+                    let dmu = if flip { qa.3 + qb.3 } else { qa.3 - qb.3 };
+                    oa * ob / (oa + ob) * dmu * dmu
+                } else {
+                    0.0
+                };
+            }
+            return Some(total);
+        }
+        None
+    }
+
+    /// [`Oracle::quotient_cost`]'s part in one coordinate, in general: a local union-find
+    /// with parity over the ≤ 4 super-vertices the pair's matches join.
+    fn quotient_general(&self, cand: &Candidate, coord: usize) -> f64 {
         let matches = &cand.matches;
         let ends = cand.edges.map(|e| self.problem.edge_vertices[e]);
         let mut total = 0.0;
-        for coord in 0..2 {
-            // Local union-find over ≤ 4 super-vertices.
-            let mut ids = [usize::MAX; 4];
-            let mut n = 0usize;
-            let mut local = [(0usize, 0usize, false); 2];
-            for (k, &(a, b)) in matches.iter().enumerate() {
-                let (ra, rb, odd) = if coord == 0 {
-                    let ((ra, pa), (rb, pb)) = (self.rx[a], self.rx[b]);
-                    (ra, rb, !(pa ^ pb))
-                } else {
-                    (self.ry[a], self.ry[b], false)
-                };
-                let mut idx = |r: usize| {
-                    for (i, &u) in ids.iter().enumerate().take(n) {
-                        if u == r {
-                            return i;
-                        }
-                    }
-                    ids[n] = r;
-                    n += 1;
-                    n - 1
-                };
-                local[k] = (idx(ra), idx(rb), odd);
-            }
-            let mut par = [0usize, 1, 2, 3];
-            let mut podd = [false; 4];
-            let mut conflict = [false; 4];
-            let find = |par: &[usize; 4], podd: &[bool; 4], mut v: usize| {
-                let mut p = false;
-                while par[v] != v {
-                    p ^= podd[v];
-                    v = par[v];
-                }
-                (v, p)
+        // Local union-find over ≤ 4 super-vertices.
+        let mut ids = [usize::MAX; 4];
+        let mut n = 0usize;
+        let mut local = [(0usize, 0usize, false); 2];
+        for (k, &(a, b)) in matches.iter().enumerate() {
+            let (ra, rb, odd) = if coord == 0 {
+                let ((ra, pa), (rb, pb)) = (self.rx[a], self.rx[b]);
+                (ra, rb, !(pa ^ pb))
+            } else {
+                (self.ry[a], self.ry[b], false)
             };
-            for &(a, b, odd) in &local {
-                let (ra, pa) = find(&par, &podd, a);
-                let (rb, pb) = find(&par, &podd, b);
-                if ra == rb {
-                    if (pa ^ pb) != odd {
-                        conflict[ra] = true;
+            let mut idx = |r: usize| {
+                for (i, &u) in ids.iter().enumerate().take(n) {
+                    if u == r {
+                        return i;
                     }
-                } else {
-                    par[rb] = ra;
-                    podd[rb] = pa ^ pb ^ odd;
-                    conflict[ra] |= conflict[rb];
                 }
+                ids[n] = r;
+                n += 1;
+                n - 1
+            };
+            local[k] = (idx(ra), idx(rb), odd);
+        }
+        let mut par = [0usize, 1, 2, 3];
+        let mut podd = [false; 4];
+        let mut conflict = [false; 4];
+        let find = |par: &[usize; 4], podd: &[bool; 4], mut v: usize| {
+            let mut p = false;
+            while par[v] != v {
+                p ^= podd[v];
+                v = par[v];
             }
-            // (Σω, Σ ω s μ, Σ ω μ²) per local root; pinned super-vertices force 0.
-            let mut agg = [(0.0f64, 0.0f64, 0.0f64); 4];
-            for (i, &r) in ids.iter().enumerate().take(n) {
-                let (lr, s) = find(&par, &podd, i);
-                let (w, mu, pinned, cnt) = if coord == 0 {
-                    let (w, mu, c) = self.dx.root_info(r);
-                    (w, mu, c, self.cx[r])
-                } else {
-                    let (w, mu, c) = self.dy.root_info(r);
-                    (w, mu, c, self.cy[r])
-                };
-                // How many of this pair's (alive) edges touch the super-vertex: the pair may
-                // claim that many of its `cnt` shares.
-                let root = |v: usize| {
-                    if coord == 0 { self.rx[v].0 } else { self.ry[v] }
-                };
-                let k = ends
-                    .iter()
-                    .filter(|&&(s, t)| root(s) == r || root(t) == r)
-                    .count();
-                if pinned {
-                    conflict[lr] = true;
-                    continue;
+            (v, p)
+        };
+        for &(a, b, odd) in &local {
+            let (ra, pa) = find(&par, &podd, a);
+            let (rb, pb) = find(&par, &podd, b);
+            if ra == rb {
+                if (pa ^ pb) != odd {
+                    conflict[ra] = true;
                 }
-                let om = if cnt == 0 {
-                    0.0
-                } else {
-                    w * k.min(cnt as usize) as f64 / cnt as f64
-                };
-                let sm = if s { -mu } else { mu };
-                agg[lr].0 += om;
-                agg[lr].1 += om * sm;
-                agg[lr].2 += om * mu * mu;
+            } else {
+                par[rb] = ra;
+                podd[rb] = pa ^ pb ^ odd;
+                conflict[ra] |= conflict[rb];
             }
-            for r in 0..n {
-                if par[r] != r {
-                    continue;
-                }
-                let (w, s, ss) = agg[r];
-                total += if conflict[r] {
-                    ss
-                } else if w > 0.0 {
-                    (ss - s * s / w).max(0.0)
-                } else {
-                    0.0
-                };
+        }
+        // (Σω, Σ ω s μ, Σ ω μ²) per local root; pinned super-vertices force 0.
+        let mut agg = [(0.0f64, 0.0f64, 0.0f64); 4];
+        for (i, &r) in ids.iter().enumerate().take(n) {
+            let (lr, s) = find(&par, &podd, i);
+            let (w, mu, pinned, cnt) = if coord == 0 {
+                let (w, mu, c) = self.dx.root_info(r);
+                (w, mu, c, self.cx[r])
+            } else {
+                let (w, mu, c) = self.dy.root_info(r);
+                (w, mu, c, self.cy[r])
+            };
+            // How many of this pair's (alive) edges touch the super-vertex: the pair may
+            // claim that many of its `cnt` shares.
+            let root = |v: usize| {
+                if coord == 0 { self.rx[v].0 } else { self.ry[v] }
+            };
+            let k = ends
+                .iter()
+                .filter(|&&(s, t)| root(s) == r || root(t) == r)
+                .count();
+            if pinned {
+                conflict[lr] = true;
+                continue;
             }
+            let om = if cnt == 0 {
+                0.0
+            } else {
+                w * k.min(cnt as usize) as f64 / cnt as f64
+            };
+            let sm = if s { -mu } else { mu };
+            agg[lr].0 += om;
+            agg[lr].1 += om * sm;
+            agg[lr].2 += om * mu * mu;
+        }
+        for r in 0..n {
+            if par[r] != r {
+                continue;
+            }
+            let (w, s, ss) = agg[r];
+            total += if conflict[r] {
+                ss
+            } else if w > 0.0 {
+                (ss - s * s / w).max(0.0)
+            } else {
+                0.0
+            };
         }
         total
     }
@@ -1561,6 +1621,40 @@ mod tests {
         }
         assert_eq!(steps, 600);
         assert!(reused > 0, "no step re-bounded with the same structure");
+    }
+
+    /// The two-point fast path of the standalone costs equals the general local union-find
+    /// wherever it applies, at the root and after selections (merged, pinned components).
+    #[test]
+    fn fast_standalone_cost_equals_the_general_one() {
+        let (mut fast, mut checked) = (0, 0);
+        for (n, seed) in [(8, 0.7), (10, 2.3), (12, 3.1)] {
+            let s = polygon(n, seed);
+            let pts: Vec<DVec2> = s.vertices().collect();
+            let pr = build_problem(&RingLayout::of(&s), &pts, 300.0, None);
+            let k = pr.candidates.len();
+            let mut o = Oracle::new(&pr);
+            for step in 0..k {
+                o.bound(); // fills rx/ry/cx/cy for the current node
+                for p in (0..k).filter(|&p| o.is_open(p)) {
+                    let c = &pr.candidates[p];
+                    for coord in 0..2 {
+                        let general = o.quotient_general(c, coord);
+                        if let Some(f) = o.quotient_fast(c, coord) {
+                            let tol = 1e-9 * general.abs().max(1.0);
+                            assert!((f - general).abs() <= tol, "{f} vs {general}");
+                            fast += 1;
+                        }
+                        checked += 1;
+                    }
+                }
+                // Select every third open pair (a varied walk of merges).
+                if let Some(p) = (0..k).filter(|&p| o.is_open(p)).nth(step % 3) {
+                    o.select(p);
+                }
+            }
+        }
+        assert!(fast > 100 && fast < checked, "{fast} of {checked}");
     }
 
     #[test]
