@@ -348,18 +348,10 @@ struct VKey {
     yn: u32,
 }
 
-/// Reused buffers of the LP dual (per alive edge index unless stated).
+/// Reused buffers of the LP dual.
 #[derive(Clone, Debug, Default)]
 struct LpScratch {
-    par: Vec<usize>,
-    /// Component of each alive edge, its index within the component, and per component
-    /// (CSR) its members and its positive-gain pairs.
-    comp: Vec<usize>,
-    local: Vec<usize>,
-    mstart: Vec<usize>,
-    members: Vec<usize>,
-    pstart: Vec<usize>,
-    pairs: Vec<usize>,
+    /// The LP's dual per alive edge (index in `elist`).
     y: Vec<f64>,
 }
 
@@ -762,138 +754,43 @@ impl<'a> Oracle<'a> {
     fn lp_dual(&mut self, cands: &[usize]) -> f64 {
         let pr = self.problem;
         let m = self.elist.len();
-        let Self {
-            elist,
-            eidx,
-            adj,
-            adj_start,
-            gain,
-            dual,
-            wedges,
-            lp,
-            lps,
-            ..
-        } = self;
-        let ends = |p: usize| {
-            let c = &pr.candidates[p];
-            (eidx[c.edges[0]] as usize, eidx[c.edges[1]] as usize)
-        };
-        // The LP splits over the connected components of the positive-gain pairs.
-        fn find(par: &mut [usize], mut v: usize) -> usize {
-            while par[v] != v {
-                par[v] = par[par[v]];
-                v = par[v];
-            }
-            v
-        }
-        let par = &mut lps.par;
-        par.clear();
-        par.extend(0..m);
+        let old: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
+        // One assignment over all alive edges: each search stays in its root's connected
+        // component of the positive-gain pairs, so this is the per-component optimum.
+        self.wedges.clear();
         for i in 0..m {
-            for &(j, _) in &adj[adj_start[i]..adj_start[i + 1]] {
-                let (ra, rb) = (find(par, i), find(par, j as usize));
-                if ra != rb {
-                    par[ra.max(rb)] = ra.min(rb);
-                }
+            for &(j, g) in &self.adj[self.adj_start[i]..self.adj_start[i + 1]] {
+                self.wedges.push((i, j as usize, g));
             }
         }
-        // Components in order of their smallest edge index (the root is the smallest).
-        let (comp, local) = (&mut lps.comp, &mut lps.local);
-        comp.clear();
-        comp.resize(m, usize::MAX);
-        local.clear();
-        local.resize(m, 0);
-        let mstart = &mut lps.mstart;
-        mstart.clear();
-        for i in 0..m {
-            let r = find(par, i);
-            if r == i {
-                comp[i] = mstart.len();
-                mstart.push(0);
-            }
-            let k = comp[r];
-            comp[i] = k;
-            local[i] = mstart[k];
-            mstart[k] += 1;
+        if self.wedges.is_empty() {
+            return old;
         }
-        let nc = mstart.len();
-        // Members (ascending) and positive pairs (in `cands` order) per component, CSR.
-        let mut acc = 0;
-        for c in mstart.iter_mut() {
-            let n = *c;
-            *c = acc;
-            acc += n;
-        }
-        mstart.push(acc);
-        let members = &mut lps.members;
-        members.clear();
-        members.resize(m, 0);
-        for i in 0..m {
-            members[mstart[comp[i]] + local[i]] = i;
-        }
-        let (pstart, pairs) = (&mut lps.pstart, &mut lps.pairs);
-        pstart.clear();
-        pstart.resize(nc + 2, 0);
+        self.lp.solve(m, &self.wedges);
+        let (u, v) = (&self.lp.u, &self.lp.v);
+        let y = &mut self.lps.y;
+        y.clear();
+        y.extend((0..m).map(|i| (0.5 * (u[i] + v[i])).max(0.0)));
+        // Exact feasibility: raise one end of any pair the round-off left short.
         for &p in cands {
-            if gain[p] > 0.0 {
-                pstart[comp[ends(p).0] + 2] += 1;
-            }
-        }
-        for k in 0..nc {
-            pstart[k + 2] += pstart[k + 1];
-        }
-        pairs.clear();
-        pairs.resize(pstart[nc + 1], 0);
-        for &p in cands {
-            if gain[p] > 0.0 {
-                let k = comp[ends(p).0];
-                pairs[pstart[k + 1]] = p;
-                pstart[k + 1] += 1;
-            }
-        }
-        let y = &mut lps.y;
-        let mut total = 0.0;
-        for k in 0..nc {
-            let mem = &members[mstart[k]..mstart[k + 1]];
-            let prs = &pairs[pstart[k]..pstart[k + 1]];
-            let old: f64 = mem.iter().map(|&i| dual[elist[i]]).sum();
-            if mem.len() < 2 || prs.is_empty() {
-                total += old;
-                continue;
-            }
-            let n = mem.len();
-            wedges.clear();
-            for &p in prs {
-                let (a, b) = ends(p);
-                let (a, b) = (local[a], local[b]);
-                let g = gain[p];
-                wedges.push((a, b, g));
-                wedges.push((b, a, g));
-            }
-            lp.solve(n, wedges);
-            let (u, v) = (&lp.u, &lp.v);
-            y.clear();
-            y.extend((0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)));
-            // Exact feasibility: raise one end of any pair the round-off left short.
-            for &p in prs {
-                let (a, b) = ends(p);
-                let (a, b) = (local[a], local[b]);
-                let short = gain[p] - y[a] - y[b];
+            let g = self.gain[p];
+            if g > 0.0 {
+                let [a, b] = pr.candidates[p].edges.map(|e| self.eidx[e] as usize);
+                let short = g - y[a] - y[b];
                 if short > 0.0 {
                     y[a] += short;
                 }
             }
-            let sum: f64 = y.iter().sum();
-            if sum < old {
-                for (j, &i) in mem.iter().enumerate() {
-                    dual[elist[i]] = y[j];
-                }
-                total += sum;
-            } else {
-                total += old;
-            }
         }
-        total
+        let sum: f64 = y.iter().sum();
+        if sum < old {
+            for (i, &e) in self.elist.iter().enumerate() {
+                self.dual[e] = y[i];
+            }
+            sum
+        } else {
+            old
+        }
     }
 
     /// After [`Oracle::bound_on`]: a lower bound on how much more than that bound every
