@@ -39,6 +39,16 @@
 //! tests check `bound ≤` the optimum of every completion on small instances
 //! (`tests::bound_is_below_every_completion_by_brute_force`).
 //!
+//! # Incremental evaluation
+//! A child node differs from its parent by one selected pair, a re-bound after fixing by a
+//! few excluded pairs, so most `s'_p` are unchanged: each vertex keeps the inputs `s'_p`
+//! reads of it (component root, parity, weight, mean, conflict flag and alive-edge count,
+//! per coordinate) and when they last changed, and a pair's cached `s'_p` is reused while
+//! none of its four vertices changed since it was computed (exact: the same inputs give the
+//! same value). A re-bound after exclusions whose open pairs all keep their gains, and whose
+//! excluded pairs all had positive reduced cost, reuses the last LP-optimal dual (still
+//! feasible, and still optimal since no optimal LP solution uses such a pair).
+//!
 //! # Reduced costs and independent groups
 //! The dual also bounds completions that select a given open pair `p`: they cost at least
 //! `bound + y_{e₀} + y_{e₁} − (λ − s'_p)` ([`Oracle::reduced_cost`]). And the open pairs fall
@@ -267,7 +277,6 @@ pub struct Oracle<'a> {
     pub edge_used: Vec<bool>,
     /// Number of selected pairs.
     pub selected: usize,
-    edge_cands: Vec<Vec<usize>>,
     // scratch
     gain: Vec<f64>,
     dual: Vec<f64>,
@@ -294,6 +303,56 @@ pub struct Oracle<'a> {
     lp: SparseAssignment,
     /// Per super-vertex id, its group while grouping (`u32::MAX`: none yet).
     cslot: Vec<u32>,
+    /// Vertices touched by the last bound evaluation.
+    vlist: Vec<usize>,
+    /// Incremental standalone costs: per vertex the inputs `s'_p` reads of it ([`VKey`]) as
+    /// of the last evaluation that touched it and the evaluation (`tick`) that last changed
+    /// them; per candidate its cached `s'_p` and the evaluation that computed it. A cached
+    /// `s'_p` is reused while none of its four vertices' keys changed since.
+    vkey: Vec<VKey>,
+    vtime: Vec<u64>,
+    qcost: Vec<f64>,
+    ctime: Vec<u64>,
+    tick: u64,
+    /// Per alive edge (index in `elist`), its open positive-gain pairs as `(other end's
+    /// index, gain)` in CSR form (`adj[adj_start[i]..adj_start[i + 1]]`).
+    adj_start: Vec<usize>,
+    adj: Vec<(u32, f64)>,
+    lps: LpScratch,
+    /// Selections and take-backs so far (identifies the component structure), and of the
+    /// last bound evaluation: this count, its candidates, and whether its dual was
+    /// LP-optimal (see [`Oracle::bound_on`] on re-bounding after fixing).
+    moves: u64,
+    last_moves: u64,
+    last_cands: Vec<usize>,
+    last_lp: bool,
+    /// Evaluations that reused the last dual.
+    reuses: u64,
+}
+
+/// Everything `s'_p` reads of one of its vertices: per coordinate the vertex's component
+/// root, (in `x`) its parity, the component's weight, mean and conflict flag, and the
+/// number of alive edges touching the component.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct VKey {
+    xr: u32,
+    xp: bool,
+    xw: f64,
+    xmu: f64,
+    xc: bool,
+    xn: u32,
+    yr: u32,
+    yw: f64,
+    ymu: f64,
+    yc: bool,
+    yn: u32,
+}
+
+/// Reused buffers of the LP dual.
+#[derive(Clone, Debug, Default)]
+struct LpScratch {
+    /// The LP's dual per alive edge (index in `elist`).
+    y: Vec<f64>,
 }
 
 /// What a bound evaluation found.
@@ -329,7 +388,6 @@ impl<'a> Oracle<'a> {
             state: vec![CandState::Free; k],
             edge_used: vec![false; m],
             selected: 0,
-            edge_cands: problem.edge_candidates(),
             gain: vec![0.0; k],
             dual: vec![0.0; m],
             rx: vec![(0, false); n],
@@ -348,6 +406,20 @@ impl<'a> Oracle<'a> {
             eidx: vec![0; m],
             wedges: Vec::new(),
             lp: SparseAssignment::default(),
+            vlist: Vec::new(),
+            vkey: vec![VKey::default(); n],
+            vtime: vec![0; n],
+            qcost: vec![0.0; k],
+            ctime: vec![0; k],
+            tick: 0,
+            adj_start: Vec::new(),
+            adj: Vec::new(),
+            lps: LpScratch::default(),
+            moves: 0,
+            last_moves: u64::MAX,
+            last_cands: Vec::new(),
+            last_lp: false,
+            reuses: 0,
         }
     }
 
@@ -387,6 +459,7 @@ impl<'a> Oracle<'a> {
         }
         self.state[p] = CandState::One;
         self.selected += 1;
+        self.moves += 1;
     }
 
     /// Takes back [`Oracle::select`] of `p` done at `mark`.
@@ -399,6 +472,7 @@ impl<'a> Oracle<'a> {
         }
         self.state[p] = CandState::Free;
         self.selected -= 1;
+        self.moves += 1;
     }
 
     /// Energy increase if `p` were added now (exact), leaving the state unchanged.
@@ -430,6 +504,7 @@ impl<'a> Oracle<'a> {
     }
 
     /// Whether candidate `p` is free and both its edges are unused.
+    #[inline]
     fn open_now(&self, p: usize) -> bool {
         let c = &self.problem.candidates[p];
         self.state[p] == CandState::Free
@@ -458,6 +533,9 @@ impl<'a> Oracle<'a> {
             self.stamp = 1;
         }
         let stamp = self.stamp;
+        self.tick += 1;
+        let tick = self.tick;
+        self.vlist.clear();
         // Super-vertices of the vertices `cands` touch (counts reset).
         for &p in cands {
             for e in pr.candidates[p].edges {
@@ -467,6 +545,7 @@ impl<'a> Oracle<'a> {
                         continue;
                     }
                     self.v_stamp[v] = stamp;
+                    self.vlist.push(v);
                     self.rx[v] = self.dx.find(v);
                     self.ry[v] = self.dy.find(v).0;
                     self.cx[self.rx[v].0] = 0;
@@ -499,57 +578,81 @@ impl<'a> Oracle<'a> {
                 }
             }
         }
+        // What changed since each vertex's last evaluation.
+        for &v in &self.vlist {
+            let ((xr, xp), yr) = (self.rx[v], self.ry[v]);
+            let (xw, xmu, xc) = self.dx.root_info(xr);
+            let (yw, ymu, yc) = self.dy.root_info(yr);
+            let key = VKey {
+                xr: xr as u32,
+                xp,
+                xw,
+                xmu,
+                xc,
+                xn: self.cx[xr],
+                yr: yr as u32,
+                yw,
+                ymu,
+                yc,
+                yn: self.cy[yr],
+            };
+            if key != self.vkey[v] {
+                self.vkey[v] = key;
+                self.vtime[v] = tick;
+            }
+        }
+        // Re-bounding after fixing (same structure and candidates, only exclusions since):
+        // when every open pair keeps its gain and every pair closed since had slack in the
+        // last (LP-optimal) dual, that dual stays feasible, and optimal — the LP's optimal
+        // primal never uses a pair with positive reduced cost, so removing such pairs leaves
+        // the LP optimum unchanged — and the dual is reused instead of re-solved.
+        let mut reuse =
+            self.last_lp && self.moves == self.last_moves && self.last_cands.as_slice() == cands;
         let mut best: Option<(f64, usize)> = None;
         for &p in cands {
             self.g_stamp[p] = stamp;
+            let (old_slack, old_gain) = (self.slack[p], self.gain[p]);
             if !self.open_now(p) {
+                if reuse && old_slack != f64::NEG_INFINITY && old_gain > 0.0 {
+                    let [e0, e1] = pr.candidates[p].edges;
+                    // (Beyond round-off: a pair an optimal LP solution uses has slack ≈ 0.)
+                    reuse &= self.dual[e0] + self.dual[e1] - old_gain > 1e-9 * lambda.max(1.0);
+                }
                 self.gain[p] = 0.0;
                 self.slack[p] = f64::NEG_INFINITY;
                 continue;
             }
-            let s = self.quotient_cost(&pr.candidates[p]);
+            let c = &pr.candidates[p];
+            let (e0, e1) = (pr.edge_vertices[c.edges[0]], pr.edge_vertices[c.edges[1]]);
+            let changed = [e0.0, e0.1, e1.0, e1.1]
+                .iter()
+                .any(|&v| self.vtime[v] > self.ctime[p]);
+            let s = if self.ctime[p] == 0 || changed {
+                let s = self.quotient_cost(c);
+                self.qcost[p] = s;
+                self.ctime[p] = tick;
+                s
+            } else {
+                self.qcost[p]
+            };
             self.slack[p] = lambda - s;
             let g = (lambda - s).max(0.0);
+            reuse &= old_slack != f64::NEG_INFINITY && g == old_gain;
             self.gain[p] = g;
             if g > 0.0 && best.is_none_or(|(bg, _)| g > bg) {
                 best = Some((g, p));
             }
         }
-        let gain_of = |g_stamp: &[u32], gain: &[f64], p: usize| {
-            if g_stamp[p] == stamp { gain[p] } else { 0.0 }
+        let relief = if reuse {
+            self.reuses += 1;
+            self.elist.iter().map(|&e| self.dual[e]).sum()
+        } else {
+            self.fresh_dual(cands, cutoff)
         };
-        // Dual of the matching: y_i + y_j ≥ g_p.
-        for &e in &self.elist {
-            let mut m: f64 = 0.0;
-            for &p in &self.edge_cands[e] {
-                m = m.max(gain_of(&self.g_stamp, &self.gain, p));
-            }
-            self.dual[e] = 0.5 * m;
-        }
-        for _sweep in 0..2 {
-            for &e in &self.elist {
-                let mut need: f64 = 0.0;
-                for &p in &self.edge_cands[e] {
-                    let g = gain_of(&self.g_stamp, &self.gain, p);
-                    if g > 0.0 {
-                        let c = pr.candidates[p];
-                        let other = if c.edges[0] == e {
-                            c.edges[1]
-                        } else {
-                            c.edges[0]
-                        };
-                        need = need.max(g - self.dual[other]);
-                    }
-                }
-                self.dual[e] = need;
-            }
-        }
-        let mut relief: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
-        // The LP whenever coordinate descent does not reach the cutoff: even when it cannot
-        // prune, its optimal dual sharpens reduced-cost fixing and the groups' reliefs.
-        if self.value() - relief < cutoff {
-            relief = relief.min(self.lp_dual(cands));
-        }
+        self.last_lp = reuse || self.value() - relief < cutoff;
+        self.last_moves = self.moves;
+        self.last_cands.clear();
+        self.last_cands.extend_from_slice(cands);
         // Regret branching: the pair whose gain most exceeds the best alternatives of its two
         // edges (`top[e]` = best gain on `e`, its pair, second-best gain).
         for &e in &self.elist {
@@ -589,94 +692,105 @@ impl<'a> Oracle<'a> {
         }
     }
 
+    /// The matching dual on the alive edges of the current evaluation from scratch:
+    /// coordinate descent, then the LP unless that already reaches `cutoff`; returns its sum.
+    fn fresh_dual(&mut self, cands: &[usize], cutoff: f64) -> f64 {
+        let pr = self.problem;
+        // The positive-gain pairs per alive edge (CSR over `elist` indices).
+        let m = self.elist.len();
+        for (i, &e) in self.elist.iter().enumerate() {
+            self.eidx[e] = i as u32;
+        }
+        self.adj_start.clear();
+        self.adj_start.resize(m + 2, 0);
+        for &p in cands {
+            if self.gain[p] > 0.0 {
+                for e in pr.candidates[p].edges {
+                    self.adj_start[self.eidx[e] as usize + 2] += 1;
+                }
+            }
+        }
+        for i in 0..m {
+            self.adj_start[i + 2] += self.adj_start[i + 1];
+        }
+        self.adj.clear();
+        self.adj.resize(self.adj_start[m + 1], (0, 0.0));
+        for &p in cands {
+            let g = self.gain[p];
+            if g > 0.0 {
+                let [a, b] = pr.candidates[p].edges.map(|e| self.eidx[e] as usize);
+                self.adj[self.adj_start[a + 1]] = (b as u32, g);
+                self.adj_start[a + 1] += 1;
+                self.adj[self.adj_start[b + 1]] = (a as u32, g);
+                self.adj_start[b + 1] += 1;
+            }
+        }
+        self.adj_start.truncate(m + 1);
+        // Dual of the matching: y_i + y_j ≥ g_p.
+        for (i, &e) in self.elist.iter().enumerate() {
+            let nb = &self.adj[self.adj_start[i]..self.adj_start[i + 1]];
+            self.dual[e] = 0.5 * nb.iter().fold(0.0f64, |m, a| m.max(a.1));
+        }
+        for _sweep in 0..2 {
+            for (i, &e) in self.elist.iter().enumerate() {
+                let mut need: f64 = 0.0;
+                for &(j, g) in &self.adj[self.adj_start[i]..self.adj_start[i + 1]] {
+                    need = need.max(g - self.dual[self.elist[j as usize]]);
+                }
+                self.dual[e] = need;
+            }
+        }
+        let mut relief: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
+        // The LP whenever coordinate descent does not reach the cutoff: even when it cannot
+        // prune, its optimal dual sharpens reduced-cost fixing and the groups' reliefs.
+        if self.value() - relief < cutoff {
+            relief = relief.min(self.lp_dual(cands));
+        }
+        relief
+    }
+
     /// Replaces `dual` on the alive edges by an optimal dual of the fractional matching LP
     /// (made exactly feasible against round-off) when it is smaller, and returns its sum.
     fn lp_dual(&mut self, cands: &[usize]) -> f64 {
         let pr = self.problem;
         let m = self.elist.len();
-        for (i, &e) in self.elist.iter().enumerate() {
-            self.eidx[e] = i as u32;
-        }
-        // The LP splits over the connected components of the positive-gain pairs.
-        let mut par: Vec<usize> = (0..m).collect();
-        fn find(par: &mut [usize], mut v: usize) -> usize {
-            while par[v] != v {
-                par[v] = par[par[v]];
-                v = par[v];
+        let old: f64 = self.elist.iter().map(|&e| self.dual[e]).sum();
+        // One assignment over all alive edges: each search stays in its root's connected
+        // component of the positive-gain pairs, so this is the per-component optimum.
+        self.wedges.clear();
+        for i in 0..m {
+            for &(j, g) in &self.adj[self.adj_start[i]..self.adj_start[i + 1]] {
+                self.wedges.push((i, j as usize, g));
             }
-            v
         }
-        let ends = |o: &Self, p: usize| {
-            let c = &pr.candidates[p];
-            (o.eidx[c.edges[0]] as usize, o.eidx[c.edges[1]] as usize)
-        };
+        if self.wedges.is_empty() {
+            return old;
+        }
+        self.lp.solve(m, &self.wedges);
+        let (u, v) = (&self.lp.u, &self.lp.v);
+        let y = &mut self.lps.y;
+        y.clear();
+        y.extend((0..m).map(|i| (0.5 * (u[i] + v[i])).max(0.0)));
+        // Exact feasibility: raise one end of any pair the round-off left short.
         for &p in cands {
-            if self.gain[p] > 0.0 {
-                let (a, b) = ends(self, p);
-                let (ra, rb) = (find(&mut par, a), find(&mut par, b));
-                if ra != rb {
-                    par[ra.max(rb)] = ra.min(rb);
-                }
-            }
-        }
-        let mut local = vec![0usize; m];
-        let mut members: Vec<Vec<usize>> = Vec::new();
-        let mut slot = vec![usize::MAX; m];
-        for (i, l) in local.iter_mut().enumerate() {
-            let r = find(&mut par, i);
-            if slot[r] == usize::MAX {
-                slot[r] = members.len();
-                members.push(Vec::new());
-            }
-            *l = members[slot[r]].len();
-            members[slot[r]].push(i);
-        }
-        let mut pairs: Vec<Vec<usize>> = vec![Vec::new(); members.len()];
-        for &p in cands {
-            if self.gain[p] > 0.0 {
-                let (a, _) = ends(self, p);
-                pairs[slot[find(&mut par, a)]].push(p);
-            }
-        }
-        let mut total = 0.0;
-        for (k, mem) in members.iter().enumerate() {
-            let old: f64 = mem.iter().map(|&i| self.dual[self.elist[i]]).sum();
-            if mem.len() < 2 || pairs[k].is_empty() {
-                total += old;
-                continue;
-            }
-            let n = mem.len();
-            self.wedges.clear();
-            for &p in &pairs[k] {
-                let (a, b) = ends(self, p);
-                let (a, b) = (local[a], local[b]);
-                let g = self.gain[p];
-                self.wedges.push((a, b, g));
-                self.wedges.push((b, a, g));
-            }
-            self.lp.solve(n, &self.wedges);
-            let (u, v) = (&self.lp.u, &self.lp.v);
-            let mut y: Vec<f64> = (0..n).map(|i| (0.5 * (u[i] + v[i])).max(0.0)).collect();
-            // Exact feasibility: raise one end of any pair the round-off left short.
-            for &p in &pairs[k] {
-                let (a, b) = ends(self, p);
-                let (a, b) = (local[a], local[b]);
-                let short = self.gain[p] - y[a] - y[b];
+            let g = self.gain[p];
+            if g > 0.0 {
+                let [a, b] = pr.candidates[p].edges.map(|e| self.eidx[e] as usize);
+                let short = g - y[a] - y[b];
                 if short > 0.0 {
                     y[a] += short;
                 }
             }
-            let sum: f64 = y.iter().sum();
-            if sum < old {
-                for (j, &i) in mem.iter().enumerate() {
-                    self.dual[self.elist[i]] = y[j];
-                }
-                total += sum;
-            } else {
-                total += old;
-            }
         }
-        total
+        let sum: f64 = y.iter().sum();
+        if sum < old {
+            for (i, &e) in self.elist.iter().enumerate() {
+                self.dual[e] = y[i];
+            }
+            sum
+        } else {
+            old
+        }
     }
 
     /// After [`Oracle::bound_on`]: a lower bound on how much more than that bound every
@@ -767,104 +881,162 @@ impl<'a> Oracle<'a> {
     /// points are the current components (weight `W / c`, position = the component's mean,
     /// pinned at 0 on a parity conflict), using `rx/ry/cx/cy` of the current node.
     fn quotient_cost(&self, cand: &Candidate) -> f64 {
+        (0..2)
+            .map(|coord| {
+                self.quotient_fast(cand, coord)
+                    .unwrap_or_else(|| self.quotient_general(cand, coord))
+            })
+            .sum()
+    }
+
+    /// [`Oracle::quotient_cost`]'s part in one coordinate (`0`: x, `1`: y) when the pair's
+    /// four vertices are in four distinct super-vertices (the common case), else `None`.
+    fn quotient_fast(&self, cand: &Candidate, coord: usize) -> Option<f64> {
+        let matches = &cand.matches;
+        let mut total = 0.0;
+        // Fast path: four distinct super-vertices, so each is touched by one of the
+        // pair's edges (a claim of `W / c`) and the two matches are independent
+        // two-point problems: `ω_a ω_b / (ω_a + ω_b) · (μ_a ∓ μ_b)²`, or `Σ ω μ²` of the
+        // free ends when one is pinned at the axis.
+        let info = |v: usize| {
+            if coord == 0 {
+                let (r, par) = self.rx[v];
+                let (w, mu, pinned) = self.dx.root_info(r);
+                (r, par, w, mu, pinned, self.cx[r])
+            } else {
+                let r = self.ry[v];
+                let (w, mu, pinned) = self.dy.root_info(r);
+                (r, false, w, mu, pinned, self.cy[r])
+            }
+        };
+        let [(a, b), (c, d)] = *matches;
+        let q = [info(a), info(b), info(c), info(d)];
+        let distinct = (0..4).all(|i| (i + 1..4).all(|j| q[i].0 != q[j].0));
+        if distinct {
+            for (i, j) in [(0, 1), (2, 3)] {
+                let (qa, qb) = (q[i], q[j]);
+                let om = |x: (usize, bool, f64, f64, bool, u32)| {
+                    if x.5 == 0 { 0.0 } else { x.2 / x.5 as f64 }
+                };
+                let (oa, ob) = (om(qa), om(qb));
+                total += if qa.4 || qb.4 {
+                    let free = |x: (usize, bool, f64, f64, bool, u32), o: f64| {
+                        if x.4 { 0.0 } else { o * x.3 * x.3 }
+                    };
+                    free(qa, oa) + free(qb, ob)
+                } else if oa + ob > 0.0 {
+                    // x: `x_a = −x_b` (odd) unless the parities flip it; y: `y_a = y_b`.
+                    let flip = coord == 0 && !(qa.1 ^ qb.1);
+                    let dmu = if flip { qa.3 + qb.3 } else { qa.3 - qb.3 };
+                    oa * ob / (oa + ob) * dmu * dmu
+                } else {
+                    0.0
+                };
+            }
+            return Some(total);
+        }
+        None
+    }
+
+    /// [`Oracle::quotient_cost`]'s part in one coordinate, in general: a local union-find
+    /// with parity over the ≤ 4 super-vertices the pair's matches join.
+    fn quotient_general(&self, cand: &Candidate, coord: usize) -> f64 {
         let matches = &cand.matches;
         let ends = cand.edges.map(|e| self.problem.edge_vertices[e]);
         let mut total = 0.0;
-        for coord in 0..2 {
-            // Local union-find over ≤ 4 super-vertices.
-            let mut ids = [usize::MAX; 4];
-            let mut n = 0usize;
-            let mut local = [(0usize, 0usize, false); 2];
-            for (k, &(a, b)) in matches.iter().enumerate() {
-                let (ra, rb, odd) = if coord == 0 {
-                    let ((ra, pa), (rb, pb)) = (self.rx[a], self.rx[b]);
-                    (ra, rb, !(pa ^ pb))
-                } else {
-                    (self.ry[a], self.ry[b], false)
-                };
-                let mut idx = |r: usize| {
-                    for (i, &u) in ids.iter().enumerate().take(n) {
-                        if u == r {
-                            return i;
-                        }
-                    }
-                    ids[n] = r;
-                    n += 1;
-                    n - 1
-                };
-                local[k] = (idx(ra), idx(rb), odd);
-            }
-            let mut par = [0usize, 1, 2, 3];
-            let mut podd = [false; 4];
-            let mut conflict = [false; 4];
-            let find = |par: &[usize; 4], podd: &[bool; 4], mut v: usize| {
-                let mut p = false;
-                while par[v] != v {
-                    p ^= podd[v];
-                    v = par[v];
-                }
-                (v, p)
+        // Local union-find over ≤ 4 super-vertices.
+        let mut ids = [usize::MAX; 4];
+        let mut n = 0usize;
+        let mut local = [(0usize, 0usize, false); 2];
+        for (k, &(a, b)) in matches.iter().enumerate() {
+            let (ra, rb, odd) = if coord == 0 {
+                let ((ra, pa), (rb, pb)) = (self.rx[a], self.rx[b]);
+                (ra, rb, !(pa ^ pb))
+            } else {
+                (self.ry[a], self.ry[b], false)
             };
-            for &(a, b, odd) in &local {
-                let (ra, pa) = find(&par, &podd, a);
-                let (rb, pb) = find(&par, &podd, b);
-                if ra == rb {
-                    if (pa ^ pb) != odd {
-                        conflict[ra] = true;
+            let mut idx = |r: usize| {
+                for (i, &u) in ids.iter().enumerate().take(n) {
+                    if u == r {
+                        return i;
                     }
-                } else {
-                    par[rb] = ra;
-                    podd[rb] = pa ^ pb ^ odd;
-                    conflict[ra] |= conflict[rb];
                 }
+                ids[n] = r;
+                n += 1;
+                n - 1
+            };
+            local[k] = (idx(ra), idx(rb), odd);
+        }
+        let mut par = [0usize, 1, 2, 3];
+        let mut podd = [false; 4];
+        let mut conflict = [false; 4];
+        let find = |par: &[usize; 4], podd: &[bool; 4], mut v: usize| {
+            let mut p = false;
+            while par[v] != v {
+                p ^= podd[v];
+                v = par[v];
             }
-            // (Σω, Σ ω s μ, Σ ω μ²) per local root; pinned super-vertices force 0.
-            let mut agg = [(0.0f64, 0.0f64, 0.0f64); 4];
-            for (i, &r) in ids.iter().enumerate().take(n) {
-                let (lr, s) = find(&par, &podd, i);
-                let (w, mu, pinned, cnt) = if coord == 0 {
-                    let (w, mu, c) = self.dx.root_info(r);
-                    (w, mu, c, self.cx[r])
-                } else {
-                    let (w, mu, c) = self.dy.root_info(r);
-                    (w, mu, c, self.cy[r])
-                };
-                // How many of this pair's (alive) edges touch the super-vertex: the pair may
-                // claim that many of its `cnt` shares.
-                let root = |v: usize| {
-                    if coord == 0 { self.rx[v].0 } else { self.ry[v] }
-                };
-                let k = ends
-                    .iter()
-                    .filter(|&&(s, t)| root(s) == r || root(t) == r)
-                    .count();
-                if pinned {
-                    conflict[lr] = true;
-                    continue;
+            (v, p)
+        };
+        for &(a, b, odd) in &local {
+            let (ra, pa) = find(&par, &podd, a);
+            let (rb, pb) = find(&par, &podd, b);
+            if ra == rb {
+                if (pa ^ pb) != odd {
+                    conflict[ra] = true;
                 }
-                let om = if cnt == 0 {
-                    0.0
-                } else {
-                    w * k.min(cnt as usize) as f64 / cnt as f64
-                };
-                let sm = if s { -mu } else { mu };
-                agg[lr].0 += om;
-                agg[lr].1 += om * sm;
-                agg[lr].2 += om * mu * mu;
+            } else {
+                par[rb] = ra;
+                podd[rb] = pa ^ pb ^ odd;
+                conflict[ra] |= conflict[rb];
             }
-            for r in 0..n {
-                if par[r] != r {
-                    continue;
-                }
-                let (w, s, ss) = agg[r];
-                total += if conflict[r] {
-                    ss
-                } else if w > 0.0 {
-                    (ss - s * s / w).max(0.0)
-                } else {
-                    0.0
-                };
+        }
+        // (Σω, Σ ω s μ, Σ ω μ²) per local root; pinned super-vertices force 0.
+        let mut agg = [(0.0f64, 0.0f64, 0.0f64); 4];
+        for (i, &r) in ids.iter().enumerate().take(n) {
+            let (lr, s) = find(&par, &podd, i);
+            let (w, mu, pinned, cnt) = if coord == 0 {
+                let (w, mu, c) = self.dx.root_info(r);
+                (w, mu, c, self.cx[r])
+            } else {
+                let (w, mu, c) = self.dy.root_info(r);
+                (w, mu, c, self.cy[r])
+            };
+            // How many of this pair's (alive) edges touch the super-vertex: the pair may
+            // claim that many of its `cnt` shares.
+            let root = |v: usize| {
+                if coord == 0 { self.rx[v].0 } else { self.ry[v] }
+            };
+            let k = ends
+                .iter()
+                .filter(|&&(s, t)| root(s) == r || root(t) == r)
+                .count();
+            if pinned {
+                conflict[lr] = true;
+                continue;
             }
+            let om = if cnt == 0 {
+                0.0
+            } else {
+                w * k.min(cnt as usize) as f64 / cnt as f64
+            };
+            let sm = if s { -mu } else { mu };
+            agg[lr].0 += om;
+            agg[lr].1 += om * sm;
+            agg[lr].2 += om * mu * mu;
+        }
+        for r in 0..n {
+            if par[r] != r {
+                continue;
+            }
+            let (w, s, ss) = agg[r];
+            total += if conflict[r] {
+                ss
+            } else if w > 0.0 {
+                (ss - s * s / w).max(0.0)
+            } else {
+                0.0
+            };
         }
         total
     }
@@ -1282,6 +1454,104 @@ mod tests {
             }
         }
         assert_eq!(checked, 360);
+    }
+
+    /// The incremental standalone costs (cached per candidate, keyed by its vertices'
+    /// inputs) give exactly the bound of a fresh oracle in the same state, along a walk of
+    /// selections, exclusions and take-backs like the search's.
+    #[test]
+    fn incremental_bound_equals_a_fresh_evaluation() {
+        let (mut steps, mut reused) = (0, 0);
+        for (n, seed) in [(8, 0.7), (10, 2.3), (12, 3.1)] {
+            let s = polygon(n, seed);
+            let pts: Vec<DVec2> = s.vertices().collect();
+            let pr = build_problem(&RingLayout::of(&s), &pts, 300.0, None);
+            let k = pr.candidates.len();
+            let mut o = Oracle::new(&pr);
+            let mut stack: Vec<(usize, (usize, usize))> = Vec::new();
+            let mut rng = (seed * 1e6) as u64 | 1;
+            let mut next = move || {
+                rng ^= rng << 13;
+                rng ^= rng >> 7;
+                rng ^= rng << 17;
+                rng
+            };
+            for _ in 0..200 {
+                let r = next() % 10;
+                let p = (next() % k as u64) as usize;
+                if r < 4 && o.is_open(p) {
+                    stack.push((p, o.mark()));
+                    o.select(p);
+                } else if r < 7 && o.state[p] == CandState::Free {
+                    // Exclude `p` after a bound, as the search's fixing does.
+                    o.bound();
+                    o.state[p] = CandState::Zero;
+                } else if r < 8 && o.state[p] == CandState::Zero {
+                    o.state[p] = CandState::Free;
+                } else if let Some((q, m)) = stack.pop() {
+                    o.deselect(q, m);
+                }
+                let got = o.bound();
+                reused = reused.max(o.reuses);
+                let mut fresh = Oracle::new(&pr);
+                for &(q, _) in &stack {
+                    fresh.select(q);
+                }
+                for q in 0..k {
+                    if o.state[q] == CandState::Zero {
+                        fresh.state[q] = CandState::Zero;
+                    }
+                }
+                let want = fresh.bound();
+                // A reused LP dual (re-bounding after exclusions) is optimal too: the bound
+                // agrees up to round-off (its reduced costs may differ: another optimum).
+                let tol = 1e-9 * want.bound.abs().max(1.0);
+                assert!(
+                    (got.bound - want.bound).abs() <= tol,
+                    "n {n} step {steps}: {} vs {}",
+                    got.bound,
+                    want.bound
+                );
+                assert_eq!(got.branch, want.branch);
+                steps += 1;
+            }
+        }
+        assert_eq!(steps, 600);
+        assert!(reused > 0, "no step re-bounded with the same structure");
+    }
+
+    /// The two-point fast path of the standalone costs equals the general local union-find
+    /// wherever it applies, at the root and after selections (merged, pinned components).
+    #[test]
+    fn fast_standalone_cost_equals_the_general_one() {
+        let (mut fast, mut checked) = (0, 0);
+        for (n, seed) in [(8, 0.7), (10, 2.3), (12, 3.1)] {
+            let s = polygon(n, seed);
+            let pts: Vec<DVec2> = s.vertices().collect();
+            let pr = build_problem(&RingLayout::of(&s), &pts, 300.0, None);
+            let k = pr.candidates.len();
+            let mut o = Oracle::new(&pr);
+            for step in 0..k {
+                o.bound(); // fills rx/ry/cx/cy for the current node
+                for p in (0..k).filter(|&p| o.is_open(p)) {
+                    let c = &pr.candidates[p];
+                    for coord in 0..2 {
+                        let general = o.quotient_general(c, coord);
+                        if let Some(f) = o.quotient_fast(c, coord) {
+                            let tol = 1e-9 * general.abs().max(1.0);
+                            assert!((f - general).abs() <= tol, "{f} vs {general}");
+                            fast += 1;
+                        }
+                        checked += 1;
+                    }
+                }
+                // Select every third open pair (a varied walk of merges).
+                if let Some(p) = (0..k).filter(|&p| o.is_open(p)).nth(step % 3) {
+                    o.select(p);
+                }
+            }
+        }
+        assert!(fast > 100 && fast < checked, "{fast} of {checked}");
     }
 
     #[test]
