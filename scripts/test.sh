@@ -3,3 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo test --workspace "$@"
+# The reference optima of the shapes that take seconds to solve (Great_bell, sofa, building,
+# the 192-edge gear): release build, the `#[ignore]`d tests of the reference test.
+cargo test --release -p symcore --test symmetrize_reference -- --ignored

@@ -1,14 +1,21 @@
-//! Exact solution of one axis's MIQP (Eq. 8) by depth-first branch-and-bound over the
-//! candidate pairs, with the closed-form node energies and bounds of [`super::oracle`].
+//! Exact solution of one axis's MIQP (Eq. 8) by branch-and-bound over the candidate pairs,
+//! with the closed-form node energies and bounds of [`super::oracle`].
 //!
 //! Search: at a node the bound is computed; the node is closed when the bound reaches the
 //! incumbent (minus the gap tolerance) or when no open pair can still gain (then the bound
 //! *is* the node's own selection value). Otherwise the open pair with the largest regret
 //! (optimistic gain over its edges' best alternatives, see
-//! [`NodeBound::branch`](super::oracle::NodeBound::branch)) is branched on, `z = 1` first (a
-//! greedy dive, so good incumbents come early), then
-//! `z = 0` in the same frame. A greedy-by-marginal-gain start with 1-swap local search gives
-//! the first incumbent.
+//! [`NodeBound::branch`](super::oracle::NodeBound::branch)) is branched on, `z = 1` first.
+//! A greedy-by-marginal-gain start with 1-swap local search gives the first incumbent.
+//!
+//! Node order: best-first with depth-first dives. The open node of least bound (ties: the
+//! one queued first, so the order is deterministic) is restored (its selected and excluded
+//! pairs replayed on the root state) and searched depth-first until the dive has closed a
+//! node and spent `DIVE_NODES` (64) nodes; then the dive's unexplored children are queued with
+//! their parent's bound. So under a node or time limit the reported bound is the least bound
+//! over the open nodes, not the root's. The queue is memory-bounded (past
+//! `OPEN_WORDS_CAP` (2²³) stored ids, dives run to the end, i.e. plain depth-first search).
+//! Independent groups (below) are searched depth-first (measured better than best-first).
 //!
 //! Two exact reductions per node (see [`super::oracle`]): pairs whose reduced cost shows they
 //! cannot lead below the cutoff are excluded in the subtree (up to three rounds of fixing and
@@ -20,6 +27,8 @@ use super::hypotheses::Problem;
 use super::oracle::{CandState, Oracle};
 use crate::clock::Deadline;
 use serde::Serialize;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
 
 /// How a solve ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -93,6 +102,43 @@ pub struct Solution {
 /// Rounds of reduced-cost fixing and re-bounding per node.
 const FIX_ROUNDS: usize = 3;
 
+/// Nodes of one depth-first dive, after its first closed node, before the search returns
+/// to the open node of least bound.
+const DIVE_NODES: u64 = 64;
+
+/// Memory cap of the open-node queue, in stored candidate ids: past it, dives run to the end.
+const OPEN_WORDS_CAP: usize = 1 << 23;
+
+/// An open node of the best-first queue: the candidates selected and excluded on its path,
+/// and a lower bound on its completions (its parent's bound).
+struct OpenNode {
+    bound: f64,
+    seq: u64,
+    ones: Vec<u32>,
+    zeros: Vec<u32>,
+}
+
+impl PartialEq for OpenNode {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for OpenNode {}
+impl PartialOrd for OpenNode {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for OpenNode {
+    /// Reversed, so that the max-heap pops the least bound, ties by the older node.
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .bound
+            .total_cmp(&self.bound)
+            .then(other.seq.cmp(&self.seq))
+    }
+}
+
 struct Search<'a> {
     o: Oracle<'a>,
     limits: SolveLimits,
@@ -100,6 +146,27 @@ struct Search<'a> {
     stop: Option<SolveStatus>,
     /// The candidates selected on the way from the root to the current node.
     path: Vec<usize>,
+    /// The candidates excluded on the way from the root (in exclusion order).
+    zlog: Vec<usize>,
+    /// The current dive suspends (pushing its open nodes) once `nodes` reaches this and
+    /// it has closed a node (`plunged`).
+    dive_end: u64,
+    plunged: bool,
+    /// The open nodes of the nested best-first searches (the innermost last), each with the
+    /// lengths of `path` and `zlog` at its root.
+    levels: Vec<Level>,
+    /// Candidate ids stored in all queues.
+    open_words: usize,
+    /// Set once the queues reached [`OPEN_WORDS_CAP`]: from then on dives never suspend.
+    capped: bool,
+    seq: u64,
+}
+
+/// The queue of one best-first search, relative to its root.
+struct Level {
+    heap: BinaryHeap<OpenNode>,
+    path0: usize,
+    zlog0: usize,
 }
 
 /// What the search of one subproblem found.
@@ -117,20 +184,144 @@ impl Search<'_> {
         self.limits.abs_gap.max(self.limits.rel_gap * cutoff.abs())
     }
 
+    /// Whether the current dive is over.
+    fn suspended(&self) -> bool {
+        self.plunged && self.stop.is_none() && self.nodes >= self.dive_end
+    }
+
+    /// Queues the current state, with `extra` also selected, as an open node of bound
+    /// `bound` of the innermost best-first search.
+    fn push_open(&mut self, bound: f64, extra: Option<usize>) {
+        let lv = self
+            .levels
+            .last_mut()
+            .expect("a dive runs inside a best-first search");
+        let mut ones: Vec<u32> = self.path[lv.path0..].iter().map(|&p| p as u32).collect();
+        ones.extend(extra.map(|p| p as u32));
+        let zeros: Vec<u32> = self.zlog[lv.zlog0..].iter().map(|&p| p as u32).collect();
+        self.open_words += ones.len() + zeros.len() + 4;
+        if self.open_words > OPEN_WORDS_CAP {
+            self.capped = true;
+        }
+        self.seq += 1;
+        lv.heap.push(OpenNode {
+            bound,
+            seq: self.seq,
+            ones,
+            zeros,
+        });
+    }
+
+    /// Best-first search of the completions of the current state that select only
+    /// candidates of `cands`, for one with Eq. 8 value below `cutoff`: the open node of least
+    /// bound (ties: the older) is restored and searched depth-first by a dive of
+    /// [`DIVE_NODES`] nodes after its first closed node; the dive's unexplored children are
+    /// queued with their parent's bound. Under a limit, the lower bound is the least over
+    /// the open nodes.
+    fn best_first(&mut self, cands: &[usize], mut cutoff: f64, floor: f64) -> Sub {
+        let saved = (self.dive_end, self.plunged);
+        self.levels.push(Level {
+            heap: BinaryHeap::new(),
+            path0: self.path.len(),
+            zlog0: self.zlog.len(),
+        });
+        self.open_words += 4;
+        self.levels.last_mut().unwrap().heap.push(OpenNode {
+            bound: floor,
+            seq: 0,
+            ones: Vec::new(),
+            zeros: Vec::new(),
+        });
+        let (path0, zlog0) = (self.path.len(), self.zlog.len());
+        let mut best: Option<(f64, Vec<usize>)> = None;
+        let mut lower = f64::INFINITY;
+        let mut marks: Vec<(usize, (usize, usize))> = Vec::new();
+        while let Some(node) = self.levels.last_mut().unwrap().heap.pop() {
+            if node.bound >= cutoff - self.tol(cutoff) {
+                // This and every other open node are closed by the cutoff.
+                break;
+            }
+            if self.stop.is_some() || self.nodes >= self.limits.node_limit {
+                // Stopped with this node still open.
+                self.stop.get_or_insert(SolveStatus::NodeLimit);
+                lower = lower.min(node.bound);
+                self.levels.last_mut().unwrap().heap.push(node);
+                break;
+            }
+            self.open_words -= node.ones.len() + node.zeros.len() + 4;
+            for &p in &node.ones {
+                let p = p as usize;
+                marks.push((p, self.o.mark()));
+                self.o.select(p);
+                self.path.push(p);
+            }
+            for &p in &node.zeros {
+                let p = p as usize;
+                self.o.state[p] = CandState::Zero;
+                self.zlog.push(p);
+            }
+            let open: Vec<usize> = cands
+                .iter()
+                .copied()
+                .filter(|&p| self.o.is_open(p))
+                .collect();
+            self.plunged = false;
+            // Independent groups (nested searches) are searched depth-first: measured better.
+            self.dive_end = if self.capped || self.levels.len() > 1 {
+                u64::MAX
+            } else {
+                self.nodes.saturating_add(DIVE_NODES)
+            };
+            let sub = self.search(open, cutoff, node.bound);
+            for p in self.zlog.drain(zlog0..) {
+                self.o.state[p] = CandState::Free;
+            }
+            while let Some((p, m)) = marks.pop() {
+                self.o.deselect(p, m);
+            }
+            self.path.truncate(path0);
+            if let Some((v, sel)) = sub.best {
+                cutoff = v;
+                let mut full: Vec<usize> = node.ones.iter().map(|&p| p as usize).collect();
+                full.extend(sel);
+                best = Some((v, full));
+            }
+            if self.stop.is_some() {
+                lower = lower.min(sub.lower.max(node.bound));
+                break;
+            }
+        }
+        let lv = self.levels.pop().unwrap();
+        for n in lv.heap.iter() {
+            self.open_words -= n.ones.len() + n.zeros.len() + 4;
+            if self.stop.is_some() {
+                lower = lower.min(n.bound);
+            }
+        }
+        (self.dive_end, self.plunged) = saved;
+        let tol = self.tol(cutoff);
+        Sub {
+            best,
+            lower: lower.min(cutoff - tol),
+        }
+    }
+
     /// Depth-first search of the completions of the current state that select only
     /// candidates of `cands`, for one with Eq. 8 value below `cutoff`.
-    fn search(&mut self, mut cands: Vec<usize>, mut cutoff: f64) -> Sub {
+    fn search(&mut self, mut cands: Vec<usize>, mut cutoff: f64, mut floor: f64) -> Sub {
         let entry = self.path.len();
         let first_node = self.nodes + 1;
         // This node's own bound: its descendants' bounds may be weaker (the LP is skipped
         // where it cannot prune), and the larger of two valid bounds is valid.
         let mut own = f64::NEG_INFINITY;
-        let mut zeroed = Vec::new();
+        let zstart = self.zlog.len();
         let mut best: Option<(f64, Vec<usize>)> = None;
         let mut lower = f64::INFINITY;
         loop {
             self.nodes += 1;
             let mut nb = self.o.bound_on(&cands, cutoff - self.tol(cutoff));
+            // Bounds are valid for every descendant; a child's own may be weaker.
+            floor = floor.max(nb.bound);
             if self.nodes == first_node {
                 own = nb.bound;
             }
@@ -140,8 +331,8 @@ impl Search<'_> {
                 best = Some((v, self.path[entry..].to_vec()));
             }
             let tol = self.tol(cutoff);
-            if nb.bound >= cutoff - tol {
-                lower = lower.min(nb.bound);
+            if floor >= cutoff - tol {
+                lower = lower.min(floor);
                 break;
             }
             // Reduced-cost fixing: a candidate whose every completion costs at least the
@@ -155,7 +346,7 @@ impl Search<'_> {
                         && self.o.is_open(p)
                     {
                         self.o.state[p] = CandState::Zero;
-                        zeroed.push(p);
+                        self.zlog.push(p);
                         fixed = true;
                     }
                 }
@@ -163,17 +354,18 @@ impl Search<'_> {
                     break;
                 }
                 nb = self.o.bound_on(&cands, cutoff - tol);
-                if nb.bound >= cutoff - tol {
+                floor = floor.max(nb.bound);
+                if floor >= cutoff - tol {
                     pruned = true;
                     break;
                 }
             }
             if pruned {
-                lower = lower.min(nb.bound);
+                lower = lower.min(floor);
                 break;
             }
             if nb.branch.is_none() {
-                lower = lower.min(nb.bound);
+                lower = lower.min(floor);
                 break;
             }
             if self.nodes >= self.limits.node_limit {
@@ -182,7 +374,7 @@ impl Search<'_> {
                 self.stop.get_or_insert(SolveStatus::TimeLimit);
             }
             if self.stop.is_some() {
-                lower = lower.min(nb.bound);
+                lower = lower.min(floor);
                 break;
             }
             // Independent subproblems (groups with no relief can only add energy: skipped).
@@ -194,7 +386,7 @@ impl Search<'_> {
                 .collect();
             if groups.len() > 1 {
                 let (found, low) = self.decomposed(groups, v, cutoff, entry);
-                lower = lower.min(low);
+                lower = lower.min(low.max(floor));
                 if let Some((val, sel)) = found {
                     cutoff = val;
                     best = Some((val, sel));
@@ -206,13 +398,22 @@ impl Search<'_> {
                 None => Vec::new(),
             };
             let Some(p) = nb.branch.filter(|p| cands.contains(p)) else {
-                lower = lower.min(nb.bound);
+                lower = lower.min(floor);
                 break;
             };
+            if self.suspended() {
+                // The dive is over: both children wait in the queue with this node's bound.
+                self.push_open(floor, Some(p));
+                self.o.state[p] = CandState::Zero;
+                self.zlog.push(p);
+                self.push_open(floor, None);
+                lower = lower.min(floor);
+                break;
+            }
             let mark = self.o.mark();
             self.o.select(p);
             self.path.push(p);
-            let sub = self.search(cands.clone(), cutoff);
+            let sub = self.search(cands.clone(), cutoff, floor);
             self.path.pop();
             self.o.deselect(p, mark);
             lower = lower.min(sub.lower);
@@ -225,15 +426,22 @@ impl Search<'_> {
             }
             if self.stop.is_some() {
                 // The `z = 0` side of this node is unexplored: its bound covers it.
-                lower = lower.min(nb.bound);
+                lower = lower.min(floor);
                 break;
             }
             self.o.state[p] = CandState::Zero;
-            zeroed.push(p);
+            self.zlog.push(p);
+            if self.suspended() {
+                self.push_open(floor, None);
+                lower = lower.min(floor);
+                break;
+            }
         }
-        for p in zeroed {
+        for p in self.zlog.drain(zstart..) {
             self.o.state[p] = CandState::Free;
         }
+        // A node below closed (or the dive is suspended or stopped).
+        self.plunged = true;
         let tol = self.tol(cutoff);
         Sub {
             best,
@@ -264,7 +472,7 @@ impl Search<'_> {
                 .filter(|&(j, _)| j != i)
                 .map(|(_, d)| d)
                 .sum();
-            let sub = self.search(cands.clone(), cutoff - others);
+            let sub = self.best_first(cands, cutoff - others, f64::NEG_INFINITY);
             let low = others + sub.lower;
             match sub.best {
                 Some((val, s)) if self.stop.is_none() => {
@@ -403,10 +611,17 @@ pub fn solve(problem: &Problem, limits: &SolveLimits) -> Solution {
         nodes: 0,
         stop: None,
         path: Vec::new(),
+        zlog: Vec::new(),
+        dive_end: u64::MAX,
+        plunged: false,
+        levels: Vec::new(),
+        open_words: 0,
+        capped: false,
+        seq: 0,
     };
     let all: Vec<usize> = (0..problem.candidates.len()).collect();
     // The external cutoff (from another axis angle) acts as an incumbent nothing was found for.
-    let root = s.search(all, inc_val.min(limits.cutoff));
+    let root = s.best_first(&all, inc_val.min(limits.cutoff), f64::NEG_INFINITY);
     let found = root.best.is_some();
     let mut inc_sel = match root.best {
         Some((_, sel)) => sel,
@@ -483,10 +698,11 @@ mod tests {
 
     /// The search (independent groups, reduced-cost fixing, LP dual) reaches the brute-force
     /// optimum, on single rings and on two rings stacked far apart (two independent groups
-    /// from the root); under a node limit its bound stays below the optimum.
+    /// from the root); under a node limit its bound stays below the optimum and at or above
+    /// the root's, and rises above it on some instances.
     #[test]
     fn solve_matches_brute_force() {
-        let mut cases = 0;
+        let (mut cases, mut risen) = (0, 0);
         for (n, seed) in [(6, 0.3), (7, 1.7), (8, 2.9), (9, 4.1), (10, 5.3)] {
             for two in [false, true] {
                 let mut rings = vec![ring(n, seed, 0.0)];
@@ -512,7 +728,8 @@ mod tests {
                         check.select(p);
                     }
                     assert!((check.value() - sol.objective).abs() <= tol);
-                    for limit in [1, 2, 5] {
+                    let mut root = f64::NEG_INFINITY;
+                    for limit in [1, 2, 5, 10, 20] {
                         let lim = SolveLimits {
                             node_limit: limit,
                             ..SolveLimits::default()
@@ -520,11 +737,20 @@ mod tests {
                         let part = solve(&pr, &lim);
                         assert!(part.bound <= opt + tol, "limit {limit}: {}", part.bound);
                         assert!(part.objective >= opt - tol);
+                        if limit == 1 {
+                            root = part.bound;
+                        } else if part.status == SolveStatus::NodeLimit {
+                            // The least bound over the open nodes: never below the root's.
+                            assert!(part.bound >= root - tol, "limit {limit}: {}", part.bound);
+                            risen += usize::from(part.bound > root + tol);
+                        }
                     }
                     cases += 1;
                 }
             }
         }
         assert_eq!(cases, 30);
+        // Under a node limit the reported bound rises above the root's (best-first order).
+        assert!(risen > 0, "the bound never rose above the root's");
     }
 }

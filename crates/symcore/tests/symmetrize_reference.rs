@@ -3,11 +3,15 @@
 //! solver proved optimal our Eq. 8 optimum equals its `obj_polished` within 1e-6 relative;
 //! where the reference only has an incumbent and a bound, ours is proven optimal and at or
 //! below the incumbent.
+//!
+//! The shapes that take seconds in a release build (Great_bell, sofa, building, the gear at
+//! 0°) are `#[ignore]`d here and run by `scripts/test.sh` (the README's test command) in
+//! release: `cargo test --release -p symcore --test symmetrize_reference -- --ignored`.
 
 use std::collections::BTreeMap;
 use symcore::symmetrize::{AxisMode, Settings, SolveStatus, symmetrize};
 
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
+const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/");
 
 fn load(shape: &str) -> symcore::Shape {
     let path = if shape == "gear192" {
@@ -67,38 +71,80 @@ fn paper_mode_matches_reference_optima_larger_shapes() {
     check(&["tree", "building_2_windows", "design1"], 5);
 }
 
-// sofa, Great_bell and building are proven too but take tens of seconds to minutes (sofa: 2.2M
-// nodes), and gear192 at 0° is not proven (docs/symmetrize.md); they are compared, with
-// per-angle tables, by `cargo run --release --example symmetrize_vs_reference -- SHAPE...`.
+/// Release only (`scripts/test.sh`): Great_bell's full sweep (≈ 8 s of CPU in release).
+#[test]
+#[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
+fn release_great_bell_matches_reference() {
+    check(&["Great_bell"], 0);
+}
+
+/// Release only: sofa's full sweep (its 30° angle alone needs > 600,000 nodes).
+#[test]
+#[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
+fn release_sofa_matches_reference() {
+    check(&["sofa"], 0);
+}
+
+/// The (shape, angle)s not proven within the default node limit: left out of the check
+/// (docs/symmetrize.md, "Search order (session 4)").
+const UNPROVEN: &[(&str, i64)] = &[("building", 70), ("building", 110)];
+
+/// Release only: building at every angle but the [`UNPROVEN`] ones, one angle at a time.
+#[test]
+#[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
+fn release_building_matches_reference() {
+    check(&["building"], 0);
+}
+
+/// Release only: the 192-edge gear at 0° (754 candidates), against SCIP's incumbent after
+/// 300 s (the paper needed 56 minutes with Gurobi).
+#[test]
+#[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
+fn release_gear192_beats_reference_incumbent() {
+    check(&["gear192"], 0);
+}
 
 fn check(names: &[&str], min_proven: usize) {
     let reference = reference();
     let shapes: Vec<String> = names.iter().map(|s| s.to_string()).collect();
-    let (mut proven, mut beaten) = (0, 0);
+    let (mut proven, mut beaten, mut expected) = (0, 0, 0);
     for name in shapes {
         let shape = load(&name);
-        let angles: Vec<i64> = reference
+        let all: Vec<i64> = reference
             .keys()
             .filter(|k| k.0 == name)
             .map(|k| k.1)
             .collect();
+        let angles: Vec<i64> = all
+            .iter()
+            .copied()
+            .filter(|&a| !UNPROVEN.contains(&(name.as_str(), a)))
+            .collect();
+        expected += angles.len();
         let per_angle = if angles.len() == 18 {
             let out = symmetrize(&shape, &Settings::paper()).unwrap();
             out.report.per_angle
         } else {
-            // The gear: only the angles the reference has.
-            angles
-                .iter()
-                .flat_map(|&a| {
-                    let s = Settings {
-                        axis: AxisMode::Angle {
-                            angle_deg: a as f64,
-                        },
-                        ..Settings::paper()
-                    };
-                    symmetrize(&shape, &s).unwrap().report.per_angle
-                })
-                .collect()
+            // The gear (only the angles the reference has) and shapes with unproven angles.
+            // One thread per angle (each solve is single-threaded).
+            std::thread::scope(|scope| {
+                let runs: Vec<_> = angles
+                    .iter()
+                    .map(|&a| {
+                        let shape = &shape;
+                        scope.spawn(move || {
+                            let s = Settings {
+                                axis: AxisMode::Angle {
+                                    angle_deg: a as f64,
+                                },
+                                ..Settings::paper()
+                            };
+                            symmetrize(shape, &s).unwrap().report.per_angle
+                        })
+                    })
+                    .collect();
+                runs.into_iter().flat_map(|r| r.join().unwrap()).collect()
+            })
         };
         assert_eq!(per_angle.len(), angles.len(), "{name}");
         for r in per_angle {
@@ -127,7 +173,8 @@ fn check(names: &[&str], min_proven: usize) {
             }
         }
     }
-    // Every angle of every listed shape is checked, most against a proven reference optimum.
-    assert_eq!(proven + beaten, 18 * names.len());
+    // Every angle of every listed shape is checked (but the unproven ones), most against a
+    // proven reference optimum.
+    assert_eq!(proven + beaten, expected);
     assert!(proven >= min_proven, "{proven} proven");
 }
