@@ -87,7 +87,11 @@ fn release_sofa_matches_reference() {
 
 /// The (shape, angle)s not proven within the default node limit: left out of the check
 /// (docs/symmetrize.md, "Search order (session 4)").
-const UNPROVEN: &[(&str, i64)] = &[("building", 70), ("building", 110)];
+const UNPROVEN: &[(&str, i64)] = &[("building", 110)];
+
+/// The (shape, angle)s that need more than the default 1,000,000 nodes, with their limit
+/// (building at 70°: 2,150,627 nodes, ≈ 85 s of CPU in release).
+const NODE_LIMITS: &[(&str, i64, u64)] = &[("building", 70, 3_000_000)];
 
 /// Release only: building at every angle but the [`UNPROVEN`] ones, one angle at a time.
 #[test]
@@ -132,11 +136,17 @@ fn check(names: &[&str], min_proven: usize) {
                     .iter()
                     .map(|&a| {
                         let shape = &shape;
+                        let name = name.as_str();
                         scope.spawn(move || {
+                            let node_limit = NODE_LIMITS
+                                .iter()
+                                .find(|l| l.0 == name && l.1 == a)
+                                .map_or(Settings::paper().node_limit, |l| l.2);
                             let s = Settings {
                                 axis: AxisMode::Angle {
                                     angle_deg: a as f64,
                                 },
+                                node_limit,
                                 ..Settings::paper()
                             };
                             symmetrize(shape, &s).unwrap().report.per_angle
