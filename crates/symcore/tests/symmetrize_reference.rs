@@ -85,15 +85,13 @@ fn release_sofa_matches_reference() {
     check(&["sofa"], 0);
 }
 
-/// The (shape, angle)s not proven within the default node limit: left out of the check
-/// (docs/symmetrize.md, "Search order (session 4)").
-const UNPROVEN: &[(&str, i64)] = &[("building", 110)];
-
 /// The (shape, angle)s that need more than the default 1,000,000 nodes, with their limit
-/// (building at 70°: 2,150,627 nodes, ≈ 85 s of CPU in release).
-const NODE_LIMITS: &[(&str, i64, u64)] = &[("building", 70, 3_000_000)];
+/// (building at 70° and 110°: 2,150,627 and 2,449,667 nodes, ≈ 85 s and 98 s of CPU in
+/// release; docs/symmetrize.md, "Search order (session 4)").
+const NODE_LIMITS: &[(&str, i64, u64)] =
+    &[("building", 70, 3_000_000), ("building", 110, 3_000_000)];
 
-/// Release only: building at every angle but the [`UNPROVEN`] ones, one angle at a time.
+/// Release only: building at every angle, one angle at a time (two need [`NODE_LIMITS`]).
 #[test]
 #[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
 fn release_building_matches_reference() {
@@ -114,22 +112,17 @@ fn check(names: &[&str], min_proven: usize) {
     let (mut proven, mut beaten, mut expected) = (0, 0, 0);
     for name in shapes {
         let shape = load(&name);
-        let all: Vec<i64> = reference
+        let angles: Vec<i64> = reference
             .keys()
             .filter(|k| k.0 == name)
             .map(|k| k.1)
             .collect();
-        let angles: Vec<i64> = all
-            .iter()
-            .copied()
-            .filter(|&a| !UNPROVEN.contains(&(name.as_str(), a)))
-            .collect();
         expected += angles.len();
-        let per_angle = if angles.len() == 18 {
+        let per_angle = if angles.len() == 18 && NODE_LIMITS.iter().all(|l| l.0 != name) {
             let out = symmetrize(&shape, &Settings::paper()).unwrap();
             out.report.per_angle
         } else {
-            // The gear (only the angles the reference has) and shapes with unproven angles.
+            // The gear (only the angles the reference has) and shapes with larger node limits.
             // One thread per angle (each solve is single-threaded).
             std::thread::scope(|scope| {
                 let runs: Vec<_> = angles
@@ -183,8 +176,7 @@ fn check(names: &[&str], min_proven: usize) {
             }
         }
     }
-    // Every angle of every listed shape is checked (but the unproven ones), most against a
-    // proven reference optimum.
+    // Every angle of every listed shape is checked, most against a proven reference optimum.
     assert_eq!(proven + beaten, expected);
     assert!(proven >= min_proven, "{proven} proven");
 }
