@@ -11,7 +11,8 @@
 //! Node order: best-first with depth-first dives. The open node of least bound (ties: the
 //! one queued first, so the order is deterministic) is restored (its selected and excluded
 //! pairs replayed on the root state) and searched depth-first until the dive has closed a
-//! node and spent `DIVE_NODES` (64) nodes; then the dive's unexplored children are queued with
+//! node and spent `DIVE_NODES` (64) nodes (the root's dive: `FIRST_DIVE_NODES`, 1000, so a
+//! small search stays plain depth-first); then the dive's unexplored children are queued with
 //! their parent's bound. So under a node or time limit the reported bound is the least bound
 //! over the open nodes, not the root's. The queue is memory-bounded (past
 //! `OPEN_WORDS_CAP` (2²³) stored ids, dives run to the end, i.e. plain depth-first search).
@@ -105,6 +106,11 @@ const FIX_ROUNDS: usize = 3;
 /// Nodes of one depth-first dive, after its first closed node, before the search returns
 /// to the open node of least bound.
 const DIVE_NODES: u64 = 64;
+
+/// Nodes of the root's dive, after its first closed node: a search this small stays plain
+/// depth-first (best-first restarts cost nodes when the incumbent is found deep in the first
+/// dive); larger searches turn best-first after it.
+const FIRST_DIVE_NODES: u64 = 1000;
 
 /// Memory cap of the open-node queue, in stored candidate ids: past it, dives run to the end.
 const OPEN_WORDS_CAP: usize = 1 << 23;
@@ -269,6 +275,8 @@ impl Search<'_> {
             // Independent groups (nested searches) are searched depth-first: measured better.
             self.dive_end = if self.capped || self.levels.len() > 1 {
                 u64::MAX
+            } else if node.seq == 0 {
+                self.nodes.saturating_add(FIRST_DIVE_NODES)
             } else {
                 self.nodes.saturating_add(DIVE_NODES)
             };
