@@ -544,3 +544,27 @@ fn brute_force_oracle_on_small_sets() {
         );
     }
 }
+
+/// The groupings are analysed in parallel: the result (everything but the wall time) is
+/// the same on one thread and on two, with the file's `eps` and automatic.
+#[test]
+fn results_are_the_same_on_any_thread_count() {
+    let run = |threads: usize, s: &Set, opts: &ApproxOptions| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a thread pool");
+        let r = pool.install(|| detect(&s.cloud, opts).unwrap_or_else(|e| panic!("{e}")));
+        let mut v = serde_json::to_value(&r).expect("serialisable");
+        v.as_object_mut().expect("an object").remove("time_ms");
+        v
+    };
+    for s in load_sets() {
+        for opts in [
+            ApproxOptions::default().eps(s.eps),
+            ApproxOptions::default(),
+        ] {
+            assert_eq!(run(1, &s, &opts), run(2, &s, &opts), "{}", s.name);
+        }
+    }
+}

@@ -63,6 +63,9 @@ use tolerance::Plateau;
 /// smallest top found before it.
 pub const AUTO_TOP_SPACING: f64 = 0.5;
 
+/// Groupings are analysed in parallel once they hold this many points in all.
+const PARALLEL_MIN_POINTS: usize = 64;
+
 /// A 3D set whose thickness (smallest principal axis) is below this fraction of its size
 /// is planar: its symmetries are searched as planar maps and it gains its plane's mirror.
 /// (Round-off in the covariance of an exactly planar set leaves a thickness near 1e-8.)
@@ -384,22 +387,40 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     // tolerance (fixed, or one automatic value for the whole set), then finish each.
     // The automatic choice never goes above the smallest scan top, so once one grouping has
     // set it, the others need not search higher.
-    let mut scans = Vec::with_capacity(groupings.len());
+    // The automatic tops depend only on each grouping's spacing and the earlier groupings'
+    // tops, so they are fixed before any search, and the searches (independent, each with
+    // its own node limit) run in parallel, collected in grouping order: the same result on
+    // any thread count.
+    // Small sets run on the calling thread: a rayon hand-off costs more than they do.
+    let parallel =
+        groupings.iter().map(|g| g.centroids.len()).sum::<usize>() >= PARALLEL_MIN_POINTS;
+    let mut preps = map_in_order(groupings.iter().collect(), parallel, |_, g| {
+        prepare(g, cloud.dim)
+    });
     let mut cap = f64::INFINITY;
-    for g in &groupings {
-        if deadline.expired() {
-            status = Status::TimeLimit;
-            break;
-        }
-        let s = scan(g, cloud.dim, opts, cap, &deadline);
-        cap = cap.min(s.top);
+    for prep in &mut preps {
+        prep.top = opts
+            .eps
+            .unwrap_or((AUTO_TOP_SPACING * prep.frame.spacing).min(cap));
+        cap = cap.min(prep.top);
+    }
+    let mut scans: Vec<Scan> = map_in_order(preps.iter().collect(), parallel, |_, prep| {
+        (!deadline.expired()).then(|| scan(prep, opts, &deadline))
+    })
+    .into_iter()
+    .zip(preps)
+    .map_while(|(outcome, prep)| outcome.map(|o| prep.into_scan(o)))
+    .collect();
+    if scans.len() < groupings.len() {
+        status = Status::TimeLimit;
+    }
+    for s in &scans {
         match s.outcome.status {
             SearchStatus::Complete => {}
             SearchStatus::NodeLimit if status == Status::Complete => status = Status::NodeLimit,
             SearchStatus::NodeLimit => {}
             SearchStatus::TimeLimit => status = Status::TimeLimit,
         }
-        scans.push(s);
     }
     let choice = match opts.eps {
         Some(_) => None,
@@ -419,11 +440,11 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
             tolerance::choose_joint(&mut curves)
         }
     };
-    let out: Vec<GroupingResult> = groupings
-        .iter()
-        .zip(scans)
-        .map(|(g, s)| finish(g, s, opts, choice))
-        .collect();
+    let out: Vec<GroupingResult> = map_in_order(
+        groupings.iter().zip(scans).collect(),
+        parallel,
+        |_, (g, s)| finish(g, s, opts, choice),
+    );
     Ok(ApproxResult {
         dim: match cloud.dim {
             Dim::Two => 2,
@@ -455,6 +476,17 @@ fn working_basis(x: &[DVec3], dim: Dim) -> (DMat3, bool) {
     (DMat3::from_cols(u, v, u.cross(v)), true)
 }
 
+/// One grouping before its search: its centred, aligned points and the tolerance to
+/// search at (its scan top).
+struct Prepared {
+    dim: Dim,
+    frame: Frame,
+    basis: DMat3,
+    planar: bool,
+    centroid: DVec3,
+    top: f64,
+}
+
 /// One grouping after its search: everything needed to choose the tolerance and finish.
 struct Scan {
     dim: Dim,
@@ -469,15 +501,33 @@ struct Scan {
     sweep: Vec<Plateau>,
 }
 
-/// Searches one grouping at its scan top: the fixed tolerance, or in automatic mode
-/// [`AUTO_TOP_SPACING`] times its point spacing, at most `cap`.
-fn scan(
-    g: &grouping::Grouping,
-    dim: Dim,
-    opts: &ApproxOptions,
-    cap: f64,
-    deadline: &Deadline,
-) -> Scan {
+/// `f(index, item)` of every item, in parallel (rayon, behind the `parallel` feature, if
+/// `parallel`) or sequentially; the output is in the items' order either way.
+fn map_in_order<T: Send, U: Send>(
+    items: Vec<T>,
+    parallel: bool,
+    f: impl Fn(usize, T) -> U + Sync,
+) -> Vec<U> {
+    #[cfg(feature = "parallel")]
+    if parallel && items.len() > 1 {
+        use rayon::prelude::*;
+        return items
+            .into_par_iter()
+            .enumerate()
+            .map(|(i, t)| f(i, t))
+            .collect();
+    }
+    items
+        .into_iter()
+        .enumerate()
+        .map(|(i, t)| f(i, t))
+        .collect()
+}
+
+/// Centres and aligns one grouping's points (its `top` is set by the caller: the fixed
+/// tolerance, or in automatic mode [`AUTO_TOP_SPACING`] times its point spacing, at most
+/// the earlier groupings' tops).
+fn prepare(g: &grouping::Grouping, dim: Dim) -> Prepared {
     let m = g.centroids.len();
     let c = g.centroids.iter().sum::<DVec3>() / m as f64;
     let centred: Vec<DVec3> = g.centroids.iter().map(|p| *p - c).collect();
@@ -489,37 +539,51 @@ fn scan(
             if planar { DVec3::new(q.x, q.y, 0.0) } else { q }
         })
         .collect();
-    let frame = Frame::new(local, planar);
-    let top = opts
-        .eps
-        .unwrap_or((AUTO_TOP_SPACING * frame.spacing).min(cap));
-    let outcome = search::search(
-        &frame,
-        top,
+    Prepared {
+        dim,
+        frame: Frame::new(local, planar),
+        basis,
+        planar,
+        centroid: c,
+        top: f64::INFINITY,
+    }
+}
+
+/// Searches one prepared grouping at its scan top.
+fn scan(prep: &Prepared, opts: &ApproxOptions, deadline: &Deadline) -> search::Outcome {
+    search::search(
+        &prep.frame,
+        prep.top,
         search::Limits {
             node_limit: opts.node_limit,
             deadline,
         },
-    );
-    let mut by_dev: Vec<usize> = (0..outcome.found.len()).collect();
-    by_dev.sort_by(|&a, &b| {
-        outcome.found[a]
-            .pair_dev
-            .total_cmp(&outcome.found[b].pair_dev)
-            .then(a.cmp(&b))
-    });
-    let devs: Vec<f64> = by_dev.iter().map(|&k| outcome.found[k].pair_dev).collect();
-    let sweep = tolerance::plateaus(&devs, top);
-    Scan {
-        dim,
-        frame,
-        basis,
-        planar,
-        centroid: c,
-        top,
-        outcome,
-        by_dev,
-        sweep,
+    )
+}
+
+impl Prepared {
+    /// The scan of this grouping from its search's outcome.
+    fn into_scan(self, outcome: search::Outcome) -> Scan {
+        let mut by_dev: Vec<usize> = (0..outcome.found.len()).collect();
+        by_dev.sort_by(|&a, &b| {
+            outcome.found[a]
+                .pair_dev
+                .total_cmp(&outcome.found[b].pair_dev)
+                .then(a.cmp(&b))
+        });
+        let devs: Vec<f64> = by_dev.iter().map(|&k| outcome.found[k].pair_dev).collect();
+        let sweep = tolerance::plateaus(&devs, self.top);
+        Scan {
+            dim: self.dim,
+            frame: self.frame,
+            basis: self.basis,
+            planar: self.planar,
+            centroid: self.centroid,
+            top: self.top,
+            outcome,
+            by_dev,
+            sweep,
+        }
     }
 }
 
