@@ -149,7 +149,7 @@ pub fn identity(n: usize) -> Vec<u32> {
 ///
 /// One pass over each orbit, nothing stored: O(n) time, O(n) bits of extra memory (none
 /// for a shift `r`, whose orbits are known; their walks run in parallel chunks with the
-/// `parallel` feature and give the same bits on any thread count, see [`super::par`]).
+/// `parallel` feature and give the same bits on any thread count, see the private `par` module).
 pub fn verify(local: &[DVec3], cand: &Candidate, tol: f64) -> Option<f64> {
     let n = local.len();
     let k = cand.k.max(1);

@@ -5,7 +5,7 @@
 //! radii alone do not determine a polygon). With `S` the symbol string:
 //! - rotations are the shifts `d` with `rotate(S, d) = S`: the minimal shift `d` (what the
 //!   first match of `S` in `S[1..] + S` gives; found here by testing periods down the prime
-//!   factors of `n`, see [`min_cyclic_period`]) and the rotation order `K = n / d`;
+//!   factors of `n`, see `min_cyclic_period`) and the rotation order `K = n / d`;
 //! - reflections come from the reversed encoding `R_j = (ℓ_{n−1−j}, θ_{n−j})`, built by
 //!   rearranging `S` (not by re-encoding the reversed polygon): `S_i = R_{i−c}` for all `i`
 //!   means the reflection `i ↦ c − i`; both strings have period `d`, so KMP matches their
