@@ -434,7 +434,7 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
                         .map(|&k| s.outcome.found[k].perm.as_slice())
                         .collect(),
                     sweep: &mut s.sweep,
-                    top: s.top,
+                    top: s.prep.top,
                 })
                 .collect();
             tolerance::choose_joint(&mut curves)
@@ -489,12 +489,7 @@ struct Prepared {
 
 /// One grouping after its search: everything needed to choose the tolerance and finish.
 struct Scan {
-    dim: Dim,
-    frame: Frame,
-    basis: DMat3,
-    planar: bool,
-    centroid: DVec3,
-    top: f64,
+    prep: Prepared,
     outcome: search::Outcome,
     /// Indices into `outcome.found` in increasing pair deviation.
     by_dev: Vec<usize>,
@@ -574,12 +569,7 @@ impl Prepared {
         let devs: Vec<f64> = by_dev.iter().map(|&k| outcome.found[k].pair_dev).collect();
         let sweep = tolerance::plateaus(&devs, self.top);
         Scan {
-            dim: self.dim,
-            frame: self.frame,
-            basis: self.basis,
-            planar: self.planar,
-            centroid: self.centroid,
-            top: self.top,
+            prep: self,
             outcome,
             by_dev,
             sweep,
@@ -594,12 +584,15 @@ fn finish(
     choice: Option<tolerance::Choice>,
 ) -> GroupingResult {
     let Scan {
-        dim,
-        frame,
-        basis,
-        planar,
-        centroid: c,
-        top,
+        prep:
+            Prepared {
+                dim,
+                frame,
+                basis,
+                planar,
+                centroid: c,
+                top,
+            },
         outcome,
         by_dev: _,
         sweep,
