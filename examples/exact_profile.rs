@@ -7,59 +7,11 @@
 //! `detect_shape` on a regular n-gon and on a D8 star polygon, and of `detect_points_2d` on
 //! a D6 point set. `RAYON_NUM_THREADS=1` runs it on one thread.
 
-use glam::DVec2;
-use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::Instant;
 use symcore::Shape;
 use symcore::exact::{ExactOptions, detect_points_2d, detect_shape};
-
-/// A regular n-gon (D_n), as in the bench.
-fn regular(n: usize) -> Vec<DVec2> {
-    (0..n)
-        .map(|i| DVec2::from_angle(TAU * i as f64 / n as f64) * 10.0 + DVec2::new(3.0, -2.0))
-        .collect()
-}
-
-/// A D8 star polygon of n vertices, as in the bench.
-fn symmetric(n: usize) -> Vec<DVec2> {
-    let k = 8;
-    let m = (n / (2 * k)).max(1);
-    let sector = TAU / k as f64;
-    let half = sector / 2.0;
-    let dom: Vec<(f64, f64)> = (0..m)
-        .map(|i| {
-            let a = half * (i as f64 + 0.5) / m as f64;
-            (a, 1.0 + 0.3 * ((i * 7919 % 101) as f64 / 101.0))
-        })
-        .collect();
-    let mut ring: Vec<(f64, f64)> = dom.iter().map(|&(a, r)| (half - a, r)).rev().collect();
-    ring.extend(dom.iter().map(|&(a, r)| (half + a, r)));
-    (0..k)
-        .flat_map(|j| {
-            ring.iter()
-                .map(move |&(a, r)| DVec2::from_angle(a + sector * j as f64) * r)
-        })
-        .collect()
-}
-
-/// A D6 point set of rings of 12 points, as in the bench.
-fn point_set(n: usize) -> Vec<DVec2> {
-    let k = 6;
-    let rings = (n / (2 * k)).max(1);
-    let sector = TAU / k as f64;
-    let mut pts = Vec::with_capacity(n);
-    for l in 0..rings {
-        let r = 1.0 + l as f64 / rings as f64;
-        let a = sector * (0.05 + 0.4 * ((l * 7919 % 97) as f64 / 97.0));
-        for j in 0..k {
-            let b = sector * j as f64;
-            pts.push(DVec2::from_angle(b + a) * r);
-            pts.push(DVec2::from_angle(b - a) * r);
-        }
-    }
-    pts
-}
+use symmetry::fixtures::{d6_ring_points, d8_star_polygon, regular_polygon};
 
 /// CPU time this thread has run, in ms (Linux `/proc/thread-self/schedstat`), if known:
 /// on a shared machine the wall time mostly measures the other processes.
@@ -112,9 +64,9 @@ fn main() {
         .unwrap_or(1_000_000);
     let reps: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(9).max(1);
     let opts = ExactOptions::with_eps(1e-9);
-    let reg = Shape::polygon(regular(n));
-    let sym = Shape::polygon(symmetric(n));
-    let pts = point_set(n);
+    let reg = Shape::polygon(regular_polygon(n));
+    let sym = Shape::polygon(d8_star_polygon(n));
+    let pts = d6_ring_points(n);
     let cases: [(&str, Case); 3] = [
         (
             "regular polygon",

@@ -5,6 +5,7 @@
 use glam::DVec2;
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
+use std::f64::consts::TAU;
 use symcore::Shape;
 
 /// The shared read-only data folder (`../shared/` from the workspace root).
@@ -70,4 +71,54 @@ pub fn scratch_path(tag: &str, name: &str) -> String {
     let dir = std::env::temp_dir().join(format!("{tag}_{}", std::process::id()));
     let _ = std::fs::create_dir_all(&dir);
     dir.join(name).to_string_lossy().into_owned()
+}
+
+// Exact-detection workloads (benches/exact.rs, examples/exact_profile.rs).
+
+/// A regular n-gon (group D_n).
+pub fn regular_polygon(n: usize) -> Vec<DVec2> {
+    (0..n)
+        .map(|i| DVec2::from_angle(TAU * i as f64 / n as f64) * 10.0 + DVec2::new(3.0, -2.0))
+        .collect()
+}
+
+/// A star-shaped polygon with group D_8 and n vertices: one deterministic fundamental
+/// domain of n/16 mirrored pairs repeated 8 times.
+pub fn d8_star_polygon(n: usize) -> Vec<DVec2> {
+    let k = 8;
+    let m = (n / (2 * k)).max(1);
+    let sector = TAU / k as f64;
+    let half = sector / 2.0;
+    let mut dom = Vec::with_capacity(2 * m);
+    for i in 0..m {
+        let a = half * (i as f64 + 0.5) / m as f64;
+        let r = 1.0 + 0.3 * ((i * 7919 % 101) as f64 / 101.0);
+        dom.push((a, r));
+    }
+    let mut ring: Vec<(f64, f64)> = dom.iter().map(|&(a, r)| (half - a, r)).rev().collect();
+    ring.extend(dom.iter().map(|&(a, r)| (half + a, r)));
+    (0..k)
+        .flat_map(|j| {
+            ring.iter()
+                .map(move |&(a, r)| DVec2::from_angle(a + sector * j as f64) * r)
+        })
+        .collect()
+}
+
+/// A point set with group D_6: rings of 12 points (6 mirrored pairs) at distinct radii.
+pub fn d6_ring_points(n: usize) -> Vec<DVec2> {
+    let k = 6;
+    let rings = (n / (2 * k)).max(1);
+    let sector = TAU / k as f64;
+    let mut pts = Vec::with_capacity(n);
+    for l in 0..rings {
+        let r = 1.0 + l as f64 / rings as f64;
+        let a = sector * (0.05 + 0.4 * ((l * 7919 % 97) as f64 / 97.0));
+        for j in 0..k {
+            let b = sector * j as f64;
+            pts.push(DVec2::from_angle(b + a) * r);
+            pts.push(DVec2::from_angle(b - a) * r);
+        }
+    }
+    pts
 }
