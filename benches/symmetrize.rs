@@ -1,6 +1,9 @@
 //! Speed of polygon symmetrization (paper mode, one thread, so numbers compare with the
 //! reference solver times in `../shared/anchors/miqp/reference.jsonl`):
-//! - `sweep/<shape>`: the full 18-angle sweep of each shared shape;
+//! - `sweep/<shape>`: the full 18-angle sweep of each shared shape, proven optimal (angles
+//!   that cannot beat the best are pruned with a proof, as `sym symmetrize --paper` does);
+//! - `all_angles/<shape>`: the same sweep proving every angle's own optimum (the paper's
+//!   per-angle table, `--paper --all-angles`), for the shapes where that takes < 2 s;
 //! - `gear192_0deg`: the 192-edge gear at 0° (the paper: 56 minutes with Gurobi);
 //! - `scaling/<edges>`: generated noisy symmetric shapes of 50…1000 edges at their axis;
 //! - `default_sweep/<asset>`: the default mode's sweep (normalised, refined, cross-angle
@@ -39,6 +42,23 @@ fn bench(c: &mut Criterion) {
         let shape = load_obj(&format!("{SHARED}data/paper/{name}.obj"));
         g.bench_function(name, |b| {
             b.iter(|| symmetrize(black_box(&shape), &single).unwrap())
+        });
+    }
+    g.finish();
+    let every = Settings {
+        all_angles: true,
+        ..single.clone()
+    };
+    let mut g = c.benchmark_group("all_angles");
+    g.sample_size(10);
+    for name in SHAPES {
+        // Seconds to minutes: Great_bell 4.8 s, sofa ~20 s, building ~2 min (docs/symmetrize.md).
+        if matches!(name, "Great_bell" | "sofa" | "building") {
+            continue;
+        }
+        let shape = load_obj(&format!("{SHARED}data/paper/{name}.obj"));
+        g.bench_function(name, |b| {
+            b.iter(|| symmetrize(black_box(&shape), &every).unwrap())
         });
     }
     g.finish();

@@ -27,6 +27,7 @@ fn main() {
             threads: Some(1),
             node_limit: limit,
             axis,
+            all_angles: true,
             ..Settings::paper()
         };
         let t = std::time::Instant::now();

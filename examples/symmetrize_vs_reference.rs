@@ -1,7 +1,9 @@
 //! Times our exact solver against the reference solvers (Gurobi 13, SCIP 10) of
 //! `../shared/anchors/miqp/reference.jsonl` on the same (shape, angle), in the paper's mode,
 //! one thread, and prints Markdown tables (the ones in `docs/symmetrize.md`), plus the gear
-//! at 0° and a scaling curve on generated noisy symmetric shapes.
+//! at 0° and a scaling curve on generated noisy symmetric shapes. Per shape: every angle
+//! proven (`all_angles`, timed per angle against the reference) and the sweep as
+//! `sym symmetrize --paper` runs it (angles that cannot win pruned with a proof).
 //!
 //! ```text
 //! cargo run --release --example symmetrize_vs_reference [SHAPE...]
@@ -56,12 +58,16 @@ fn main() {
         shapes.dedup();
     }
     println!(
-        "| shape | edges | sweep (18 angles), ms | all optimal | Gurobi solved | min / median ratio vs Gurobi | SCIP total, s | ratio vs SCIP (sum) |"
+        "| shape | edges | sweep proven (pruned), ms | every angle proven, ms | all optimal | Gurobi solved | min / median ratio vs Gurobi | SCIP total, s | ratio vs SCIP (sum) |"
     );
-    println!("|---|---|---|---|---|---|---|---|");
-    let single = Settings {
+    println!("|---|---|---|---|---|---|---|---|---|");
+    let pruned = Settings {
         threads: Some(1),
         ..Settings::paper()
+    };
+    let single = Settings {
+        all_angles: true,
+        ..pruned.clone()
     };
     for name in &shapes {
         if name == "gear192" {
@@ -79,6 +85,13 @@ fn main() {
             }
         }
         let sweep: f64 = best.iter().sum();
+        let mut quick = f64::INFINITY;
+        for _ in 0..3 {
+            let t = std::time::Instant::now();
+            let out = symmetrize(&shape, &pruned).unwrap();
+            assert_eq!(out.report.status, symcore::symmetrize::SolveStatus::Optimal);
+            quick = quick.min(t.elapsed().as_secs_f64() * 1e3);
+        }
         let mut ratios = Vec::new();
         let mut scip_sum = 0.0;
         for (i, &ms) in best.iter().enumerate() {
@@ -97,7 +110,7 @@ fn main() {
             format!("{:.0}× / {:.0}×", ratios[0], ratios[ratios.len() / 2])
         };
         println!(
-            "| {name} | {} | {sweep:.2} | {} | {}/18 | {gr} | {scip_sum:.1} | {:.0}× |",
+            "| {name} | {} | {quick:.2} | {sweep:.2} | {} | {}/18 | {gr} | {scip_sum:.1} | {:.0}× |",
             shape.edge_count(),
             if optimal { "yes" } else { "no" },
             ratios.len(),

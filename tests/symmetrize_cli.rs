@@ -146,7 +146,13 @@ fn all_angles_flag_proves_every_angle_with_the_same_answer() {
         assert_eq!(pruned[k], all[k], "{k}");
     }
     assert!(pruned["nodes"].as_u64().unwrap() < all["nodes"].as_u64().unwrap());
-    // --paper proves every angle (the node limit only keeps this test short).
-    let paper = report(&["--paper", "--node-limit", "50"]);
-    assert_eq!(paper["parameters"]["all_angles"], true);
+    // --paper prunes the same way unless --all-angles asks for its per-angle table.
+    let (paper, paper_all) = (report(&["--paper"]), report(&["--paper", "--all-angles"]));
+    assert_eq!(paper["parameters"]["all_angles"], false);
+    assert_eq!(paper_all["parameters"]["all_angles"], true);
+    assert!(statuses(&paper).iter().any(|s| s == "pruned"));
+    assert!(statuses(&paper_all).iter().all(|s| s == "optimal"));
+    for k in ["status", "axis", "pairs", "objective", "deformation"] {
+        assert_eq!(paper[k], paper_all[k], "paper {k}");
+    }
 }

@@ -130,6 +130,8 @@ fn pruning_never_changes_the_answer() {
                 hv_deg: Some(10.0),
                 ..Settings::default()
             },
+            // The paper's raw mode prunes the same way (its key is Eq. 8 itself).
+            Settings::paper(),
         ] {
             let (p, n, f) = same_answer(name, shape, &s);
             pruned += p;
@@ -143,29 +145,25 @@ fn pruning_never_changes_the_answer() {
 }
 
 #[test]
-fn paper_mode_and_all_angles_prove_every_angle() {
+fn all_angles_proves_every_angle_in_both_modes() {
     let shape = paper_shape("bird");
-    for s in [
-        Settings::paper(),
-        Settings {
+    for base in [Settings::default(), Settings::paper()] {
+        let all = Settings {
             all_angles: true,
-            ..Settings::default()
-        },
-        // The paper's raw mode proves every angle even if a caller clears the flag.
-        Settings {
-            all_angles: false,
-            ..Settings::paper()
-        },
-    ] {
-        let r = run(&shape, &s).report;
+            ..base.clone()
+        };
+        let r = run(&shape, &all).report;
         assert!(
             r.per_angle.iter().all(|a| a.status == SolveStatus::Optimal),
-            "{s:?}"
+            "{all:?}"
         );
+        let r = run(&shape, &base).report;
+        assert!(
+            r.per_angle.iter().any(|a| a.status == SolveStatus::Pruned),
+            "{base:?}"
+        );
+        assert_eq!(r.status, SolveStatus::Optimal);
     }
-    let r = run(&shape, &Settings::default()).report;
-    assert!(r.per_angle.iter().any(|a| a.status == SolveStatus::Pruned));
-    assert_eq!(r.status, SolveStatus::Optimal);
 }
 
 #[test]

@@ -119,7 +119,12 @@ fn check(names: &[&str], min_proven: usize) {
             .collect();
         expected += angles.len();
         let per_angle = if angles.len() == 18 && NODE_LIMITS.iter().all(|l| l.0 != name) {
-            let out = symmetrize(&shape, &Settings::paper()).unwrap();
+            // Every angle's own optimum: the paper's per-angle table.
+            let all = Settings {
+                all_angles: true,
+                ..Settings::paper()
+            };
+            let out = symmetrize(&shape, &all).unwrap();
             out.report.per_angle
         } else {
             // The gear (only the angles the reference has) and shapes with larger node limits.

@@ -200,7 +200,7 @@ pub struct SymmetrizeOptions {
     pub strict: bool,
     /// Remove edges contracted to a point.
     pub remove_degenerate: bool,
-    /// Prove every swept angle optimal (`--all-angles`; always so in paper mode).
+    /// Prove every swept angle optimal (`--all-angles`).
     pub all_angles: bool,
 }
 

@@ -89,9 +89,9 @@ pub struct SymmetrizeArgs {
     /// Worker threads of the sweep (results do not depend on it).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Prove every swept angle optimal (always so with --paper); by default an angle stops
-    /// (status `pruned`) once its bound shows it cannot beat the best one, which gives the
-    /// same axis and answer, faster.
+    /// Prove every swept angle optimal (with --paper: the paper's per-angle table); by
+    /// default an angle stops (status `pruned`) once its bound shows it cannot beat the best
+    /// one, which gives the same axis and answer, faster.
     #[arg(long)]
     pub all_angles: bool,
     /// Node relaxation.

@@ -106,8 +106,9 @@ pub struct Settings {
     /// Sweep ranking (default [`Residual::Unbiased`]; paper mode: [`Residual::Paper`]).
     pub residual: Residual,
     /// Reproduce the paper exactly: raw coordinates (no normalisation), f32 frame
-    /// coordinates, the paper's ranking, no refinement, every angle proven optimal whatever
-    /// `all_angles` says (default false).
+    /// coordinates, the paper's ranking, no refinement (default false). The chosen angle and
+    /// its answer are the paper's; set `all_angles` too for the paper's per-angle table
+    /// (every angle's own optimum).
     pub paper: bool,
     /// Refine the best swept axis continuously (default true; off in paper mode).
     pub refine: bool,
@@ -127,7 +128,7 @@ pub struct Settings {
     pub threads: Option<usize>,
     /// Node relaxation (default [`QpBackend::Oracle`]).
     pub qp: QpBackend,
-    /// Prove every swept angle optimal (default false; true in paper mode). Off, the sweep
+    /// Prove every swept angle optimal (default false). Off, the sweep
     /// solves the most promising angle first and stops every other angle as soon as its
     /// bound shows it cannot beat that angle (status [`SolveStatus::Pruned`]); the chosen
     /// axis and its answer are the same either way.
@@ -158,14 +159,14 @@ impl Default for Settings {
 }
 
 impl Settings {
-    /// The paper's exact setting: raw coordinates, f32 frame, Eq. 8 ranking, no refinement,
-    /// every angle proven optimal.
+    /// The paper's exact setting: raw coordinates, f32 frame, Eq. 8 ranking, no refinement.
+    /// Angles that cannot beat the best are pruned with a proof, as by default (the same
+    /// chosen angle, pairs and objective); add `all_angles: true` to prove every angle.
     pub fn paper() -> Self {
         Self {
             paper: true,
             refine: false,
             residual: Residual::Paper,
-            all_angles: true,
             ..Self::default()
         }
     }

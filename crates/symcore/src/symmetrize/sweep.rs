@@ -5,8 +5,8 @@
 //! - **Determinism.** Every axis is solved independently with a deterministic node limit;
 //!   results are collected in angle order and the best is the first minimum (ties go to the
 //!   smaller angle), whatever the thread count.
-//! - **Cross-angle pruning** (default; off with [`Settings::all_angles`], in paper mode, for a
-//!   single axis and with the dense QP). Only the best angle matters, and the ranking key
+//! - **Cross-angle pruning** (default, in paper mode too; off with [`Settings::all_angles`],
+//!   for a single axis and with the dense QP). Only the best angle matters, and the ranking key
 //!   differs from an axis's Eq. 8 objective by a per-axis constant (`λ·candidates` for the
 //!   unbiased key, 0 for the paper's), so a key threshold is an objective cutoff at every
 //!   axis. (1) A first pass runs the solver's start heuristic and root node at every axis;
@@ -334,11 +334,10 @@ pub fn symmetrize_with_progress(
         progress(d, total);
     };
     let residual = settings.residual;
-    // Cross-angle pruning (see the module docs); every angle is proven in the paper's mode,
-    // with `all_angles`, for a single axis and on the dense path (which has no cutoff).
+    // Cross-angle pruning (see the module docs); every angle is proven with `all_angles`,
+    // for a single axis and on the dense path (which has no cutoff).
     let prune = settings.axis == AxisMode::Sweep
         && !settings.all_angles
-        && !settings.paper
         && settings.qp == QpBackend::Oracle
         && total > 1;
     let solved: Vec<Solved> = if prune {
