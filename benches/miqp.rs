@@ -12,17 +12,7 @@ use symcore::miqp::qp::{QpSolver, QpStatus, Row, WarmStart};
 use symcore::miqp::random::{RandomSpec, random_problem};
 use symcore::miqp::{QpSettings, Sense, Settings};
 
-/// SplitMix64.
-struct Rng(u64);
-impl Rng {
-    fn u(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-}
+use symcore::splitmix::SplitMix64 as Rng;
 
 /// A strictly convex QP with n variables, n/2 dense inequality rows and a box: H = MᵀM/n + I.
 struct QpCase {
@@ -37,7 +27,7 @@ struct QpCase {
 
 fn qp_case(n: usize, seed: u64) -> QpCase {
     let mut r = Rng(seed);
-    let mm: Vec<f64> = (0..n * n).map(|_| r.u()).collect();
+    let mm: Vec<f64> = (0..n * n).map(|_| r.range(-1.0, 1.0)).collect();
     let mut h = vec![0.0; n * n];
     for i in 0..n {
         for j in i..n {
@@ -47,11 +37,11 @@ fn qp_case(n: usize, seed: u64) -> QpCase {
             h[j * n + i] = s;
         }
     }
-    let g: Vec<f64> = (0..n).map(|_| 3.0 * r.u()).collect();
+    let g: Vec<f64> = (0..n).map(|_| 3.0 * r.range(-1.0, 1.0)).collect();
     let a: Vec<Vec<f64>> = (0..n / 2)
-        .map(|_| (0..n).map(|_| r.u()).collect())
+        .map(|_| (0..n).map(|_| r.range(-1.0, 1.0)).collect())
         .collect();
-    let b: Vec<f64> = (0..n / 2).map(|_| 0.5 * r.u()).collect();
+    let b: Vec<f64> = (0..n / 2).map(|_| 0.5 * r.range(-1.0, 1.0)).collect();
     QpCase {
         n,
         h,

@@ -6,7 +6,7 @@
 //! ```
 //!
 //! Deterministic on every platform: the noise comes from a fixed-seed SplitMix64 generator
-//! written out here (no dependency whose stream could change), and every coordinate is
+//! (`symcore::splitmix`: no dependency whose stream could change), and every coordinate is
 //! rounded to a multiple of 1e-9, so that last-bit differences between platforms' `sin`/`cos`
 //! cannot change the files. Writing goes through `symcore::formats`, so each file is what
 //! `sym convert` would write.
@@ -15,23 +15,15 @@ use glam::{DVec2, DVec3};
 use std::f64::consts::{PI, TAU};
 use symcore::formats::{self, Document, FeatureMeta, Format};
 use symcore::shape::{PointCloud, Ring, Shape};
+use symcore::splitmix::SplitMix64;
 
-/// SplitMix64: tiny, portable, fixed stream for a given seed.
-struct Noise(u64);
+/// Seeded noise on the shared SplitMix64 stream (portable, fixed for a given seed).
+struct Noise(SplitMix64);
 
 impl Noise {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
     /// Uniform in `[-amp, amp)`.
     fn uniform(&mut self, amp: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        (2.0 * u - 1.0) * amp
+        self.0.range(-1.0, 1.0) * amp
     }
 
     fn jitter(&mut self, p: DVec2, amp: f64) -> DVec2 {
@@ -80,7 +72,7 @@ fn cw(mut points: Vec<DVec2>) -> Vec<DVec2> {
 /// House facade: gable roof with eaves, a door notch, five windows and a round attic window
 /// (holes); mirror-symmetric about x = 5 before ±0.03 noise on every vertex.
 fn house() -> Shape {
-    let mut n = Noise(1);
+    let mut n = Noise(SplitMix64(1));
     let outer = vec![
         pt(0.0, 0.0),
         pt(4.2, 0.0),
@@ -172,7 +164,7 @@ fn star() -> Shape {
 /// Leaf: two mirrored arcs from the stem (0, 0) to the tip (10, 0), widest near the stem,
 /// rotated by 35°, ±0.02 noise.
 fn leaf() -> Shape {
-    let mut n = Noise(5);
+    let mut n = Noise(SplitMix64(5));
     let half = |x: f64| 2.2 * (PI * x / 10.0).sin().powf(0.8) * (1.0 - 0.3 * x / 10.0);
     let mut pts = Vec::new();
     for k in 0..=16 {
@@ -230,7 +222,7 @@ fn letter_a() -> Shape {
 /// mirror-symmetric, fore and hind wings split by a notch, 32 vertices; then ±0.015 noise, rotated by 12°
 /// and moved to (3, 1). The README's symmetrization demo.
 fn butterfly() -> Shape {
-    let mut n = Noise(8);
+    let mut n = Noise(SplitMix64(8));
     let pts: Vec<DVec2> = (0..32)
         .map(|k| {
             let t = TAU * k as f64 / 32.0;
@@ -251,7 +243,7 @@ fn butterfly() -> Shape {
 /// 19 points of a hexagonal lattice patch (centre, rings at 1 and √3·1 and 2): D6, rotated
 /// by 10°, ±0.005 noise.
 fn hex_points() -> PointCloud {
-    let mut n = Noise(9);
+    let mut n = Noise(SplitMix64(9));
     let mut pts = vec![DVec2::ZERO];
     for k in 0..6 {
         let a = 60.0 * k as f64;
@@ -269,7 +261,7 @@ fn hex_points() -> PointCloud {
 /// The 8 corners of a cube with edge 2, rotated (30° about z, then 20° about x) and moved to
 /// (1, 2, 3), ±0.002 noise: octahedral symmetry O_h in 3D.
 fn cube_points() -> PointCloud {
-    let mut n = Noise(10);
+    let mut n = Noise(SplitMix64(10));
     let rot = glam::DMat3::from_rotation_x(20f64.to_radians())
         * glam::DMat3::from_rotation_z(30f64.to_radians());
     let mut pts = Vec::new();

@@ -9,29 +9,7 @@ use symcore::miqp::{
     Sense, Settings,
 };
 
-/// SplitMix64.
-struct Rng(u64);
-impl Rng {
-    fn u(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn f(&mut self) -> f64 {
-        (self.u() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn r(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.f()
-    }
-    fn below(&mut self, k: usize) -> usize {
-        (self.u() % k.max(1) as u64) as usize
-    }
-    fn vec(&mut self, n: usize, a: f64, b: f64) -> Vec<f64> {
-        (0..n).map(|_| self.r(a, b)).collect()
-    }
-}
+use symcore::splitmix::SplitMix64 as Rng;
 
 fn random_problem(seed: u64) -> Problem {
     let mut rng = Rng(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0xABCD);
@@ -67,31 +45,35 @@ fn random_problem(seed: u64) -> Problem {
         .h(h)
         .g(rng.vec(n, -2.0, 2.0))
         .c(rng.vec(m, -2.0, 0.5))
-        .constant(rng.r(-1.0, 1.0));
+        .constant(rng.range(-1.0, 1.0));
     // A box (always for semidefinite H, so the QPs stay bounded).
     for i in 0..n {
-        if semidefinite || rng.f() < 0.4 {
-            p.lower[i] = rng.r(-3.0, -0.5);
-            p.upper[i] = rng.r(0.5, 3.0);
+        if semidefinite || rng.unit() < 0.4 {
+            p.lower[i] = rng.range(-3.0, -0.5);
+            p.upper[i] = rng.range(0.5, 3.0);
         }
     }
     for _ in 0..rng.below(3) {
-        p = p.linear(rng.vec(n, -1.0, 1.0), Sense::Le, rng.r(0.0, 1.5));
+        p = p.linear(rng.vec(n, -1.0, 1.0), Sense::Le, rng.range(0.0, 1.5));
     }
     for k in 0..m {
         for _ in 0..1 + rng.below(2) {
             let mut a = vec![0.0; n];
             for v in a.iter_mut() {
-                if rng.f() < 0.6 {
-                    *v = rng.r(-1.0, 1.0);
+                if rng.unit() < 0.6 {
+                    *v = rng.range(-1.0, 1.0);
                 }
             }
-            let sense = if rng.f() < 0.6 { Sense::Eq } else { Sense::Le };
-            p = p.indicator(k, a, sense, rng.r(-1.0, 1.0));
+            let sense = if rng.unit() < 0.6 {
+                Sense::Eq
+            } else {
+                Sense::Le
+            };
+            p = p.indicator(k, a, sense, rng.range(-1.0, 1.0));
         }
     }
     for _ in 0..rng.below(4) {
-        let members: Vec<usize> = (0..m).filter(|_| rng.f() < 0.4).collect();
+        let members: Vec<usize> = (0..m).filter(|_| rng.unit() < 0.4).collect();
         if members.is_empty() {
             continue;
         }
@@ -109,7 +91,7 @@ fn random_problem(seed: u64) -> Problem {
                     z: members,
                     coef,
                     sense: Sense::Le,
-                    b: rng.r(0.5, 1.5),
+                    b: rng.range(0.5, 1.5),
                 }
             }
             2 => BinaryLinear {
@@ -121,10 +103,10 @@ fn random_problem(seed: u64) -> Problem {
             _ => BinaryLinear::at_most_one(members),
         });
     }
-    if rng.f() < 0.15 {
+    if rng.unit() < 0.15 {
         let a = rng.vec(n, -1.0, 1.0);
         let d = rng.vec(m, -1.0, 1.0);
-        p = p.mixed(a, d, Sense::Le, rng.r(0.0, 1.0));
+        p = p.mixed(a, d, Sense::Le, rng.range(0.0, 1.0));
     }
     p
 }

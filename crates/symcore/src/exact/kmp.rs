@@ -193,39 +193,27 @@ mod tests {
             .collect()
     }
 
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        }
-        fn below(&mut self, n: u64) -> u64 {
-            self.next() % n
-        }
-    }
+    use crate::splitmix::SplitMix64 as Rng;
 
     #[test]
     fn matches_naive_on_random_and_periodic_strings() {
         let mut rng = Rng(7);
         for case in 0..3000 {
             let alphabet = 1 + rng.below(3) as u8;
-            let n = 1 + rng.below(24) as usize;
+            let n = 1 + rng.below(24);
             let s: Vec<u8> = if case % 3 == 0 {
                 // periodic: a random block repeated, so many rotations match
-                let p = 1 + rng.below(n as u64) as usize;
-                let block: Vec<u8> = (0..p).map(|_| rng.below(alphabet as u64) as u8).collect();
+                let p = 1 + rng.below(n);
+                let block: Vec<u8> = (0..p).map(|_| rng.below(alphabet as usize) as u8).collect();
                 (0..n).map(|i| block[i % p]).collect()
             } else {
-                (0..n).map(|_| rng.below(alphabet as u64) as u8).collect()
+                (0..n).map(|_| rng.below(alphabet as usize) as u8).collect()
             };
             let t: Vec<u8> = if case % 2 == 0 {
-                let k = rng.below(n as u64) as usize;
+                let k = rng.below(n);
                 (0..n).map(|i| s[(i + k) % n]).collect()
             } else {
-                (0..n).map(|_| rng.below(alphabet as u64) as u8).collect()
+                (0..n).map(|_| rng.below(alphabet as usize) as u8).collect()
             };
             let expected = naive(&s, &t);
             assert_eq!(

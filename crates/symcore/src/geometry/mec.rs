@@ -102,17 +102,9 @@ pub fn min_enclosing_circle(points: &[DVec2]) -> Option<Circle> {
 
 /// Fisher–Yates with a fixed-seed SplitMix64: expected-linear Welzl, deterministic output.
 fn shuffle(p: &mut [DVec2]) {
-    let mut state: u64 = 0x9E37_79B9_7F4A_7C15 ^ p.len() as u64;
-    let mut next = || {
-        state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    };
+    let mut rng = crate::splitmix::SplitMix64(0x9E37_79B9_7F4A_7C15 ^ p.len() as u64);
     for i in (1..p.len()).rev() {
-        let j = (next() % (i as u64 + 1)) as usize;
-        p.swap(i, j);
+        p.swap(i, rng.below(i + 1));
     }
 }
 

@@ -1089,7 +1089,7 @@ impl GiState {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::miqp::testutil::Rng;
+    use crate::miqp::testutil::{Rng, psd};
 
     fn inf_bounds(n: usize) -> (Vec<f64>, Vec<f64>) {
         (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n])
@@ -1109,7 +1109,7 @@ mod tests {
 
     /// Plants a KKT point: x*, active rows with λ > 0, inactive rows with slack, then g.
     fn planted(rng: &mut Rng, n: usize) -> (Qp, Vec<f64>) {
-        let h = rng.psd(n, n, 0.5);
+        let h = psd(rng, n, n, 0.5);
         let xs = rng.vec(n, -2.0, 2.0);
         let mut grad_c = vec![0.0; n]; // Σ λ ∇c
         let mut cons = Vec::new();
@@ -1132,7 +1132,7 @@ mod tests {
         for _ in 0..mi {
             let a = rng.vec(n, -1.0, 1.0);
             let ax = dot(&a, &xs);
-            if active_in + me < n && rng.f() < 0.5 {
+            if active_in + me < n && rng.unit() < 0.5 {
                 active_in += 1;
                 let lam = rng.range(0.1, 2.0);
                 for i in 0..n {
@@ -1256,12 +1256,16 @@ mod tests {
         for t in 0..400 {
             let n = 1 + t % 4;
             let m = 1 + rng.below(7);
-            let h = rng.psd(n, n, 0.2);
+            let h = psd(&mut rng, n, n, 0.2);
             let g = rng.vec(n, -3.0, 3.0);
             let cons: Vec<LinearConstraint> = (0..m)
                 .map(|_| LinearConstraint {
                     a: rng.vec(n, -1.0, 1.0),
-                    sense: if rng.f() < 0.15 { Sense::Eq } else { Sense::Le },
+                    sense: if rng.unit() < 0.15 {
+                        Sense::Eq
+                    } else {
+                        Sense::Le
+                    },
                     b: rng.range(-1.0, 1.0),
                 })
                 .collect();
@@ -1386,7 +1390,7 @@ mod tests {
         let mut rng = Rng(77);
         for t in 0..150 {
             let n = 2 + t % 3;
-            let h = rng.psd(n, n - 1, 0.0);
+            let h = psd(&mut rng, n, n - 1, 0.0);
             let g = rng.vec(n, -1.0, 1.0);
             let mut p = qp(n, h, g, Vec::new());
             // A box keeps it bounded.

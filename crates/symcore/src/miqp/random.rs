@@ -40,34 +40,11 @@ impl RandomSpec {
     }
 }
 
-/// SplitMix64: a tiny, portable generator.
-#[derive(Clone, Debug)]
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
-    fn below(&mut self, k: usize) -> usize {
-        (self.next() % k.max(1) as u64) as usize
-    }
-}
-
 /// A random instance (see the module docs). H = MᵀM/n + 0.1·I is positive definite, x lies
 /// in the box [−2, 2]ⁿ, so every node relaxation is bounded; all-zero z is feasible.
 pub fn random_problem(spec: &RandomSpec, seed: u64) -> Problem {
     let (n, m) = (spec.n, spec.m);
-    let mut r = SplitMix(seed ^ 0x005E_ED0F_1A2B_3C4D);
+    let mut r = crate::splitmix::SplitMix64(seed ^ 0x005E_ED0F_1A2B_3C4D);
     let mm: Vec<f64> = (0..n * n).map(|_| r.range(-1.0, 1.0)).collect();
     let mut h = vec![0.0; n * n];
     for i in 0..n {

@@ -590,7 +590,7 @@ mod tests {
     fn binary_problem(rng: &mut Rng, m: usize) -> Problem {
         let mut p = Problem::new(1, m).h(vec![1.0]).c(rng.vec(m, -2.0, 0.5));
         for _ in 0..1 + rng.below(3) {
-            let z: Vec<usize> = (0..m).filter(|_| rng.f() < 0.5).collect();
+            let z: Vec<usize> = (0..m).filter(|_| rng.unit() < 0.5).collect();
             let (coef, b) = match rng.below(3) {
                 0 => (Vec::new(), 1.0),
                 1 => (Vec::new(), 2.0),
@@ -599,7 +599,11 @@ mod tests {
                     rng.range(0.2, 1.5),
                 ),
             };
-            let sense = if rng.f() < 0.2 { Sense::Eq } else { Sense::Le };
+            let sense = if rng.unit() < 0.2 {
+                Sense::Eq
+            } else {
+                Sense::Le
+            };
             p.binary_linear.push(BinaryLinear { z, coef, sense, b });
         }
         p
