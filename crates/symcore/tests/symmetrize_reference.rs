@@ -4,9 +4,9 @@
 //! where the reference only has an incumbent and a bound, ours is proven optimal and at or
 //! below the incumbent.
 //!
-//! The shapes that take seconds in a release build (Great_bell, sofa, building, the gear at
-//! 0°) are `#[ignore]`d here and run by `scripts/test.sh` (the README's test command) in
-//! release: `cargo test --release -p symcore --test symmetrize_reference -- --ignored`.
+//! The shapes that take seconds in a release build but minutes in a debug one (Great_bell,
+//! sofa, building, the gear at 0°) run only in release builds, as `scripts/test.sh` (the
+//! README's test command) does: `cargo test --release -p symcore --test symmetrize_reference`.
 
 use std::collections::BTreeMap;
 use symcore::symmetrize::{AxisMode, Settings, SolveStatus, symmetrize};
@@ -73,14 +73,20 @@ fn paper_mode_matches_reference_optima_larger_shapes() {
 
 /// Release only (`scripts/test.sh`): Great_bell's full sweep (≈ 8 s of CPU in release).
 #[test]
-#[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes in a debug build; scripts/test.sh runs them in release"
+)]
 fn release_great_bell_matches_reference() {
     check(&["Great_bell"], 0);
 }
 
 /// Release only: sofa's full sweep (its 30° angle alone needs > 600,000 nodes).
 #[test]
-#[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes in a debug build; scripts/test.sh runs them in release"
+)]
 fn release_sofa_matches_reference() {
     check(&["sofa"], 0);
 }
@@ -93,7 +99,10 @@ const NODE_LIMITS: &[(&str, i64, u64)] =
 
 /// Release only: building at every angle, one angle at a time (two need [`NODE_LIMITS`]).
 #[test]
-#[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes in a debug build; scripts/test.sh runs them in release"
+)]
 fn release_building_matches_reference() {
     check(&["building"], 0);
 }
@@ -101,7 +110,10 @@ fn release_building_matches_reference() {
 /// Release only: the 192-edge gear at 0° (754 candidates), against SCIP's incumbent after
 /// 300 s (the paper needed 56 minutes with Gurobi).
 #[test]
-#[ignore = "seconds in release; run by scripts/test.sh with --release -- --ignored"]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "minutes in a debug build; scripts/test.sh runs them in release"
+)]
 fn release_gear192_beats_reference_incumbent() {
     check(&["gear192"], 0);
 }
