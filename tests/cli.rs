@@ -1,33 +1,15 @@
 //! `sym info` / `sym convert` end to end (in process): outputs and exit codes
 //! (2 usage, 3 unreadable input, 4 invalid geometry, 5 I/O).
 
-use clap::Parser;
 use serde_json::Value;
-use symcli::{Cli, run};
+use symmetry::fixtures::{scratch_path, sym_exit as sym};
 
 const BAD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/bad_inputs");
 const PAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/paper");
 const POINTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/pointsets");
 
-/// Runs `sym ARGS`; returns (exit code, stdout).
-fn sym(args: &[&str]) -> (u8, String) {
-    let argv = std::iter::once("sym").chain(args.iter().copied());
-    let cli = match Cli::try_parse_from(argv) {
-        Ok(c) => c,
-        Err(e) => return (e.exit_code() as u8, String::new()),
-    };
-    let mut out = Vec::new();
-    let code = match run(cli, &mut out) {
-        Ok(()) => 0,
-        Err(e) => e.exit_code(),
-    };
-    (code, String::from_utf8(out).unwrap())
-}
-
 fn tmp(name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("sym-cli-test-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name).to_string_lossy().into_owned()
+    scratch_path("sym-cli-test", name)
 }
 
 #[test]

@@ -1,10 +1,9 @@
 //! `sym render` from the command line: options reach the renderer, several inputs are
 //! composed side by side, and bad arguments are typed errors with the documented exit codes.
 
-use clap::Parser;
 use image::RgbaImage;
-use symcli::{Cli, CliError};
 use symcore::render::{self, RenderOptions, ShapeScene, style};
+use symmetry::fixtures::sym_bytes as sym;
 
 const BUILDING: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -14,14 +13,6 @@ const TREE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/paper/tr
 
 fn tmp(name: &str) -> String {
     format!("{}/cli_render_{name}", env!("CARGO_TARGET_TMPDIR"))
-}
-
-fn sym(args: &[&str]) -> Result<Vec<u8>, CliError> {
-    let cli = Cli::try_parse_from(std::iter::once("sym").chain(args.iter().copied()))
-        .map_err(|e| CliError::Usage(e.to_string()))?;
-    let mut out = Vec::new();
-    symcli::run(cli, &mut out)?;
-    Ok(out)
 }
 
 fn load(path: &str) -> symcore::Shape {

@@ -1,18 +1,15 @@
 //! `sym detect --exact` end to end: polygons, point sets (JSON, OBJ), 3D axial, the JSON
 //! report, the PNG, and the errors.
 
-use clap::Parser;
 use serde_json::Value;
 use std::f64::consts::TAU;
-use symcli::{Cli, CliError};
+use symcli::CliError;
+use symmetry::fixtures::{scratch_file, sym};
 
 fn run(args: &[&str]) -> Result<String, CliError> {
-    let mut argv = vec!["sym", "-q", "detect"];
+    let mut argv = vec!["-q", "detect"];
     argv.extend_from_slice(args);
-    let cli = Cli::try_parse_from(argv).map_err(|e| CliError::Usage(e.to_string()))?;
-    let mut out = Vec::new();
-    symcli::run(cli, &mut out)?;
-    Ok(String::from_utf8(out).unwrap())
+    sym(&argv)
 }
 
 fn json(args: &[&str]) -> Value {
@@ -23,9 +20,7 @@ fn json(args: &[&str]) -> Value {
 
 /// A file in the temp directory, unique per test.
 fn temp(name: &str, text: &str) -> String {
-    let path = std::env::temp_dir().join(format!("sym-exact-{}-{name}", std::process::id()));
-    std::fs::write(&path, text).unwrap();
-    path.to_string_lossy().into_owned()
+    scratch_file("sym-exact", name, text)
 }
 
 fn obj_polygon(pts: &[(f64, f64)]) -> String {

@@ -1,28 +1,10 @@
 //! `sym miqp`: JSON in, JSON out, exit codes, limits.
 
-use clap::Parser;
 use serde_json::Value;
-use symcli::{Cli, run};
-
-/// Runs `sym` with `args`; returns (exit code, stdout).
-fn sym(args: &[&str]) -> (u8, String) {
-    let mut argv = vec!["sym"];
-    argv.extend_from_slice(args);
-    let cli = Cli::try_parse_from(argv).expect("arguments parse");
-    let mut out = Vec::new();
-    let code = match run(cli, &mut out) {
-        Ok(()) => 0,
-        Err(e) => e.exit_code(),
-    };
-    (code, String::from_utf8(out).expect("utf-8"))
-}
+use symmetry::fixtures::{scratch_file, sym as sym_text, sym_exit as sym};
 
 fn tmp(name: &str, text: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("sym-miqp-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.to_string_lossy().into_owned()
+    scratch_file("sym-miqp-cli", name, text)
 }
 
 #[test]
@@ -132,19 +114,12 @@ fn malformed_problems_exit_3_with_a_message() {
         ),
     ] {
         let path = tmp("bad.json", text);
-        let cli = Cli::try_parse_from(["sym", "miqp", &path]).unwrap();
-        let err = run(cli, &mut Vec::new()).expect_err(text);
+        let err = sym_text(&["miqp", &path]).expect_err(text);
         assert_eq!(err.exit_code(), 3, "{text}: {err}");
         assert!(err.to_string().contains(needle), "{text}: {err}");
     }
-    let cli = Cli::try_parse_from([
-        "sym",
-        "miqp",
-        "assets/miqp/portfolio.json",
-        "--time-limit=-1",
-    ])
-    .unwrap();
-    assert_eq!(run(cli, &mut Vec::new()).unwrap_err().exit_code(), 2);
-    let cli = Cli::try_parse_from(["sym", "miqp", "no/such/file.json"]).unwrap();
-    assert_eq!(run(cli, &mut Vec::new()).unwrap_err().exit_code(), 5);
+    let limit = sym_text(&["miqp", "assets/miqp/portfolio.json", "--time-limit=-1"]);
+    assert_eq!(limit.unwrap_err().exit_code(), 2);
+    let missing = sym_text(&["miqp", "no/such/file.json"]);
+    assert_eq!(missing.unwrap_err().exit_code(), 5);
 }

@@ -9,45 +9,14 @@ use symcore::Shape;
 use symcore::symmetrize::{
     AxisMode, QpBackend, Residual, Settings, SolveStatus, Symmetrized, symmetrize,
 };
-
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/");
+use symmetry::fixtures::{SHARED, load_obj, paper_shape, planted_mirror_polygon};
 
 /// Shared shapes whose default sweep is proven optimal in a few seconds in debug builds.
 const FAST: [&str; 5] = ["bird", "butterfly", "church", "tower", "self_intersection"];
 
-fn load(name: &str) -> Shape {
-    let text = std::fs::read_to_string(format!("{SHARED}data/paper/{name}.obj")).unwrap();
-    symcore::formats::obj::read(&text).unwrap()
-}
-
-/// A star-like polygon with `2h` edges, mirror symmetric about the Y axis (vertex 0 at the
-/// bottom and vertex h at the top lie on the axis; edge k mirrors edge 2h−1−k), then rotated
-/// by `alpha` (so its axis angle is `alpha`), scaled, moved, and perturbed by `noise`.
+/// [`planted_mirror_polygon`] moved off the origin (its axis angle is `alpha`).
 fn planted(h: usize, seed: u64, alpha: f64, noise: f64) -> Shape {
-    let mut rng = SmallRng::seed_from_u64(seed);
-    let half: Vec<DVec2> = (0..=h)
-        .map(|k| {
-            let phi = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * k as f64 / h as f64;
-            let r = if k == 0 || k == h {
-                1.0
-            } else {
-                rng.random_range(0.6..1.0)
-            };
-            r * DVec2::new(phi.cos(), phi.sin())
-        })
-        .collect();
-    let mut pts = half.clone();
-    pts.extend(half[1..h].iter().rev().map(|p| DVec2::new(-p.x, p.y)));
-    let (s, c) = alpha.sin_cos();
-    let pts = pts
-        .into_iter()
-        .map(|p| {
-            let q = DVec2::new(c * p.x - s * p.y, s * p.x + c * p.y);
-            let n = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
-            40.0 * q + DVec2::new(7.0, -3.0) + noise * n
-        })
-        .collect();
-    Shape::polygon(pts)
+    planted_mirror_polygon(h, seed, alpha, noise).map_points(|p| p + DVec2::new(7.0, -3.0))
 }
 
 /// Angle difference modulo 180°.
@@ -83,7 +52,7 @@ fn assert_pairs_symmetric(name: &str, out: &Symmetrized, tol: f64) {
 fn selected_pairs_are_symmetric_to_1e_9() {
     // The shapes the debug-mode CI solves in seconds (the others: see the bench).
     for name in FAST {
-        let shape = load(name);
+        let shape = paper_shape(name);
         let out = symmetrize(&shape, &Settings::default()).unwrap();
         let r = &out.report;
         assert_eq!(r.status, SolveStatus::Optimal, "{name}");
@@ -135,7 +104,7 @@ fn symmetric_input_is_a_fixed_point() {
 
 #[test]
 fn scale_does_not_change_the_answer() {
-    let shape = load("bird");
+    let shape = paper_shape("bird");
     let big = shape.map_points(|p| 1000.0 * p + DVec2::new(5e4, -2e4));
     // Exact equality without the refinement (its 1-D search is accurate to ~1e-7°).
     let swept = Settings {
@@ -176,7 +145,7 @@ fn scale_does_not_change_the_answer() {
 #[test]
 fn unbiased_ranking_finds_the_axis_the_paper_misses() {
     for name in ["butterfly", "bird"] {
-        let shape = load(name);
+        let shape = paper_shape(name);
         let paper = symmetrize(&shape, &Settings::paper()).unwrap();
         assert_eq!(
             paper.report.axis.angle_deg.round(),
@@ -209,8 +178,7 @@ fn unbiased_ranking_finds_the_axis_the_paper_misses() {
 
 #[test]
 fn limits_are_statuses() {
-    let text = std::fs::read_to_string(format!("{SHARED}anchors/miqp/gear192.obj")).unwrap();
-    let gear = symcore::formats::obj::read(&text).unwrap();
+    let gear = load_obj(&format!("{SHARED}anchors/miqp/gear192.obj"));
     let s = Settings {
         axis: AxisMode::Angle { angle_deg: 0.0 },
         node_limit: 1,
@@ -231,7 +199,7 @@ fn limits_are_statuses() {
 
 #[test]
 fn thread_count_does_not_change_results() {
-    let shape = load("church");
+    let shape = paper_shape("church");
     let run = |t| {
         let s = Settings {
             threads: Some(t),
@@ -296,7 +264,7 @@ fn dense_qp_path_gives_the_same_optimum() {
 fn refined_axis_follows_random_rotations() {
     let mut rng = SmallRng::seed_from_u64(6);
     for name in ["butterfly", "bird", "church", "tower"] {
-        let shape = load(name);
+        let shape = paper_shape(name);
         let base = symmetrize(&shape, &Settings::default()).unwrap().report;
         for _ in 0..2 {
             let rot: f64 = rng.random_range(0.0..180.0);

@@ -1343,8 +1343,9 @@ mod tests {
         best
     }
 
-    fn polygon(n: usize, seed: f64) -> Shape {
-        Shape::polygon(
+    /// The problem of a wobbly `n`-gon (shape set by `seed`) at the Y axis.
+    fn problem(n: usize, seed: f64, lambda: f64) -> Problem {
+        let s = Shape::polygon(
             (0..n)
                 .map(|k| {
                     let a = std::f64::consts::TAU * k as f64 / n as f64;
@@ -1352,7 +1353,9 @@ mod tests {
                     DVec2::new(r * a.cos() + (seed * 7.0 + k as f64).cos(), r * a.sin())
                 })
                 .collect(),
-        )
+        );
+        let pts: Vec<DVec2> = s.vertices().collect();
+        build_problem(&RingLayout::of(&s), &pts, lambda, None)
     }
 
     /// Brute-force maximum assignment value of the dense `n × n` weights `w` (rows `k..n`,
@@ -1463,9 +1466,7 @@ mod tests {
     fn incremental_bound_equals_a_fresh_evaluation() {
         let (mut steps, mut reused) = (0, 0);
         for (n, seed) in [(8, 0.7), (10, 2.3), (12, 3.1)] {
-            let s = polygon(n, seed);
-            let pts: Vec<DVec2> = s.vertices().collect();
-            let pr = build_problem(&RingLayout::of(&s), &pts, 300.0, None);
+            let pr = problem(n, seed, 300.0);
             let k = pr.candidates.len();
             let mut o = Oracle::new(&pr);
             let mut stack: Vec<(usize, (usize, usize))> = Vec::new();
@@ -1526,9 +1527,7 @@ mod tests {
     fn fast_standalone_cost_equals_the_general_one() {
         let (mut fast, mut checked) = (0, 0);
         for (n, seed) in [(8, 0.7), (10, 2.3), (12, 3.1)] {
-            let s = polygon(n, seed);
-            let pts: Vec<DVec2> = s.vertices().collect();
-            let pr = build_problem(&RingLayout::of(&s), &pts, 300.0, None);
+            let pr = problem(n, seed, 300.0);
             let k = pr.candidates.len();
             let mut o = Oracle::new(&pr);
             for step in 0..k {
@@ -1558,10 +1557,8 @@ mod tests {
     fn bound_is_below_every_completion_by_brute_force() {
         let (mut checked, mut most) = (0, 0);
         for (n, seed) in [(6, 0.3), (7, 1.7), (8, 2.9), (9, 4.1)] {
-            let s = polygon(n, seed);
-            let pts: Vec<DVec2> = s.vertices().collect();
             for lambda in [3.0, 30.0, 300.0] {
-                let pr = build_problem(&RingLayout::of(&s), &pts, lambda, None);
+                let pr = problem(n, seed, lambda);
                 most = most.max(pr.candidates.len());
                 let mut o = Oracle::new(&pr);
                 // The root and every selection of up to two pairs.
