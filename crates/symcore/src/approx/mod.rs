@@ -5,6 +5,7 @@
 //! |---|---|---|
 //! | 1 | [`grouping`] | union-find over the sorted pair distances: the consistent tolerance levels, each a grouping of the points into clusters replaced by their centroids |
 //! | 2 | [`search`] | the symmetries of one grouping: depth-first search over images of the reference points, isometry fit, nearest-neighbour extension |
+//! | | [`grid`] | the uniform grid the extension's nearest-neighbour queries read |
 //! | τ | [`tolerance`] | the automatic stage-2 tolerance, one for the whole set: the most stable joint plateau of the groupings' symmetry counts (soft log scale) on which every grouping's permutations form a group |
 //! | | [`group`] | closure, multiplication table, 2D and Schoenflies names |
 //! | | [`rectify`] | the exactly symmetric set nearest a grouping (orbit averaging) |
@@ -38,6 +39,7 @@
 //! # Ok::<(), symcore::approx::ApproxError>(())
 //! ```
 
+pub mod grid;
 pub mod group;
 pub mod grouping;
 pub mod linalg;

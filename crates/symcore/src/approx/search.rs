@@ -8,17 +8,18 @@
 //! distance signature (sorted nearest distances) matches the reference's within τ. Each complete assignment fixes an orthogonal map `Q` about `c`
 //! (in 3D the orthogonal polar factor, proper or improper; in 2D both handednesses are tried);
 //! every point is then sent to the nearest *admissible* point of its image (one whose
-//! distances to the centroid and to the reference images match within τ; they lie in a
-//! band of the first reference image's sorted distance row, found by binary search, so no
-//! spatial query is needed), the result must be a bijection (a small augmenting-path
-//! matching over the same admissible images within the match radius repairs near ties), `Q`
-//! is refitted by least squares on all points and the match redone until it is stable. The permutation is kept if every
+//! distances to the centroid and to the reference images match within τ) within the match
+//! radius, read from a uniform grid ([`super::grid`]) of cells one match radius wide; the
+//! result must be a bijection (a small augmenting-path matching over the same admissible
+//! images within the match radius repairs near ties), `Q` is refitted by least squares on
+//! all points and the match redone until it is stable. The permutation is kept if every
 //! pairwise distance is preserved within τ.
 //!
 //! One search at the top of a tolerance range finds every permutation any smaller tolerance
 //! would find, with its *pair deviation* `max |d(pᵢ,pⱼ) − d(p_π(i),p_π(j))|`; the automatic
 //! tolerance ([`super::tolerance`]) reads the whole count-versus-tolerance curve from it.
 
+use super::grid::Grid;
 use super::group::FxHasher;
 use super::linalg::{best_orthogonal, best_orthogonal_2d, outer};
 use crate::clock::Deadline;
@@ -30,9 +31,13 @@ use std::hash::BuildHasherDefault;
 /// from three or four reference points can be off by a few τ at the far side of the set.
 pub const MATCH_RADIUS_TAUS: f64 = 3.0;
 
-/// Points an extension matches before it sorts the reference images' distance rows (until
-/// then each band is a scan of the unsorted row).
-const ROWS_AFTER: usize = 8;
+/// The extension looks for a point's image first within this many tolerances
+/// ([`Searcher::nearest`]); the fitted map of a true symmetry is usually much closer.
+pub const FIRST_RADIUS_TAUS: f64 = 0.5;
+
+/// Cell size of the extension's grid in tolerances: half the match radius, so the first
+/// query visits a few cells and the whole-radius query at most five per axis.
+pub const GRID_CELL_TAUS: f64 = 1.5;
 
 /// Refit-and-rematch rounds after the frame fit; the match is stable after one or two.
 const REFIT_ROUNDS: usize = 3;
@@ -196,35 +201,6 @@ pub struct Outcome {
     pub status: SearchStatus,
 }
 
-/// For each point, which reference's distance band (points at its distance from that
-/// reference, within `tau`) is narrowest: the extension reads candidates from that band of
-/// the reference image's row.
-fn narrowest_bands(f: &Frame, refs: &[usize], tau: f64) -> Vec<u8> {
-    let m = f.pts.len();
-    let rows: Vec<Vec<f64>> = refs
-        .iter()
-        .map(|&r| {
-            let mut row: Vec<f64> = (0..m).map(|k| f.d(r, k)).collect();
-            row.sort_unstable_by(f64::total_cmp);
-            row
-        })
-        .collect();
-    (0..m)
-        .map(|i| {
-            let mut best = (usize::MAX, 0u8);
-            for (l, row) in rows.iter().enumerate() {
-                let t = f.d(i, refs[l]);
-                let c =
-                    row.partition_point(|&d| d <= t + tau) - row.partition_point(|&d| d < t - tau);
-                if c < best.0 {
-                    best = (c, l as u8);
-                }
-            }
-            best.1
-        })
-        .collect()
-}
-
 /// Each point's *distance signature*: its [`SIGNATURE_LEN`] smallest distances to the
 /// points, sorted. A permutation with pair deviation at most τ maps every point `i` to a
 /// point whose signature matches `i`'s within τ entry by entry (two multisets paired within
@@ -304,8 +280,8 @@ struct Searcher<'a> {
     bands: Vec<Vec<usize>>,
     /// Per reference level, which points' signatures are compatible with the reference's.
     ref_ok: Vec<Vec<bool>>,
-    /// Rows of the distance matrix sorted by distance, built on first use.
-    rows: Vec<Option<Vec<(f64, u32)>>>,
+    /// The points by cell, for the nearest-admissible-image queries.
+    grid: Grid,
     nodes: u64,
     limits: Limits<'a>,
     status: SearchStatus,
@@ -313,17 +289,9 @@ struct Searcher<'a> {
     found: Vec<Found>,
     /// Distances to the centroid.
     norms: Vec<f64>,
-    /// Per point, the reference whose distance band holds the fewest candidates.
-    band_ref: Vec<u8>,
     /// Scratch buffers of [`Searcher::extend`].
     perm_buf: Vec<u32>,
     used_buf: Vec<bool>,
-    /// Per point, its admissible images for the current reference images (built lazily,
-    /// valid when `cand_gen[i] == generation`): they do not depend on the fitted map, so
-    /// the refit rounds and both 2D handednesses share them.
-    cands: Vec<Vec<u32>>,
-    cand_gen: Vec<u32>,
-    generation: u32,
     /// The order in which [`Searcher::extend`] visits the points: a point whose image had
     /// no admissible match moves to the front, so the next wrong frame (which usually fails
     /// on the same few points) is rejected after one or two candidate lists instead of
@@ -341,7 +309,6 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         .iter()
         .map(|&r| (0..m).map(|j| sig.compatible(r, j, tau)).collect())
         .collect();
-    let band_ref = narrowest_bands(f, &refs, tau);
     let match_r = MATCH_RADIUS_TAUS * tau;
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
     by_norm.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
@@ -364,19 +331,15 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         refs,
         bands,
         ref_ok,
-        rows: vec![None; m],
+        grid: Grid::new(&f.pts, GRID_CELL_TAUS * tau),
         nodes: (m * m) as u64,
         limits,
         status: SearchStatus::Complete,
         seen: HashSet::default(),
         found: Vec::new(),
         norms: f.pts.iter().map(|p| p.length()).collect(),
-        band_ref,
         perm_buf: Vec::new(),
         used_buf: Vec::new(),
-        cands: vec![Vec::new(); m],
-        cand_gen: vec![0; m],
-        generation: 0,
         order,
     };
     let mut images = Vec::with_capacity(4);
@@ -551,40 +514,48 @@ impl Searcher<'_> {
         }
     }
 
-    /// The points whose distance to `j` is within τ of `target`, into `out`: from `j`'s
-    /// sorted row by binary search once it is built, else by a scan of its distances (a
-    /// wrong frame is usually rejected after one or two bands, cheaper than sorting).
+    /// The points whose distance to `j` is within τ of `target`, into `out` (a scan of
+    /// `j`'s distances: the depth-first search reads a band only per candidate image of a
+    /// reference point).
     fn band(&mut self, j: usize, target: f64, out: &mut Vec<u32>) {
         let (lo, hi) = (target - self.tau, target + self.tau);
         out.clear();
-        if let Some(row) = self.rows[j].as_deref() {
-            let a = row.partition_point(|e| e.0 < lo);
-            out.extend(row[a..].iter().take_while(|e| e.0 <= hi).map(|e| e.1));
-        } else {
-            let m = self.f.pts.len();
-            self.nodes += (m / 16) as u64;
-            let d = &self.f.dist[j * m..(j + 1) * m];
-            out.extend((0..m as u32).filter(|&k| {
-                let x = d[k as usize];
-                x >= lo && x <= hi
-            }));
-        }
+        let m = self.f.pts.len();
+        self.nodes += (m / 16) as u64;
+        let d = &self.f.dist[j * m..(j + 1) * m];
+        out.extend((0..m as u32).filter(|&k| {
+            let x = d[k as usize];
+            x >= lo && x <= hi
+        }));
     }
 
-    /// Builds the row of `j` (distances to every point, sorted) if needed; `false` when the
-    /// work limit stops it.
-    fn ensure_row(&mut self, j: usize) -> bool {
-        if self.rows[j].is_some() {
-            return true;
-        }
-        let m = self.f.pts.len();
-        if !self.tick(m as u64) {
-            return false;
-        }
-        let mut row: Vec<(f64, u32)> = (0..m).map(|k| (self.f.d(j, k), k as u32)).collect();
-        row.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        self.rows[j] = Some(row);
-        true
+    /// The admissible image of `i` nearest to `y` within the match radius (ties to the
+    /// lower index): looked for first within [`FIRST_RADIUS_TAUS`]` · τ` (where it
+    /// almost always is, and a point found there is nearer than any outside), then within
+    /// the whole radius.
+    fn nearest(&self, i: usize, y: DVec3, images: &[usize]) -> Option<u32> {
+        self.nearest_within(i, y, FIRST_RADIUS_TAUS * self.tau, images)
+            .or_else(|| self.nearest_within(i, y, self.match_r, images))
+            .map(|b| b.1)
+    }
+
+    /// The admissible image of `i` nearest to `y` within `r`, with its distance.
+    fn nearest_within(&self, i: usize, y: DVec3, r: f64, images: &[usize]) -> Option<(f64, u32)> {
+        // Squared distances screen the grid's extra points (with room for the rounding of
+        // the square root, so no point within `r` is screened out).
+        let r2 = r * r * (1.0 + 1e-9);
+        let mut best: Option<(f64, u32)> = None;
+        self.grid.near(y, r, |j| {
+            let ds = (self.f.pts[j as usize] - y).length_squared();
+            if ds > r2 {
+                return;
+            }
+            let d = ds.sqrt();
+            if d <= r && best.is_none_or(|b| (d, j) < b) && self.admissible(i, j as usize, images) {
+                best = Some((d, j));
+            }
+        });
+        best
     }
 
     /// Whether `j` can be the image of `i` given the reference images: distances to the
@@ -621,12 +592,6 @@ impl Searcher<'_> {
             // fewer than three references nothing sensible can be fitted here.
             Vec::new()
         };
-        // New reference images: every cached candidate list is stale.
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.cand_gen.fill(u32::MAX);
-            self.generation = 1;
-        }
         for q in qs {
             self.try_map(q, images);
         }
@@ -706,55 +671,30 @@ impl Searcher<'_> {
         }
     }
 
-    /// Nearest admissible images, repaired into a bijection if needed. The admissible images
-    /// of point `i` keep its distance to the first reference point within τ, so they lie in
-    /// a band of the first reference image's sorted row: a binary search finds them, and no
-    /// spatial query is needed.
+    /// Nearest admissible images ([`Searcher::nearest`]), repaired into a bijection if
+    /// needed.
     fn extend(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
         let mut perm = std::mem::take(&mut self.perm_buf);
         perm.clear();
+        perm.resize(m, u32::MAX);
         let mut used = std::mem::take(&mut self.used_buf);
         used.clear();
         used.resize(m, false);
-        perm.resize(m, u32::MAX);
         let mut clash = false;
         let mut ok = true;
         let mut done = 0u64;
-        {
-            for o in 0..m {
-                let i = self.order[o] as usize;
-                if o == ROWS_AFTER {
-                    // The frame got this far: sort the images' rows for the other bands.
-                    for &j in images {
-                        if !self.ensure_row(j) {
-                            self.perm_buf = perm;
-                            self.used_buf = used;
-                            return None;
-                        }
-                    }
-                }
-                if self.cand_gen[i] != self.generation {
-                    self.fill_candidates(i, images);
-                }
-                let y = q * self.f.pts[i];
-                let mut best: Option<(f64, u32)> = None;
-                for &j in &self.cands[i] {
-                    let d = self.f.pts[j as usize].distance(y);
-                    if d <= self.match_r && best.is_none_or(|b| (d, j) < b) {
-                        best = Some((d, j));
-                    }
-                }
-                let Some((_, j)) = best else {
-                    self.order[..=o].rotate_right(1);
-                    ok = false;
-                    break;
-                };
-                perm[i] = j;
-                done += 1;
-                if std::mem::replace(&mut used[j as usize], true) {
-                    clash = true;
-                }
+        for o in 0..m {
+            let i = self.order[o] as usize;
+            let Some(j) = self.nearest(i, q * self.f.pts[i], images) else {
+                self.order[..=o].rotate_right(1);
+                ok = false;
+                break;
+            };
+            perm[i] = j;
+            done += 1;
+            if std::mem::replace(&mut used[j as usize], true) {
+                clash = true;
             }
         }
         let work = done + 1;
@@ -766,52 +706,53 @@ impl Searcher<'_> {
         if !clash {
             return Some(perm);
         }
+        let repaired = self.matching(q, images, &perm);
         self.perm_buf = perm;
-        self.matching(q)
+        repaired
     }
 
-    /// The admissible images of point `i` (in the narrowest reference band's row order).
-    fn fill_candidates(&mut self, i: usize, images: &[usize]) {
-        let l = self.band_ref[i] as usize;
-        let mut out = std::mem::take(&mut self.cands[i]);
-        self.band(images[l], self.f.d(i, self.refs[l]), &mut out);
-        out.retain(|&j| self.admissible(i, j as usize, images));
-        self.cands[i] = out;
-        self.cand_gen[i] = self.generation;
-    }
-
-    /// Kuhn's augmenting paths over the admissible candidates within the match radius,
-    /// nearest first (ties to the lower index). Called after [`Searcher::extend`] filled
-    /// every point's admissible images for these reference images, so the candidates are
-    /// read from those lists: no spatial query is needed.
-    fn matching(&mut self, q: DMat3) -> Option<Vec<u32>> {
-        let m = self.f.pts.len();
-        let mut cand: Vec<Vec<u32>> = Vec::with_capacity(m);
+    /// The admissible images of `i` within the match radius of `y`, nearest first (ties
+    /// to the lower index).
+    fn candidates(&self, i: usize, y: DVec3, images: &[usize]) -> Vec<u32> {
         let mut near: Vec<(f64, u32)> = Vec::new();
-        for i in 0..m {
-            let y = q * self.f.pts[i];
-            near.clear();
-            near.extend(self.cands[i].iter().filter_map(|&j| {
-                let d = self.f.pts[j as usize].distance(y);
-                (d <= self.match_r).then_some((d, j))
-            }));
-            if near.is_empty() {
-                return None;
+        self.grid.near(y, self.match_r, |j| {
+            let d = self.f.pts[j as usize].distance(y);
+            if d <= self.match_r && self.admissible(i, j as usize, images) {
+                near.push((d, j));
             }
-            near.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            cand.push(near.iter().map(|e| e.1).collect());
-        }
-        let work: u64 = cand.iter().map(|c| c.len() as u64).sum();
-        if !self.tick(work) {
-            return None;
-        }
+        });
+        near.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        near.into_iter().map(|e| e.1).collect()
+    }
+
+    /// Kuhn's augmenting paths (points in index order) over the admissible candidates
+    /// within the match radius, nearest first. `nearest` is the extension's map, every
+    /// point's first candidate: a point's whole list is built only when a path needs more
+    /// than its first candidate, so a map with a few clashes costs a few lists (the result
+    /// is the one with every list built up front).
+    fn matching(&mut self, q: DMat3, images: &[usize], nearest: &[u32]) -> Option<Vec<u32>> {
+        let m = self.f.pts.len();
+        let mut c = Candidates {
+            s: self,
+            q,
+            images,
+            nearest,
+            full: vec![None; m],
+            work: 0,
+        };
         let mut owner = vec![u32::MAX; m];
         let mut visited = vec![false; m];
+        let mut ok = true;
         for i in 0..m {
             visited.fill(false);
-            if !augment(i, &cand, &mut owner, &mut visited) {
-                return None;
+            if !augment(i, &mut c, &mut owner, &mut visited) {
+                ok = false;
+                break;
             }
+        }
+        let work = c.work + m as u64;
+        if !self.tick(work) || !ok {
+            return None;
         }
         let mut perm = vec![0u32; m];
         for (j, &i) in owner.iter().enumerate() {
@@ -821,14 +762,41 @@ impl Searcher<'_> {
     }
 }
 
-fn augment(i: usize, cand: &[Vec<u32>], owner: &mut [u32], visited: &mut [bool]) -> bool {
-    for &j in &cand[i] {
+/// The candidate lists of [`Searcher::matching`], built on demand.
+struct Candidates<'s, 'a> {
+    s: &'s Searcher<'a>,
+    q: DMat3,
+    images: &'s [usize],
+    nearest: &'s [u32],
+    full: Vec<Option<Vec<u32>>>,
+    work: u64,
+}
+
+impl Candidates<'_, '_> {
+    /// The `t`-th candidate of point `i`.
+    fn get(&mut self, i: usize, t: usize) -> Option<u32> {
+        if t == 0 {
+            return Some(self.nearest[i]);
+        }
+        if self.full[i].is_none() {
+            let list = self.s.candidates(i, self.q * self.s.f.pts[i], self.images);
+            self.work += list.len() as u64;
+            self.full[i] = Some(list);
+        }
+        self.full[i].as_ref()?.get(t).copied()
+    }
+}
+
+fn augment(i: usize, c: &mut Candidates<'_, '_>, owner: &mut [u32], visited: &mut [bool]) -> bool {
+    let mut t = 0;
+    while let Some(j) = c.get(i, t) {
+        t += 1;
         let j = j as usize;
         if visited[j] {
             continue;
         }
         visited[j] = true;
-        if owner[j] == u32::MAX || augment(owner[j] as usize, cand, owner, visited) {
+        if owner[j] == u32::MAX || augment(owner[j] as usize, c, owner, visited) {
             owner[j] = i as u32;
             return true;
         }
