@@ -70,6 +70,9 @@ pub struct Frame {
     /// Each point's [`NEAR_K`] nearest neighbours (row-major, fewer when `m ≤ NEAR_K`):
     /// the pairs a wrong permutation (swapped neighbours) usually breaks first.
     pub near: Vec<u32>,
+    /// Each point's distance signature: its `min(`[`SIGNATURE_LEN`]`, m)` smallest
+    /// distances to the points (itself included), sorted, row-major.
+    pub signature: Vec<f64>,
 }
 
 /// Nearest neighbours per point checked before the full pair-deviation scan.
@@ -88,23 +91,29 @@ impl Frame {
             }
         }
         let radius = pts.iter().map(|p| p.length()).fold(0.0, f64::max);
+        // One selection per row gives both the nearest neighbours and the signature: the
+        // row's `SIGNATURE_LEN + 1` smallest entries by (distance, index) hold the point
+        // itself, its nearest neighbours in order, and the signature's distances.
         let k = NEAR_K.min(m.saturating_sub(1));
+        let sk = SIGNATURE_LEN.min(m);
+        let kk = (SIGNATURE_LEN + 1).min(m);
         let mut near = Vec::with_capacity(m * k);
+        let mut signature = Vec::with_capacity(m * sk);
         let mut nn: Vec<f64> = Vec::with_capacity(m);
         let mut row: Vec<(f64, u32)> = Vec::with_capacity(m);
+        let by_key = |a: &(f64, u32), b: &(f64, u32)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
         for i in 0..m {
             row.clear();
-            row.extend(
-                (0..m)
-                    .filter(|&j| j != i)
-                    .map(|j| (dist[i * m + j], j as u32)),
-            );
-            if k > 0 {
-                row.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                row[..k].sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            row.extend((0..m).map(|j| (dist[i * m + j], j as u32)));
+            if kk < m {
+                row.select_nth_unstable_by(kk - 1, by_key);
             }
-            nn.push(row.first().map_or(f64::INFINITY, |e| e.0));
-            near.extend(row[..k].iter().map(|e| e.1));
+            row[..kk].sort_unstable_by(by_key);
+            signature.extend(row[..sk].iter().map(|e| e.0));
+            let mut others = row[..kk].iter().filter(|e| e.1 as usize != i);
+            let first = others.next();
+            nn.push(first.map_or(f64::INFINITY, |e| e.0));
+            near.extend(first.into_iter().chain(others).take(k).map(|e| e.1));
         }
         nn.sort_by(f64::total_cmp);
         let spacing = nn
@@ -119,6 +128,7 @@ impl Frame {
             radius,
             spacing,
             near,
+            signature,
         }
     }
 
@@ -208,10 +218,10 @@ pub struct Outcome {
 /// point can only go to the points [`Signatures::compatible`] with it. On a noisy set with
 /// few symmetries most points have few such partners, although nearly all lie at the same
 /// distance from the centroid.
-struct Signatures {
+struct Signatures<'f> {
     k: usize,
-    /// Row-major, `k` sorted distances per point.
-    sorted: Vec<f64>,
+    /// Row-major, `k` sorted distances per point ([`Frame::signature`]).
+    sorted: &'f [f64],
 }
 
 /// Entries of a signature: the nearest neighbours discriminate most (on the shared sets 32
@@ -227,22 +237,12 @@ const PROBES: [usize; 8] = [1, 2, 3, 4, 8, 16, 24, 31];
 /// First-reference choices whose compatible points are counted exactly.
 const FIRST_REF_FULL: usize = 4;
 
-impl Signatures {
-    fn new(f: &Frame) -> Self {
-        let m = f.pts.len();
-        let k = SIGNATURE_LEN.min(m);
-        let mut sorted = Vec::with_capacity(m * k);
-        let mut row = Vec::with_capacity(m);
-        for i in 0..m {
-            row.clear();
-            row.extend_from_slice(&f.dist[i * m..(i + 1) * m]);
-            if k < m {
-                row.select_nth_unstable_by(k - 1, f64::total_cmp);
-            }
-            row[..k].sort_unstable_by(f64::total_cmp);
-            sorted.extend_from_slice(&row[..k]);
+impl<'f> Signatures<'f> {
+    fn new(f: &'f Frame) -> Self {
+        Self {
+            k: SIGNATURE_LEN.min(f.pts.len()),
+            sorted: &f.signature,
         }
-        Self { k, sorted }
     }
 
     fn row(&self, i: usize) -> &[f64] {
@@ -356,14 +356,16 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
 /// Among the points scoring at least [`REF_SCORE_FRACTION`] of the best score, the one with
 /// the fewest candidate images (`count`), ties to the higher score then the lower index.
 /// Returns it with the best score.
-fn pick(scores: &[f64], count: impl Fn(usize) -> usize) -> (usize, f64) {
+/// `count(i, limit)` may stop above `limit` (a choice with more candidates than the best so
+/// far cannot win).
+fn pick(scores: &[f64], count: impl Fn(usize, usize) -> usize) -> (usize, f64) {
     let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let mut pick = (usize::MAX, usize::MAX, f64::NEG_INFINITY);
     for (i, &s) in scores.iter().enumerate() {
         if s < REF_SCORE_FRACTION * best {
             continue;
         }
-        let c = count(i);
+        let c = count(i, pick.0);
         if c < pick.0 || (c == pick.0 && s > pick.2) {
             pick = (c, i, s);
         }
@@ -377,39 +379,98 @@ fn pick(scores: &[f64], count: impl Fn(usize) -> usize) -> (usize, f64) {
 /// bounded first on a few signature entries ([`Signatures::probes`]) for every choice, then
 /// taken exactly for the [`FIRST_REF_FULL`] choices with the smallest bounds. Returns it
 /// with the largest distance.
-fn pick_first(norm: &[f64], sig: &Signatures, tau: f64) -> (usize, f64) {
+fn pick_first(norm: &[f64], sig: &Signatures<'_>, tau: f64) -> (usize, f64) {
     let m = norm.len();
     let best = norm.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let probes = sig.probes();
     let near = |a: f64, b: f64| (a - b).abs() <= tau;
-    let mut choices: Vec<(usize, usize)> = (0..m)
-        .filter(|&i| norm[i] >= REF_SCORE_FRACTION * best)
-        .map(|i| {
-            let (ri, bound) = (sig.row(i), &probes);
-            let c = (0..m)
-                .filter(|&j| {
-                    near(norm[j], norm[i]) && {
-                        let rj = sig.row(j);
-                        bound.iter().all(|&t| near(ri[t], rj[t]))
-                    }
-                })
-                .count();
-            (c, i)
-        })
+    // The count's candidates come from a window of the points sorted by the most spread of
+    // the tested values (the norm or a probe entry): the others fail that test.
+    let keys: Vec<Vec<f64>> = std::iter::once(norm.to_vec())
+        .chain(
+            probes
+                .iter()
+                .map(|&t| (0..m).map(|i| sig.row(i)[t]).collect()),
+        )
         .collect();
-    let key = |&(c, i): &(usize, usize)| (c, std::cmp::Reverse(norm[i].to_bits()), i);
-    choices.sort_unstable_by_key(key);
+    let spread = |v: &Vec<f64>| {
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        hi - lo
+    };
+    let key = keys
+        .iter()
+        .max_by(|a, b| spread(a).total_cmp(&spread(b)))
+        .map_or(norm, |v| v.as_slice());
+    let sorted = sorted_by_value(key);
+    let order = |&(c, i): &(usize, usize)| (c, std::cmp::Reverse(norm[i].to_bits()), i);
+    // The FIRST_REF_FULL smallest bounds (in `order`); a bound above the largest of them
+    // need not be counted to the end.
+    let mut choices: Vec<(usize, usize)> = Vec::with_capacity(FIRST_REF_FULL + 1);
+    for i in (0..m).filter(|&i| norm[i] >= REF_SCORE_FRACTION * best) {
+        let limit = if choices.len() == FIRST_REF_FULL {
+            choices[FIRST_REF_FULL - 1].0
+        } else {
+            usize::MAX
+        };
+        let ri = sig.row(i);
+        let c = count_in_window(&sorted, key[i], tau, limit, |j| {
+            near(norm[j], norm[i]) && {
+                let rj = sig.row(j);
+                probes.iter().all(|&t| near(ri[t], rj[t]))
+            }
+        });
+        if c <= limit {
+            let at = choices.partition_point(|e| order(e) < order(&(c, i)));
+            choices.insert(at, (c, i));
+            choices.truncate(FIRST_REF_FULL);
+        }
+    }
     let exact = choices
         .iter()
-        .take(FIRST_REF_FULL)
         .map(|&(_, i)| {
-            let c = (0..m)
-                .filter(|&j| near(norm[j], norm[i]) && sig.compatible(i, j, tau))
-                .count();
+            let c = count_in_window(&sorted, key[i], tau, usize::MAX, |j| {
+                near(norm[j], norm[i]) && sig.compatible(i, j, tau)
+            });
             (c, i)
         })
-        .min_by_key(key);
+        .min_by_key(order);
     (exact.map_or(0, |e| e.1), best)
+}
+
+/// `(value, index)` pairs sorted by value.
+fn sorted_by_value(v: &[f64]) -> Vec<(f64, u32)> {
+    let mut s: Vec<(f64, u32)> = v.iter().copied().zip(0..v.len() as u32).collect();
+    s.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    s
+}
+
+/// How many points `j` pass `test`, where `test` implies `|value(j) − v| ≤ tau`, or some
+/// number above `limit` once more than `limit` pass: only the window of `sorted` (see
+/// [`sorted_by_value`]) around `v` is tested, widened far beyond round-off so that no
+/// point passing `test` lies outside it.
+fn count_in_window(
+    sorted: &[(f64, u32)],
+    v: f64,
+    tau: f64,
+    limit: usize,
+    test: impl Fn(usize) -> bool,
+) -> usize {
+    let pad = tau + 1e-9 * (tau + v.abs());
+    let a = sorted.partition_point(|e| e.0 < v - pad);
+    let mut c = 0;
+    for e in sorted[a..].iter().take_while(|e| e.0 <= v + pad) {
+        if test(e.1 as usize) {
+            c += 1;
+            if c > limit {
+                break;
+            }
+        }
+    }
+    c
 }
 
 /// A reference point must score (distance from the centroid, triangle area, tetrahedron
@@ -422,7 +483,7 @@ pub const REF_SCORE_FRACTION: f64 = 0.5;
 /// distances from the centroid and the earlier references), which keeps the depth-first
 /// search narrow: on a spherical set the farthest point is no better than any other, but a
 /// point whose distance to the first reference is rare has few candidate images.
-fn reference_points(f: &Frame, tau: f64, sig: &Signatures) -> Vec<usize> {
+fn reference_points(f: &Frame, tau: f64, sig: &Signatures<'_>) -> Vec<usize> {
     let m = f.pts.len();
     let norm: Vec<f64> = f.pts.iter().map(|p| p.length()).collect();
     let near = |a: f64, b: f64| (a - b).abs() <= tau;
@@ -430,10 +491,12 @@ fn reference_points(f: &Frame, tau: f64, sig: &Signatures) -> Vec<usize> {
     let mut refs = vec![r1];
     let a = f.pts[r1];
     let areas: Vec<f64> = f.pts.iter().map(|p| a.cross(*p).length()).collect();
-    let (r2, area) = pick(&areas, |i| {
-        (0..m)
-            .filter(|&j| near(norm[j], norm[i]) && near(f.d(j, r1), f.d(i, r1)))
-            .count()
+    // Candidates at a point's distance from `r1` come from a window of `r1`'s sorted row.
+    let row1 = sorted_by_value(&f.dist[r1 * m..(r1 + 1) * m]);
+    let (r2, area) = pick(&areas, |i, limit| {
+        count_in_window(&row1, f.d(i, r1), tau, limit, |j| {
+            near(norm[j], norm[i]) && near(f.d(j, r1), f.d(i, r1))
+        })
     });
     if area <= 1e-9 * n1 * n1 {
         return refs;
@@ -442,14 +505,12 @@ fn reference_points(f: &Frame, tau: f64, sig: &Signatures) -> Vec<usize> {
     if !f.planar {
         let n = a.cross(f.pts[r2]);
         let vols: Vec<f64> = f.pts.iter().map(|p| n.dot(*p).abs()).collect();
-        let (r3, vol) = pick(&vols, |i| {
-            (0..m)
-                .filter(|&j| {
-                    near(norm[j], norm[i])
-                        && near(f.d(j, r1), f.d(i, r1))
-                        && near(f.d(j, r2), f.d(i, r2))
-                })
-                .count()
+        let (r3, vol) = pick(&vols, |i, limit| {
+            count_in_window(&row1, f.d(i, r1), tau, limit, |j| {
+                near(norm[j], norm[i])
+                    && near(f.d(j, r1), f.d(i, r1))
+                    && near(f.d(j, r2), f.d(i, r2))
+            })
         });
         if vol > 1e-9 * n1 * n1 * n1 {
             refs.push(r3);
