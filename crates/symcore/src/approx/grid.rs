@@ -19,7 +19,10 @@ pub const MAX_CELLS_PER_POINT: usize = 16;
 #[derive(Clone, Debug)]
 pub struct Grid {
     lo: DVec3,
-    h: f64,
+    /// The far corner of the last cells.
+    hi: DVec3,
+    /// One over the cell size.
+    inv_h: f64,
     n: [usize; 3],
     /// `start[c]..start[c + 1]` indexes `items` for cell `c` (x fastest).
     start: Vec<u32>,
@@ -42,7 +45,8 @@ impl Grid {
         if pts.is_empty() || !(lo.is_finite() && hi.is_finite()) {
             return Self {
                 lo: DVec3::ZERO,
-                h: 1.0,
+                hi: DVec3::ZERO,
+                inv_h: 1.0,
                 n: [1, 1, 1],
                 start: vec![0, 0],
                 items: Vec::new(),
@@ -73,7 +77,8 @@ impl Grid {
         let n = [count(ext.x), count(ext.y), count(ext.z)];
         let mut g = Self {
             lo,
-            h,
+            hi: lo + DVec3::new(n[0] as f64, n[1] as f64, n[2] as f64) * h,
+            inv_h: 1.0 / h,
             n,
             start: vec![0; n[0] * n[1] * n[2] + 1],
             items: vec![0; pts.len()],
@@ -98,7 +103,7 @@ impl Grid {
     /// floor for the non-negative values that reach it).
     fn coord(&self, x: f64, a: usize) -> usize {
         let lo = [self.lo.x, self.lo.y, self.lo.z][a];
-        let t = (x - lo) / self.h;
+        let t = (x - lo) * self.inv_h;
         if t > 0.0 {
             (t as usize).min(self.n[a] - 1)
         } else {
@@ -116,9 +121,7 @@ impl Grid {
     pub fn near(&self, y: DVec3, r: f64, mut f: impl FnMut(u32)) {
         let r = r + self.margin;
         let (a, b) = (y - DVec3::splat(r), y + DVec3::splat(r));
-        let hi =
-            self.lo + DVec3::new(self.n[0] as f64, self.n[1] as f64, self.n[2] as f64) * self.h;
-        if b.cmplt(self.lo).any() || a.cmpgt(hi).any() {
+        if b.cmplt(self.lo).any() || a.cmpgt(self.hi).any() {
             return;
         }
         let (x0, x1) = (self.coord(a.x, 0), self.coord(b.x, 0));

@@ -100,20 +100,27 @@ impl Frame {
         let mut near = Vec::with_capacity(m * k);
         let mut signature = Vec::with_capacity(m * sk);
         let mut nn: Vec<f64> = Vec::with_capacity(m);
-        let mut row: Vec<(f64, u32)> = Vec::with_capacity(m);
-        let by_key = |a: &(f64, u32), b: &(f64, u32)| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1));
+        // Keys `(distance bits, index)`: distances are non-negative, so their bits order
+        // them as numbers, and integer keys select fast.
+        let mut row: Vec<u128> = Vec::with_capacity(m);
+        let dist_of = |e: u128| f64::from_bits((e >> 32) as u64);
         for i in 0..m {
             row.clear();
-            row.extend((0..m).map(|j| (dist[i * m + j], j as u32)));
+            row.extend(
+                dist[i * m..(i + 1) * m]
+                    .iter()
+                    .zip(0u32..)
+                    .map(|(d, j)| (u128::from(d.to_bits()) << 32) | u128::from(j)),
+            );
             if kk < m {
-                row.select_nth_unstable_by(kk - 1, by_key);
+                row.select_nth_unstable(kk - 1);
             }
-            row[..kk].sort_unstable_by(by_key);
-            signature.extend(row[..sk].iter().map(|e| e.0));
-            let mut others = row[..kk].iter().filter(|e| e.1 as usize != i);
+            row[..kk].sort_unstable();
+            signature.extend(row[..sk].iter().map(|&e| dist_of(e)));
+            let mut others = row[..kk].iter().filter(|&&e| e as u32 as usize != i);
             let first = others.next();
-            nn.push(first.map_or(f64::INFINITY, |e| e.0));
-            near.extend(first.into_iter().chain(others).take(k).map(|e| e.1));
+            nn.push(first.map_or(f64::INFINITY, |&e| dist_of(e)));
+            near.extend(first.into_iter().chain(others).take(k).map(|&e| e as u32));
         }
         nn.sort_by(f64::total_cmp);
         let spacing = nn
@@ -289,6 +296,8 @@ struct Searcher<'a> {
     found: Vec<Found>,
     /// Distances to the centroid.
     norms: Vec<f64>,
+    /// The last extension's matches, for [`Searcher::nearest`] to reuse.
+    prev: Matches,
     /// Scratch buffers of [`Searcher::extend`].
     perm_buf: Vec<u32>,
     used_buf: Vec<bool>,
@@ -297,6 +306,15 @@ struct Searcher<'a> {
     /// on the same few points) is rejected after one or two candidate lists instead of
     /// several. Any order gives the same answer; this one only fails sooner.
     order: Vec<u32>,
+}
+
+/// Per point, its nearest admissible image in the last extension, the image point `y` it
+/// was matched for, and the gap that separates it from the other admissible points
+/// ([`Searcher::nearest`]).
+struct Matches {
+    nn: Vec<u32>,
+    y: Vec<DVec3>,
+    gap: Vec<f64>,
 }
 
 /// Finds every permutation of the frame's points that preserves all pairwise distances
@@ -338,6 +356,11 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         seen: HashSet::default(),
         found: Vec::new(),
         norms: f.pts.iter().map(|p| p.length()).collect(),
+        prev: Matches {
+            nn: vec![0; m],
+            y: vec![DVec3::ZERO; m],
+            gap: vec![0.0; m],
+        },
         perm_buf: Vec::new(),
         used_buf: Vec::new(),
         order,
@@ -594,29 +617,63 @@ impl Searcher<'_> {
     /// lower index): looked for first within [`FIRST_RADIUS_TAUS`]` · τ` (where it
     /// almost always is, and a point found there is nearer than any outside), then within
     /// the whole radius.
-    fn nearest(&self, i: usize, y: DVec3, images: &[usize]) -> Option<u32> {
-        self.nearest_within(i, y, FIRST_RADIUS_TAUS * self.tau, images)
-            .or_else(|| self.nearest_within(i, y, self.match_r, images))
-            .map(|b| b.1)
+    ///
+    /// With `reuse`, the previous extension's match of `i` (for the same reference images)
+    /// is kept without a query when `y` moved so little that the match's *gap* (a lower
+    /// bound on every other admissible point's distance from the previous image) still
+    /// separates it: `|x_j − y| < gap − |y − y_prev|` (with a margin far above round-off)
+    /// proves `j` is still the nearest. The refit after a frame fit moves images by about
+    /// the residuals, so the second extension of a true symmetry needs few queries.
+    fn nearest(&mut self, i: usize, y: DVec3, images: &[usize], reuse: bool) -> Option<u32> {
+        let margin = 1e-9 * (self.f.radius + self.match_r);
+        if reuse {
+            let j = self.prev.nn[i];
+            let lb = self.prev.gap[i] - y.distance(self.prev.y[i]) - margin;
+            if self.f.pts[j as usize].distance(y) + margin < lb {
+                self.prev.y[i] = y;
+                self.prev.gap[i] = lb;
+                return Some(j);
+            }
+        }
+        let (j, gap) = self
+            .nearest_within(i, y, FIRST_RADIUS_TAUS * self.tau, images)
+            .or_else(|| self.nearest_within(i, y, self.match_r, images))?;
+        self.prev.nn[i] = j;
+        self.prev.y[i] = y;
+        self.prev.gap[i] = gap;
+        Some(j)
     }
 
-    /// The admissible image of `i` nearest to `y` within `r`, with its distance.
-    fn nearest_within(&self, i: usize, y: DVec3, r: f64, images: &[usize]) -> Option<(f64, u32)> {
+    /// The admissible image of `i` nearest to `y` within `r`, with its gap: the distance of
+    /// the second nearest admissible point within `r`, or `r`.
+    fn nearest_within(&self, i: usize, y: DVec3, r: f64, images: &[usize]) -> Option<(u32, f64)> {
         // Squared distances screen the grid's extra points (with room for the rounding of
         // the square root, so no point within `r` is screened out).
         let r2 = r * r * (1.0 + 1e-9);
         let mut best: Option<(f64, u32)> = None;
+        let mut second = r;
         self.grid.near(y, r, |j| {
             let ds = (self.f.pts[j as usize] - y).length_squared();
             if ds > r2 {
                 return;
             }
             let d = ds.sqrt();
-            if d <= r && best.is_none_or(|b| (d, j) < b) && self.admissible(i, j as usize, images) {
-                best = Some((d, j));
+            if d > r {
+                return;
+            }
+            let better = best.is_none_or(|b| (d, j) < b);
+            if (better || d < second) && self.admissible(i, j as usize, images) {
+                if better {
+                    if let Some(b) = best {
+                        second = second.min(b.0);
+                    }
+                    best = Some((d, j));
+                } else {
+                    second = second.min(d);
+                }
             }
         });
-        best
+        best.map(|b| (b.1, second))
     }
 
     /// Whether `j` can be the image of `i` given the reference images: distances to the
@@ -660,8 +717,8 @@ impl Searcher<'_> {
 
     fn try_map(&mut self, mut q: DMat3, images: &[usize]) {
         let mut perm = None;
-        for _ in 0..REFIT_ROUNDS {
-            let Some(p) = self.extend(q, images) else {
+        for round in 0..REFIT_ROUNDS {
+            let Some(p) = self.extend(q, images, round > 0) else {
                 return;
             };
             if perm.as_ref() == Some(&p) {
@@ -734,7 +791,8 @@ impl Searcher<'_> {
 
     /// Nearest admissible images ([`Searcher::nearest`]), repaired into a bijection if
     /// needed.
-    fn extend(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
+    /// `reuse`: the previous extension (same reference images) matched every point.
+    fn extend(&mut self, q: DMat3, images: &[usize], reuse: bool) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
         let mut perm = std::mem::take(&mut self.perm_buf);
         perm.clear();
@@ -747,7 +805,7 @@ impl Searcher<'_> {
         let mut done = 0u64;
         for o in 0..m {
             let i = self.order[o] as usize;
-            let Some(j) = self.nearest(i, q * self.f.pts[i], images) else {
+            let Some(j) = self.nearest(i, q * self.f.pts[i], images, reuse) else {
                 self.order[..=o].rotate_right(1);
                 ok = false;
                 break;
@@ -760,6 +818,8 @@ impl Searcher<'_> {
         }
         let work = done + 1;
         self.used_buf = used;
+        // A failed extension leaves the previous matches partly overwritten, and
+        // `try_map` stops: nothing reuses them.
         if !ok || !self.tick(work) {
             self.perm_buf = perm;
             return None;
