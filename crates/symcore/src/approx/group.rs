@@ -61,6 +61,11 @@ impl Hasher for FxHasher {
         self.write_u64(x as u64);
     }
 
+    fn write_u128(&mut self, x: u128) {
+        self.write_u64(x as u64);
+        self.write_u64((x >> 64) as u64);
+    }
+
     fn finish(&self) -> u64 {
         self.0
     }
@@ -79,20 +84,27 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
     }
     let k = perms.len();
     if let Some(pts) = distinguishing_points(perms) {
-        let key = |f: &dyn Fn(usize) -> u32| -> u128 {
-            pts.iter()
+        // `images[b]`: where `perms[b]` sends the key points; the product `a ∘ b` sends
+        // them to `perms[a]` of those.
+        let images: Vec<Vec<u32>> = perms
+            .iter()
+            .map(|p| pts.iter().map(|&x| p[x]).collect())
+            .collect();
+        let key = |img: &[u32], p: &[u32]| -> u128 {
+            img.iter()
                 .enumerate()
-                .fold(0u128, |acc, (s, &x)| acc | (u128::from(f(x)) << (32 * s)))
+                .fold(0u128, |acc, (s, &x)| acc | (u128::from(p[x as usize]) << (32 * s)))
         };
-        let index: HashMap<u128, usize, BuildHasherDefault<FxHasher>> = perms
+        let id: Vec<u32> = (0..perms.first().map_or(0, |p| p.len()) as u32).collect();
+        let index: HashMap<u128, usize, BuildHasherDefault<FxHasher>> = images
             .iter()
             .enumerate()
-            .map(|(i, p)| (key(&|x| p[x]), i))
+            .map(|(i, img)| (key(img, &id), i))
             .collect();
         let mut table = vec![0usize; k * k];
         for (a, pa) in perms.iter().enumerate() {
-            for (b, pb) in perms.iter().enumerate() {
-                table[a * k + b] = *index.get(&key(&|x| pa[pb[x] as usize]))?;
+            for (b, img) in images.iter().enumerate() {
+                table[a * k + b] = *index.get(&key(img, pa))?;
             }
         }
         return Some(table);

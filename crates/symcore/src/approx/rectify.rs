@@ -22,10 +22,11 @@ pub fn exact_representation(qs: &[DMat3], table: &[usize]) -> Vec<DMat3> {
     for _ in 0..ROUNDS {
         let mut next = Vec::with_capacity(k);
         let mut change: f64 = 0.0;
+        let tr: Vec<DMat3> = cur.iter().map(|q| q.transpose()).collect();
         for g in 0..k {
             let mut acc = DMat3::ZERO;
-            for h in 0..k {
-                acc += cur[table[g * k + h]] * cur[h].transpose();
+            for (h, t) in tr.iter().enumerate() {
+                acc += cur[table[g * k + h]] * *t;
             }
             let q = best_orthogonal(acc * (1.0 / k as f64));
             change = change.max(

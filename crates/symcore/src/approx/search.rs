@@ -192,6 +192,70 @@ impl Frame {
     }
 }
 
+impl Frame {
+    /// [`Frame::pair_deviation`] of `perm`, the same value, skipping the pairs that the
+    /// residuals `res[i] = |q xᵢ − x_π(i)|` of an orthogonal map `q` prove cannot raise the
+    /// maximum. `|d(i,j) − d(π i, π j)| ≤ res[i] + res[j]` (triangle inequality, `q`
+    /// preserving distances), so once some deviation `w` is known (first the largest over
+    /// the nearest-neighbour pairs), only the rows of the points with `2 res[i] > w` can
+    /// hold a larger one; they are scanned in decreasing residual order, and the scan stops
+    /// when `2 res[i]` falls below the largest deviation found. `slack` (far above
+    /// round-off, plus what `q`'s departure from orthogonality allows) keeps every skipped
+    /// pair strictly below it.
+    pub fn pair_deviation_bounded(&self, perm: &[u32], res: &[f64], q: DMat3, stop_above: f64) -> f64 {
+        let m = self.pts.len();
+        let qtq = q.transpose() * q - DMat3::IDENTITY;
+        let orth = qtq.to_cols_array().iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let slack = 1e-9 * self.radius + 8.0 * orth * self.radius;
+        let k = self.near.len().checked_div(m).unwrap_or(0);
+        let dev = |i: usize, j: usize| {
+            (self.dist[i * m + j] - self.dist[perm[i] as usize * m + perm[j] as usize]).abs()
+        };
+        let mut worst: f64 = 0.0;
+        for i in 0..m {
+            for &j in &self.near[i * k..(i + 1) * k] {
+                worst = worst.max(dev(i, j as usize));
+            }
+        }
+        if worst > stop_above {
+            return worst;
+        }
+        let mut rows: Vec<u32> = (0..m as u32)
+            .filter(|&i| 2.0 * res[i as usize] + slack > worst)
+            .collect();
+        rows.sort_unstable_by(|&a, &b| res[b as usize].total_cmp(&res[a as usize]).then(a.cmp(&b)));
+        for &i in &rows {
+            let i = i as usize;
+            // Every pair not yet scanned has both residuals at most res[i].
+            if 2.0 * res[i] + slack <= worst {
+                break;
+            }
+            let pi = perm[i] as usize;
+            let row = &self.dist[i * m..(i + 1) * m];
+            let prow = &self.dist[pi * m..(pi + 1) * m];
+            let mut acc = [0.0f64; 4];
+            let (rc, pc) = (row.chunks_exact(4), perm.chunks_exact(4));
+            let (rr, pr) = (rc.remainder(), pc.remainder());
+            for (r, p) in rc.zip(pc) {
+                for t in 0..4 {
+                    let d = (r[t] - prow[p[t] as usize]).abs();
+                    if d > acc[t] {
+                        acc[t] = d;
+                    }
+                }
+            }
+            for (r, &p) in rr.iter().zip(pr) {
+                worst = worst.max((r - prow[p as usize]).abs());
+            }
+            worst = worst.max(acc[0].max(acc[1]).max(acc[2].max(acc[3])));
+            if worst > stop_above {
+                return worst;
+            }
+        }
+        worst
+    }
+}
+
 /// One permutation found, with its fitted map.
 #[derive(Clone, Debug)]
 pub struct Found {
@@ -741,19 +805,23 @@ impl Searcher<'_> {
             self.seen.insert(perm);
             return;
         }
-        let dev = self.f.pair_deviation(&perm, self.tau);
         self.seen.insert(perm.clone());
-        if dev > self.tau {
-            return;
-        }
+        let res: Vec<f64> = perm
+            .iter()
+            .enumerate()
+            .map(|(i, &j)| (q * self.f.pts[i] - self.f.pts[j as usize]).length())
+            .collect();
         let (mut rmax, mut rss) = (0.0f64, 0.0);
-        for (i, &j) in perm.iter().enumerate() {
-            let r = (q * self.f.pts[i] - self.f.pts[j as usize]).length();
+        for &r in &res {
             rmax = rmax.max(r);
             rss += r * r;
         }
         if rmax > self.match_r {
             return; // not close to any orthogonal map
+        }
+        let dev = self.f.pair_deviation_bounded(&perm, &res, q, self.tau);
+        if dev > self.tau {
+            return;
         }
         self.found.push(Found {
             perm,
