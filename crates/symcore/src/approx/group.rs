@@ -91,9 +91,9 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
             .map(|p| pts.iter().map(|&x| p[x]).collect())
             .collect();
         let key = |img: &[u32], p: &[u32]| -> u128 {
-            img.iter()
-                .enumerate()
-                .fold(0u128, |acc, (s, &x)| acc | (u128::from(p[x as usize]) << (32 * s)))
+            img.iter().enumerate().fold(0u128, |acc, (s, &x)| {
+                acc | (u128::from(p[x as usize]) << (32 * s))
+            })
         };
         let id: Vec<u32> = (0..perms.first().map_or(0, |p| p.len()) as u32).collect();
         let index: HashMap<u128, usize, BuildHasherDefault<FxHasher>> = images

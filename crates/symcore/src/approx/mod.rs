@@ -396,6 +396,38 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     // Small sets run on the calling thread: a rayon hand-off costs more than they do.
     let parallel =
         groupings.iter().map(|g| g.centroids.len()).sum::<usize>() >= PARALLEL_MIN_POINTS;
+    let dim = match cloud.dim {
+        Dim::Two => 2,
+        Dim::Three => 3,
+    };
+    if let Some(eps) = opts.eps {
+        // A fixed tolerance needs no joint choice: each grouping is prepared, searched and
+        // finished in one task, so a large grouping's work does not wait at a barrier.
+        let out: Vec<GroupingResult> =
+            map_in_order(groupings.iter().collect(), parallel, |_, g| {
+                let mut prep = prepare(g, cloud.dim);
+                prep.top = eps;
+                (!deadline.expired()).then(|| {
+                    let outcome = scan(&prep, opts, &deadline);
+                    finish(g, prep.into_scan(outcome), opts, None)
+                })
+            })
+            .into_iter()
+            .map_while(|r| r)
+            .collect();
+        if out.len() < groupings.len() {
+            status = Status::TimeLimit;
+        }
+        for r in &out {
+            status = merge_status(status, r.search_status);
+        }
+        return Ok(ApproxResult {
+            dim,
+            groupings: out,
+            status,
+            time_ms: deadline.elapsed_ms(),
+        });
+    }
     let mut preps = map_in_order(groupings.iter().collect(), parallel, |_, g| {
         prepare(g, cloud.dim)
     });
@@ -417,12 +449,7 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         status = Status::TimeLimit;
     }
     for s in &scans {
-        match s.outcome.status {
-            SearchStatus::Complete => {}
-            SearchStatus::NodeLimit if status == Status::Complete => status = Status::NodeLimit,
-            SearchStatus::NodeLimit => {}
-            SearchStatus::TimeLimit => status = Status::TimeLimit,
-        }
+        status = merge_status(status, s.outcome.status);
     }
     let choice = match opts.eps {
         Some(_) => None,
@@ -448,14 +475,21 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         |_, (g, s)| finish(g, s, opts, choice),
     );
     Ok(ApproxResult {
-        dim: match cloud.dim {
-            Dim::Two => 2,
-            Dim::Three => 3,
-        },
+        dim,
         groupings: out,
         status,
         time_ms: deadline.elapsed_ms(),
     })
+}
+
+/// The analysis status after one more search: a time limit outranks a node limit.
+fn merge_status(status: Status, search: SearchStatus) -> Status {
+    match search {
+        SearchStatus::Complete => status,
+        SearchStatus::NodeLimit if status == Status::Complete => Status::NodeLimit,
+        SearchStatus::NodeLimit => status,
+        SearchStatus::TimeLimit => Status::TimeLimit,
+    }
 }
 
 /// The working frame: centroid, basis (columns; the third is the normal when planar),

@@ -10,6 +10,9 @@
 use super::linalg::best_orthogonal;
 use glam::{DMat3, DVec3};
 
+/// Groups of at least this order average their maps in parallel.
+pub const PARALLEL_MIN_ORDER: usize = 64;
+
 /// Averaging rounds; each squares the error, so 8 rounds reach round-off from any
 /// reasonable start.
 const ROUNDS: usize = 8;
@@ -20,23 +23,31 @@ pub fn exact_representation(qs: &[DMat3], table: &[usize]) -> Vec<DMat3> {
     let k = qs.len();
     let mut cur = qs.to_vec();
     for _ in 0..ROUNDS {
-        let mut next = Vec::with_capacity(k);
-        let mut change: f64 = 0.0;
         let tr: Vec<DMat3> = cur.iter().map(|q| q.transpose()).collect();
-        for g in 0..k {
+        let row = |g: usize| {
             let mut acc = DMat3::ZERO;
             for (h, t) in tr.iter().enumerate() {
                 acc += cur[table[g * k + h]] * *t;
             }
-            let q = best_orthogonal(acc * (1.0 / k as f64));
-            change = change.max(
-                (q - cur[g])
-                    .to_cols_array()
-                    .iter()
-                    .fold(0.0, |a, d| a.max(d.abs())),
-            );
-            next.push(q);
-        }
+            best_orthogonal(acc * (1.0 / k as f64))
+        };
+        // Each map's average is independent of the others: large groups average in
+        // parallel (the same values on any thread count).
+        #[cfg(feature = "parallel")]
+        let next: Vec<DMat3> = if k >= PARALLEL_MIN_ORDER {
+            use rayon::prelude::*;
+            (0..k).into_par_iter().map(row).collect()
+        } else {
+            (0..k).map(row).collect()
+        };
+        #[cfg(not(feature = "parallel"))]
+        let next: Vec<DMat3> = (0..k).map(row).collect();
+        let change = next.iter().zip(&cur).fold(0.0f64, |c, (q, p)| {
+            (*q - *p)
+                .to_cols_array()
+                .iter()
+                .fold(c, |a, d| a.max(d.abs()))
+        });
         cur = next;
         if change < 1e-15 {
             break;

@@ -143,15 +143,23 @@ impl Frame {
     /// `tau` under `perm`: an O(m) test that rejects most wrong permutations before
     /// [`Frame::pair_deviation`] (it implies a pair deviation above `tau`).
     pub fn breaks_near_pairs(&self, perm: &[u32], tau: f64) -> bool {
+        self.near_pair_deviation(perm) > tau
+    }
+
+    /// The largest change of a nearest-neighbour distance under `perm` (a lower bound of
+    /// [`Frame::pair_deviation`], in O(m)).
+    pub fn near_pair_deviation(&self, perm: &[u32]) -> f64 {
         let m = self.pts.len();
         let k = self.near.len().checked_div(m).unwrap_or(0);
-        (0..m).any(|i| {
+        let mut worst: f64 = 0.0;
+        for i in 0..m {
             let pi = perm[i] as usize;
-            self.near[i * k..(i + 1) * k].iter().any(|&j| {
+            for &j in &self.near[i * k..(i + 1) * k] {
                 let pj = perm[j as usize] as usize;
-                (self.dist[i * m + j as usize] - self.dist[pi * m + pj]).abs() > tau
-            })
-        })
+                worst = worst.max((self.dist[i * m + j as usize] - self.dist[pi * m + pj]).abs());
+            }
+        }
+        worst
     }
 
     fn d(&self, i: usize, j: usize) -> f64 {
@@ -202,21 +210,21 @@ impl Frame {
     /// when `2 res[i]` falls below the largest deviation found. `slack` (far above
     /// round-off, plus what `q`'s departure from orthogonality allows) keeps every skipped
     /// pair strictly below it.
-    pub fn pair_deviation_bounded(&self, perm: &[u32], res: &[f64], q: DMat3, stop_above: f64) -> f64 {
+    pub fn pair_deviation_bounded(
+        &self,
+        perm: &[u32],
+        res: &[f64],
+        q: DMat3,
+        stop_above: f64,
+    ) -> f64 {
         let m = self.pts.len();
         let qtq = q.transpose() * q - DMat3::IDENTITY;
-        let orth = qtq.to_cols_array().iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let orth = qtq
+            .to_cols_array()
+            .iter()
+            .fold(0.0f64, |a, x| a.max(x.abs()));
         let slack = 1e-9 * self.radius + 8.0 * orth * self.radius;
-        let k = self.near.len().checked_div(m).unwrap_or(0);
-        let dev = |i: usize, j: usize| {
-            (self.dist[i * m + j] - self.dist[perm[i] as usize * m + perm[j] as usize]).abs()
-        };
-        let mut worst: f64 = 0.0;
-        for i in 0..m {
-            for &j in &self.near[i * k..(i + 1) * k] {
-                worst = worst.max(dev(i, j as usize));
-            }
-        }
+        let mut worst = self.near_pair_deviation(perm);
         if worst > stop_above {
             return worst;
         }
@@ -743,12 +751,13 @@ impl Searcher<'_> {
     /// Whether `j` can be the image of `i` given the reference images: distances to the
     /// centroid and to every reference point kept within τ.
     fn admissible(&self, i: usize, j: usize, images: &[usize]) -> bool {
+        // Rows of the references and their images (the matrix is symmetric): each image
+        // point's candidates read one contiguous row per reference.
+        let m = self.f.pts.len();
         (self.norms[i] - self.norms[j]).abs() <= self.tau
-            && self
-                .refs
-                .iter()
-                .zip(images)
-                .all(|(&r, &img)| (self.f.d(i, r) - self.f.d(j, img)).abs() <= self.tau)
+            && self.refs.iter().zip(images).all(|(&r, &img)| {
+                (self.f.dist[r * m + i] - self.f.dist[img * m + j]).abs() <= self.tau
+            })
     }
 
     fn complete(&mut self, images: &[usize]) {
@@ -799,10 +808,6 @@ impl Searcher<'_> {
         }
         let m = self.f.pts.len() as u64;
         if !self.tick(m * m / 16 + 1) {
-            return;
-        }
-        if self.f.breaks_near_pairs(&perm, self.tau) {
-            self.seen.insert(perm);
             return;
         }
         self.seen.insert(perm.clone());
