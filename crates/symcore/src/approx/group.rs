@@ -101,11 +101,27 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
             .enumerate()
             .map(|(i, img)| (key(img, &id), i))
             .collect();
-        let mut table = vec![0usize; k * k];
-        for (a, pa) in perms.iter().enumerate() {
-            for (b, img) in images.iter().enumerate() {
-                table[a * k + b] = *index.get(&key(img, pa))?;
+        let row = |a: usize, out: &mut [usize]| -> Option<()> {
+            for (slot, img) in out.iter_mut().zip(&images) {
+                *slot = *index.get(&key(img, perms[a]))?;
             }
+            Some(())
+        };
+        let mut table = vec![0usize; k * k];
+        // Rows are independent: large tables fill in parallel (the same table on any
+        // thread count).
+        #[cfg(feature = "parallel")]
+        if k >= PARALLEL_MIN_ORDER {
+            use rayon::prelude::*;
+            let ok = table
+                .par_chunks_mut(k)
+                .enumerate()
+                .map(|(a, out)| row(a, out).is_some())
+                .reduce(|| true, |x, y| x && y);
+            return ok.then_some(table);
+        }
+        for (a, out) in table.chunks_mut(k).enumerate() {
+            row(a, out)?;
         }
         return Some(table);
     }
@@ -124,6 +140,9 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
     }
     Some(table)
 }
+
+/// Sets of at least this many permutations fill their [`compose_table`] in parallel.
+pub const PARALLEL_MIN_ORDER: usize = 64;
 
 /// At most this many points key a permutation in [`compose_table`].
 pub const KEY_POINTS: usize = 4;

@@ -428,23 +428,36 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
             time_ms: deadline.elapsed_ms(),
         });
     }
-    let mut preps = map_in_order(groupings.iter().collect(), parallel, |_, g| {
-        prepare(g, cloud.dim)
-    });
-    let mut cap = f64::INFINITY;
-    for prep in &mut preps {
-        prep.top = opts
-            .eps
-            .unwrap_or((AUTO_TOP_SPACING * prep.frame.spacing).min(cap));
-        cap = cap.min(prep.top);
+    // The first grouping's scan top depends on its own spacing only, so its search (usually
+    // the largest) starts as soon as it is prepared, alongside the preparation and searches
+    // of the others.
+    let mut scans: Vec<Scan> = Vec::with_capacity(groupings.len());
+    if let Some((g0, rest)) = groupings.split_first() {
+        let mut prep0 = prepare(g0, cloud.dim);
+        prep0.top = AUTO_TOP_SPACING * prep0.frame.spacing;
+        let top0 = prep0.top;
+        let search = |prep: &Prepared| (!deadline.expired()).then(|| scan(prep, opts, &deadline));
+        let (out0, (preps, outs)) = join(
+            parallel,
+            || search(&prep0),
+            || {
+                let mut preps = map_in_order(rest.iter().collect(), parallel, |_, g| {
+                    prepare(g, cloud.dim)
+                });
+                let mut cap = top0;
+                for prep in &mut preps {
+                    prep.top = (AUTO_TOP_SPACING * prep.frame.spacing).min(cap);
+                    cap = cap.min(prep.top);
+                }
+                let outs = map_in_order(preps.iter().collect(), parallel, |_, p| search(p));
+                (preps, outs)
+            },
+        );
+        scans = std::iter::once((out0, prep0))
+            .chain(outs.into_iter().zip(preps))
+            .map_while(|(outcome, prep)| outcome.map(|o| prep.into_scan(o)))
+            .collect();
     }
-    let mut scans: Vec<Scan> = map_in_order(preps.iter().collect(), parallel, |_, prep| {
-        (!deadline.expired()).then(|| scan(prep, opts, &deadline))
-    })
-    .into_iter()
-    .zip(preps)
-    .map_while(|(outcome, prep)| outcome.map(|o| prep.into_scan(o)))
-    .collect();
     if scans.len() < groupings.len() {
         status = Status::TimeLimit;
     }
@@ -553,6 +566,19 @@ fn map_in_order<T: Send, U: Send>(
         .enumerate()
         .map(|(i, t)| f(i, t))
         .collect()
+}
+
+/// `(a(), b())`, in parallel (rayon, behind the `parallel` feature) if `parallel`.
+fn join<A: Send, B: Send>(
+    parallel: bool,
+    a: impl FnOnce() -> A + Send,
+    b: impl FnOnce() -> B + Send,
+) -> (A, B) {
+    #[cfg(feature = "parallel")]
+    if parallel {
+        return rayon::join(a, b);
+    }
+    (a(), b())
 }
 
 /// Centres and aligns one grouping's points (its `top` is set by the caller: the fixed

@@ -60,16 +60,21 @@ pub fn exact_representation(qs: &[DMat3], table: &[usize]) -> Vec<DMat3> {
 /// permutations.
 pub fn orbit_average(x: &[DVec3], perms: &[&[u32]], qs: &[DMat3]) -> Vec<DVec3> {
     let k = perms.len().max(1) as f64;
-    (0..x.len())
-        .map(|i| {
-            perms
-                .iter()
-                .zip(qs)
-                .map(|(p, q)| q.transpose() * x[p[i] as usize])
-                .sum::<DVec3>()
-                / k
-        })
-        .collect()
+    let tr: Vec<DMat3> = qs.iter().map(|q| q.transpose()).collect();
+    let point = |i: usize| {
+        perms
+            .iter()
+            .zip(&tr)
+            .map(|(p, t)| *t * x[p[i] as usize])
+            .sum::<DVec3>()
+            / k
+    };
+    #[cfg(feature = "parallel")]
+    if perms.len() >= PARALLEL_MIN_ORDER {
+        use rayon::prelude::*;
+        return (0..x.len()).into_par_iter().map(point).collect();
+    }
+    (0..x.len()).map(point).collect()
 }
 
 #[cfg(test)]
