@@ -117,7 +117,8 @@ impl Grid {
     }
 
     /// Calls `f` with every point within `r` of `y` (and possibly a few more), cell by
-    /// cell.
+    /// cell (every point when the query covers at least as many cells as there are
+    /// points).
     pub fn near(&self, y: DVec3, r: f64, mut f: impl FnMut(u32)) {
         let r = r + self.margin;
         let (a, b) = (y - DVec3::splat(r), y + DVec3::splat(r));
@@ -127,6 +128,11 @@ impl Grid {
         let (x0, x1) = (self.coord(a.x, 0), self.coord(b.x, 0));
         let (y0, y1) = (self.coord(a.y, 1), self.coord(b.y, 1));
         let (z0, z1) = (self.coord(a.z, 2), self.coord(b.z, 2));
+        if (x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1) >= self.items.len() {
+            // More cells than points: listing every point is cheaper.
+            self.items.iter().for_each(|&i| f(i));
+            return;
+        }
         for z in z0..=z1 {
             for yy in y0..=y1 {
                 let row = (z * self.n[1] + yy) * self.n[0];
