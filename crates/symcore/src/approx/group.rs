@@ -141,8 +141,9 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
     Some(table)
 }
 
-/// Sets of at least this many permutations fill their [`compose_table`] in parallel.
-pub const PARALLEL_MIN_ORDER: usize = 64;
+/// Sets of at least this many permutations fill their [`compose_table`] in parallel
+/// (smaller tables cost less than waking the worker threads).
+pub const PARALLEL_MIN_ORDER: usize = 160;
 
 /// At most this many points key a permutation in [`compose_table`].
 pub const KEY_POINTS: usize = 4;

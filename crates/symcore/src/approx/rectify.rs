@@ -10,8 +10,9 @@
 use super::linalg::best_orthogonal;
 use glam::{DMat3, DVec3};
 
-/// Groups of at least this order average their maps in parallel.
-pub const PARALLEL_MIN_ORDER: usize = 64;
+/// Groups of at least this order average their maps in parallel (below it, waking the
+/// worker threads every round costs more than the rounds).
+pub const PARALLEL_MIN_ORDER: usize = 160;
 
 /// Averaging rounds; each squares the error, so 8 rounds reach round-off from any
 /// reasonable start.
@@ -70,7 +71,7 @@ pub fn orbit_average(x: &[DVec3], perms: &[&[u32]], qs: &[DMat3]) -> Vec<DVec3> 
             / k
     };
     #[cfg(feature = "parallel")]
-    if perms.len() >= PARALLEL_MIN_ORDER {
+    if perms.len() >= PARALLEL_MIN_ORDER && perms.len() * x.len() >= 20_000 {
         use rayon::prelude::*;
         return (0..x.len()).into_par_iter().map(point).collect();
     }

@@ -5,15 +5,25 @@
 //! large tetrahedron (among the well-conditioned choices, those with the fewest possible
 //! images). A depth-first search tries every image of the reference points that keeps all
 //! their pairwise distances (and their distances to `c`) within the tolerance τ and whose
-//! distance signature (sorted nearest distances) matches the reference's within τ. Each complete assignment fixes an orthogonal map `Q` about `c`
-//! (in 3D the orthogonal polar factor, proper or improper; in 2D both handednesses are tried);
-//! every point is then sent to the nearest *admissible* point of its image (one whose
-//! distances to the centroid and to the reference images match within τ) within the match
-//! radius, read from a uniform grid ([`super::grid`]) of cells one match radius wide; the
-//! result must be a bijection (a small augmenting-path matching over the same admissible
-//! images within the match radius repairs near ties), `Q` is refitted by least squares on
-//! all points and the match redone until it is stable. The permutation is kept if every
-//! pairwise distance is preserved within τ.
+//! distance signature (sorted nearest distances) matches the reference's within τ. Each
+//! complete assignment fixes an orthogonal map `Q` about `c` (in 3D the orthogonal polar
+//! factor, proper or improper; in 2D both handednesses are tried); every point is then sent
+//! to the nearest *admissible* point of its image (one whose distances to the centroid and
+//! to the reference images match within τ) within the match radius, read from a uniform
+//! grid ([`super::grid`], cells of 1.5 τ; first within τ/2, where a true symmetry's image
+//! almost always has its match, then within the whole radius); the result must be a
+//! bijection (Kuhn's augmenting paths over the same admissible images within the match
+//! radius repair near ties, building a point's candidate list only when a path needs it),
+//! `Q` is refitted by least squares on all points and the match redone until it is stable
+//! (a point keeps its previous match without a query when its image moved less than the
+//! gap to the next admissible point). The permutation is kept if its residuals stay within
+//! the match radius and every pairwise distance is preserved within τ (the maximum is
+//! exact; the residuals bound each pair's change, so only the rows of the points with large
+//! residuals are scanned).
+//!
+//! Every shortcut here returns exactly what the plain procedure returns (the nearest
+//! admissible point, the matching, the maximum deviation); only the work counted in
+//! `nodes` differs.
 //!
 //! One search at the top of a tolerance range finds every permutation any smaller tolerance
 //! would find, with its *pair deviation* `max |d(pᵢ,pⱼ) − d(p_π(i),p_π(j))|`; the automatic
