@@ -61,7 +61,7 @@ impl Grid {
         } else {
             ext.max_element()
         };
-        if !(h > 0.0) {
+        if !h.is_finite() || h <= 0.0 {
             h = 1.0;
         }
         let cells_for = |h: f64| {
