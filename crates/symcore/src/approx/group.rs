@@ -61,6 +61,11 @@ impl Hasher for FxHasher {
         self.write_u64(x as u64);
     }
 
+    fn write_u128(&mut self, x: u128) {
+        self.write_u64(x as u64);
+        self.write_u64((x >> 64) as u64);
+    }
+
     fn finish(&self) -> u64 {
         self.0
     }
@@ -79,21 +84,44 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
     }
     let k = perms.len();
     if let Some(pts) = distinguishing_points(perms) {
-        let key = |f: &dyn Fn(usize) -> u32| -> u128 {
-            pts.iter()
-                .enumerate()
-                .fold(0u128, |acc, (s, &x)| acc | (u128::from(f(x)) << (32 * s)))
+        // `images[b]`: where `perms[b]` sends the key points; the product `a ∘ b` sends
+        // them to `perms[a]` of those.
+        let images: Vec<Vec<u32>> = perms
+            .iter()
+            .map(|p| pts.iter().map(|&x| p[x]).collect())
+            .collect();
+        let key = |img: &[u32], p: &[u32]| -> u128 {
+            img.iter().enumerate().fold(0u128, |acc, (s, &x)| {
+                acc | (u128::from(p[x as usize]) << (32 * s))
+            })
         };
-        let index: HashMap<u128, usize, BuildHasherDefault<FxHasher>> = perms
+        let id: Vec<u32> = (0..perms.first().map_or(0, |p| p.len()) as u32).collect();
+        let index: HashMap<u128, usize, BuildHasherDefault<FxHasher>> = images
             .iter()
             .enumerate()
-            .map(|(i, p)| (key(&|x| p[x]), i))
+            .map(|(i, img)| (key(img, &id), i))
             .collect();
-        let mut table = vec![0usize; k * k];
-        for (a, pa) in perms.iter().enumerate() {
-            for (b, pb) in perms.iter().enumerate() {
-                table[a * k + b] = *index.get(&key(&|x| pa[pb[x] as usize]))?;
+        let row = |a: usize, out: &mut [usize]| -> Option<()> {
+            for (slot, img) in out.iter_mut().zip(&images) {
+                *slot = *index.get(&key(img, perms[a]))?;
             }
+            Some(())
+        };
+        let mut table = vec![0usize; k * k];
+        // Rows are independent: large tables fill in parallel (the same table on any
+        // thread count).
+        #[cfg(feature = "parallel")]
+        if k >= PARALLEL_MIN_ORDER {
+            use rayon::prelude::*;
+            let ok = table
+                .par_chunks_mut(k)
+                .enumerate()
+                .map(|(a, out)| row(a, out).is_some())
+                .reduce(|| true, |x, y| x && y);
+            return ok.then_some(table);
+        }
+        for (a, out) in table.chunks_mut(k).enumerate() {
+            row(a, out)?;
         }
         return Some(table);
     }
@@ -112,6 +140,10 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
     }
     Some(table)
 }
+
+/// Sets of at least this many permutations fill their [`compose_table`] in parallel
+/// (smaller tables cost less than waking the worker threads).
+pub const PARALLEL_MIN_ORDER: usize = 160;
 
 /// At most this many points key a permutation in [`compose_table`].
 pub const KEY_POINTS: usize = 4;

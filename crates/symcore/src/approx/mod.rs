@@ -5,6 +5,7 @@
 //! |---|---|---|
 //! | 1 | [`grouping`] | union-find over the sorted pair distances: the consistent tolerance levels, each a grouping of the points into clusters replaced by their centroids |
 //! | 2 | [`search`] | the symmetries of one grouping: depth-first search over images of the reference points, isometry fit, nearest-neighbour extension |
+//! | | [`grid`] | the uniform grid the extension's nearest-neighbour queries read |
 //! | τ | [`tolerance`] | the automatic stage-2 tolerance, one for the whole set: the most stable joint plateau of the groupings' symmetry counts (soft log scale) on which every grouping's permutations form a group |
 //! | | [`group`] | closure, multiplication table, 2D and Schoenflies names |
 //! | | [`rectify`] | the exactly symmetric set nearest a grouping (orbit averaging) |
@@ -38,6 +39,7 @@
 //! # Ok::<(), symcore::approx::ApproxError>(())
 //! ```
 
+pub mod grid;
 pub mod group;
 pub mod grouping;
 pub mod linalg;
@@ -394,33 +396,73 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     // Small sets run on the calling thread: a rayon hand-off costs more than they do.
     let parallel =
         groupings.iter().map(|g| g.centroids.len()).sum::<usize>() >= PARALLEL_MIN_POINTS;
-    let mut preps = map_in_order(groupings.iter().collect(), parallel, |_, g| {
-        prepare(g, cloud.dim)
-    });
-    let mut cap = f64::INFINITY;
-    for prep in &mut preps {
-        prep.top = opts
-            .eps
-            .unwrap_or((AUTO_TOP_SPACING * prep.frame.spacing).min(cap));
-        cap = cap.min(prep.top);
+    let dim = match cloud.dim {
+        Dim::Two => 2,
+        Dim::Three => 3,
+    };
+    if let Some(eps) = opts.eps {
+        // A fixed tolerance needs no joint choice: each grouping is prepared, searched and
+        // finished in one task, so a large grouping's work does not wait at a barrier.
+        let out: Vec<GroupingResult> =
+            map_in_order(groupings.iter().collect(), parallel, |_, g| {
+                let mut prep = prepare(g, cloud.dim);
+                prep.top = eps;
+                (!deadline.expired()).then(|| {
+                    let outcome = scan(&prep, opts, &deadline);
+                    finish(g, prep.into_scan(outcome), opts, None)
+                })
+            })
+            .into_iter()
+            .map_while(|r| r)
+            .collect();
+        if out.len() < groupings.len() {
+            status = Status::TimeLimit;
+        }
+        for r in &out {
+            status = merge_status(status, r.search_status);
+        }
+        return Ok(ApproxResult {
+            dim,
+            groupings: out,
+            status,
+            time_ms: deadline.elapsed_ms(),
+        });
     }
-    let mut scans: Vec<Scan> = map_in_order(preps.iter().collect(), parallel, |_, prep| {
-        (!deadline.expired()).then(|| scan(prep, opts, &deadline))
-    })
-    .into_iter()
-    .zip(preps)
-    .map_while(|(outcome, prep)| outcome.map(|o| prep.into_scan(o)))
-    .collect();
+    // The first grouping's scan top depends on its own spacing only, so its search (usually
+    // the largest) starts as soon as it is prepared, alongside the preparation and searches
+    // of the others.
+    let mut scans: Vec<Scan> = Vec::with_capacity(groupings.len());
+    if let Some((g0, rest)) = groupings.split_first() {
+        let mut prep0 = prepare(g0, cloud.dim);
+        prep0.top = AUTO_TOP_SPACING * prep0.frame.spacing;
+        let top0 = prep0.top;
+        let search = |prep: &Prepared| (!deadline.expired()).then(|| scan(prep, opts, &deadline));
+        let (out0, (preps, outs)) = join(
+            parallel,
+            || search(&prep0),
+            || {
+                let mut preps = map_in_order(rest.iter().collect(), parallel, |_, g| {
+                    prepare(g, cloud.dim)
+                });
+                let mut cap = top0;
+                for prep in &mut preps {
+                    prep.top = (AUTO_TOP_SPACING * prep.frame.spacing).min(cap);
+                    cap = cap.min(prep.top);
+                }
+                let outs = map_in_order(preps.iter().collect(), parallel, |_, p| search(p));
+                (preps, outs)
+            },
+        );
+        scans = std::iter::once((out0, prep0))
+            .chain(outs.into_iter().zip(preps))
+            .map_while(|(outcome, prep)| outcome.map(|o| prep.into_scan(o)))
+            .collect();
+    }
     if scans.len() < groupings.len() {
         status = Status::TimeLimit;
     }
     for s in &scans {
-        match s.outcome.status {
-            SearchStatus::Complete => {}
-            SearchStatus::NodeLimit if status == Status::Complete => status = Status::NodeLimit,
-            SearchStatus::NodeLimit => {}
-            SearchStatus::TimeLimit => status = Status::TimeLimit,
-        }
+        status = merge_status(status, s.outcome.status);
     }
     let choice = match opts.eps {
         Some(_) => None,
@@ -446,14 +488,21 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         |_, (g, s)| finish(g, s, opts, choice),
     );
     Ok(ApproxResult {
-        dim: match cloud.dim {
-            Dim::Two => 2,
-            Dim::Three => 3,
-        },
+        dim,
         groupings: out,
         status,
         time_ms: deadline.elapsed_ms(),
     })
+}
+
+/// The analysis status after one more search: a time limit outranks a node limit.
+fn merge_status(status: Status, search: SearchStatus) -> Status {
+    match search {
+        SearchStatus::Complete => status,
+        SearchStatus::NodeLimit if status == Status::Complete => Status::NodeLimit,
+        SearchStatus::NodeLimit => status,
+        SearchStatus::TimeLimit => Status::TimeLimit,
+    }
 }
 
 /// The working frame: centroid, basis (columns; the third is the normal when planar),
@@ -517,6 +566,19 @@ fn map_in_order<T: Send, U: Send>(
         .enumerate()
         .map(|(i, t)| f(i, t))
         .collect()
+}
+
+/// `(a(), b())`, in parallel (rayon, behind the `parallel` feature) if `parallel`.
+fn join<A: Send, B: Send>(
+    parallel: bool,
+    a: impl FnOnce() -> A + Send,
+    b: impl FnOnce() -> B + Send,
+) -> (A, B) {
+    #[cfg(feature = "parallel")]
+    if parallel {
+        return rayon::join(a, b);
+    }
+    (a(), b())
 }
 
 /// Centres and aligns one grouping's points (its `top` is set by the caller: the fixed

@@ -5,20 +5,31 @@
 //! large tetrahedron (among the well-conditioned choices, those with the fewest possible
 //! images). A depth-first search tries every image of the reference points that keeps all
 //! their pairwise distances (and their distances to `c`) within the tolerance τ and whose
-//! distance signature (sorted nearest distances) matches the reference's within τ. Each complete assignment fixes an orthogonal map `Q` about `c`
-//! (in 3D the orthogonal polar factor, proper or improper; in 2D both handednesses are tried);
-//! every point is then sent to the nearest *admissible* point of its image (one whose
-//! distances to the centroid and to the reference images match within τ; they lie in a
-//! band of the first reference image's sorted distance row, found by binary search, so no
-//! spatial query is needed), the result must be a bijection (a small augmenting-path
-//! matching over the same admissible images within the match radius repairs near ties), `Q`
-//! is refitted by least squares on all points and the match redone until it is stable. The permutation is kept if every
-//! pairwise distance is preserved within τ.
+//! distance signature (sorted nearest distances) matches the reference's within τ. Each
+//! complete assignment fixes an orthogonal map `Q` about `c` (in 3D the orthogonal polar
+//! factor, proper or improper; in 2D both handednesses are tried); every point is then sent
+//! to the nearest *admissible* point of its image (one whose distances to the centroid and
+//! to the reference images match within τ) within the match radius, read from a uniform
+//! grid ([`super::grid`], cells of 1.5 τ; first within τ/2, where a true symmetry's image
+//! almost always has its match, then within the whole radius); the result must be a
+//! bijection (Kuhn's augmenting paths over the same admissible images within the match
+//! radius repair near ties, building a point's candidate list only when a path needs it),
+//! `Q` is refitted by least squares on all points and the match redone until it is stable
+//! (a point keeps its previous match without a query when its image moved less than the
+//! gap to the next admissible point). The permutation is kept if its residuals stay within
+//! the match radius and every pairwise distance is preserved within τ (the maximum is
+//! exact; the residuals bound each pair's change, so only the rows of the points with large
+//! residuals are scanned).
+//!
+//! Every shortcut here returns exactly what the plain procedure returns (the nearest
+//! admissible point, the matching, the maximum deviation); only the work counted in
+//! `nodes` differs.
 //!
 //! One search at the top of a tolerance range finds every permutation any smaller tolerance
 //! would find, with its *pair deviation* `max |d(pᵢ,pⱼ) − d(p_π(i),p_π(j))|`; the automatic
 //! tolerance ([`super::tolerance`]) reads the whole count-versus-tolerance curve from it.
 
+use super::grid::Grid;
 use super::group::FxHasher;
 use super::linalg::{best_orthogonal, best_orthogonal_2d, outer};
 use crate::clock::Deadline;
@@ -30,9 +41,13 @@ use std::hash::BuildHasherDefault;
 /// from three or four reference points can be off by a few τ at the far side of the set.
 pub const MATCH_RADIUS_TAUS: f64 = 3.0;
 
-/// Points an extension matches before it sorts the reference images' distance rows (until
-/// then each band is a scan of the unsorted row).
-const ROWS_AFTER: usize = 8;
+/// The extension looks for a point's image first within this many tolerances
+/// ([`Searcher::nearest`]); the fitted map of a true symmetry is usually much closer.
+pub const FIRST_RADIUS_TAUS: f64 = 0.5;
+
+/// Cell size of the extension's grid in tolerances: half the match radius, so the first
+/// query visits a few cells and the whole-radius query at most five per axis.
+pub const GRID_CELL_TAUS: f64 = 1.5;
 
 /// Refit-and-rematch rounds after the frame fit; the match is stable after one or two.
 const REFIT_ROUNDS: usize = 3;
@@ -65,6 +80,9 @@ pub struct Frame {
     /// Each point's [`NEAR_K`] nearest neighbours (row-major, fewer when `m ≤ NEAR_K`):
     /// the pairs a wrong permutation (swapped neighbours) usually breaks first.
     pub near: Vec<u32>,
+    /// Each point's distance signature: its `min(`[`SIGNATURE_LEN`]`, m)` smallest
+    /// distances to the points (itself included), sorted, row-major.
+    pub signature: Vec<f64>,
 }
 
 /// Nearest neighbours per point checked before the full pair-deviation scan.
@@ -83,23 +101,36 @@ impl Frame {
             }
         }
         let radius = pts.iter().map(|p| p.length()).fold(0.0, f64::max);
+        // One selection per row gives both the nearest neighbours and the signature: the
+        // row's `SIGNATURE_LEN + 1` smallest entries by (distance, index) hold the point
+        // itself, its nearest neighbours in order, and the signature's distances.
         let k = NEAR_K.min(m.saturating_sub(1));
+        let sk = SIGNATURE_LEN.min(m);
+        let kk = (SIGNATURE_LEN + 1).min(m);
         let mut near = Vec::with_capacity(m * k);
+        let mut signature = Vec::with_capacity(m * sk);
         let mut nn: Vec<f64> = Vec::with_capacity(m);
-        let mut row: Vec<(f64, u32)> = Vec::with_capacity(m);
+        // Keys `(distance bits, index)`: distances are non-negative, so their bits order
+        // them as numbers, and integer keys select fast.
+        let mut row: Vec<u128> = Vec::with_capacity(m);
+        let dist_of = |e: u128| f64::from_bits((e >> 32) as u64);
         for i in 0..m {
             row.clear();
             row.extend(
-                (0..m)
-                    .filter(|&j| j != i)
-                    .map(|j| (dist[i * m + j], j as u32)),
+                dist[i * m..(i + 1) * m]
+                    .iter()
+                    .zip(0u32..)
+                    .map(|(d, j)| (u128::from(d.to_bits()) << 32) | u128::from(j)),
             );
-            if k > 0 {
-                row.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-                row[..k].sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            if kk < m {
+                row.select_nth_unstable(kk - 1);
             }
-            nn.push(row.first().map_or(f64::INFINITY, |e| e.0));
-            near.extend(row[..k].iter().map(|e| e.1));
+            row[..kk].sort_unstable();
+            signature.extend(row[..sk].iter().map(|&e| dist_of(e)));
+            let mut others = row[..kk].iter().filter(|&&e| e as u32 as usize != i);
+            let first = others.next();
+            nn.push(first.map_or(f64::INFINITY, |&e| dist_of(e)));
+            near.extend(first.into_iter().chain(others).take(k).map(|&e| e as u32));
         }
         nn.sort_by(f64::total_cmp);
         let spacing = nn
@@ -114,6 +145,7 @@ impl Frame {
             radius,
             spacing,
             near,
+            signature,
         }
     }
 
@@ -121,15 +153,23 @@ impl Frame {
     /// `tau` under `perm`: an O(m) test that rejects most wrong permutations before
     /// [`Frame::pair_deviation`] (it implies a pair deviation above `tau`).
     pub fn breaks_near_pairs(&self, perm: &[u32], tau: f64) -> bool {
+        self.near_pair_deviation(perm) > tau
+    }
+
+    /// The largest change of a nearest-neighbour distance under `perm` (a lower bound of
+    /// [`Frame::pair_deviation`], in O(m)).
+    pub fn near_pair_deviation(&self, perm: &[u32]) -> f64 {
         let m = self.pts.len();
         let k = self.near.len().checked_div(m).unwrap_or(0);
-        (0..m).any(|i| {
+        let mut worst: f64 = 0.0;
+        for i in 0..m {
             let pi = perm[i] as usize;
-            self.near[i * k..(i + 1) * k].iter().any(|&j| {
+            for &j in &self.near[i * k..(i + 1) * k] {
                 let pj = perm[j as usize] as usize;
-                (self.dist[i * m + j as usize] - self.dist[pi * m + pj]).abs() > tau
-            })
-        })
+                worst = worst.max((self.dist[i * m + j as usize] - self.dist[pi * m + pj]).abs());
+            }
+        }
+        worst
     }
 
     fn d(&self, i: usize, j: usize) -> f64 {
@@ -155,6 +195,70 @@ impl Frame {
                     let dev = (r[t] - prow[p[t] as usize]).abs();
                     if dev > acc[t] {
                         acc[t] = dev;
+                    }
+                }
+            }
+            for (r, &p) in rr.iter().zip(pr) {
+                worst = worst.max((r - prow[p as usize]).abs());
+            }
+            worst = worst.max(acc[0].max(acc[1]).max(acc[2].max(acc[3])));
+            if worst > stop_above {
+                return worst;
+            }
+        }
+        worst
+    }
+}
+
+impl Frame {
+    /// [`Frame::pair_deviation`] of `perm`, the same value, skipping the pairs that the
+    /// residuals `res[i] = |q xᵢ − x_π(i)|` of an orthogonal map `q` prove cannot raise the
+    /// maximum. `|d(i,j) − d(π i, π j)| ≤ res[i] + res[j]` (triangle inequality, `q`
+    /// preserving distances), so once some deviation `w` is known (first the largest over
+    /// the nearest-neighbour pairs), only the rows of the points with `2 res[i] > w` can
+    /// hold a larger one; they are scanned in decreasing residual order, and the scan stops
+    /// when `2 res[i]` falls below the largest deviation found. `slack` (far above
+    /// round-off, plus what `q`'s departure from orthogonality allows) keeps every skipped
+    /// pair strictly below it.
+    pub fn pair_deviation_bounded(
+        &self,
+        perm: &[u32],
+        res: &[f64],
+        q: DMat3,
+        stop_above: f64,
+    ) -> f64 {
+        let m = self.pts.len();
+        let qtq = q.transpose() * q - DMat3::IDENTITY;
+        let orth = qtq
+            .to_cols_array()
+            .iter()
+            .fold(0.0f64, |a, x| a.max(x.abs()));
+        let slack = 1e-9 * self.radius + 8.0 * orth * self.radius;
+        let mut worst = self.near_pair_deviation(perm);
+        if worst > stop_above {
+            return worst;
+        }
+        let mut rows: Vec<u32> = (0..m as u32)
+            .filter(|&i| 2.0 * res[i as usize] + slack > worst)
+            .collect();
+        rows.sort_unstable_by(|&a, &b| res[b as usize].total_cmp(&res[a as usize]).then(a.cmp(&b)));
+        for &i in &rows {
+            let i = i as usize;
+            // Every pair not yet scanned has both residuals at most res[i].
+            if 2.0 * res[i] + slack <= worst {
+                break;
+            }
+            let pi = perm[i] as usize;
+            let row = &self.dist[i * m..(i + 1) * m];
+            let prow = &self.dist[pi * m..(pi + 1) * m];
+            let mut acc = [0.0f64; 4];
+            let (rc, pc) = (row.chunks_exact(4), perm.chunks_exact(4));
+            let (rr, pr) = (rc.remainder(), pc.remainder());
+            for (r, p) in rc.zip(pc) {
+                for t in 0..4 {
+                    let d = (r[t] - prow[p[t] as usize]).abs();
+                    if d > acc[t] {
+                        acc[t] = d;
                     }
                 }
             }
@@ -196,35 +300,6 @@ pub struct Outcome {
     pub status: SearchStatus,
 }
 
-/// For each point, which reference's distance band (points at its distance from that
-/// reference, within `tau`) is narrowest: the extension reads candidates from that band of
-/// the reference image's row.
-fn narrowest_bands(f: &Frame, refs: &[usize], tau: f64) -> Vec<u8> {
-    let m = f.pts.len();
-    let rows: Vec<Vec<f64>> = refs
-        .iter()
-        .map(|&r| {
-            let mut row: Vec<f64> = (0..m).map(|k| f.d(r, k)).collect();
-            row.sort_unstable_by(f64::total_cmp);
-            row
-        })
-        .collect();
-    (0..m)
-        .map(|i| {
-            let mut best = (usize::MAX, 0u8);
-            for (l, row) in rows.iter().enumerate() {
-                let t = f.d(i, refs[l]);
-                let c =
-                    row.partition_point(|&d| d <= t + tau) - row.partition_point(|&d| d < t - tau);
-                if c < best.0 {
-                    best = (c, l as u8);
-                }
-            }
-            best.1
-        })
-        .collect()
-}
-
 /// Each point's *distance signature*: its [`SIGNATURE_LEN`] smallest distances to the
 /// points, sorted. A permutation with pair deviation at most τ maps every point `i` to a
 /// point whose signature matches `i`'s within τ entry by entry (two multisets paired within
@@ -232,10 +307,10 @@ fn narrowest_bands(f: &Frame, refs: &[usize], tau: f64) -> Vec<u8> {
 /// point can only go to the points [`Signatures::compatible`] with it. On a noisy set with
 /// few symmetries most points have few such partners, although nearly all lie at the same
 /// distance from the centroid.
-struct Signatures {
+struct Signatures<'f> {
     k: usize,
-    /// Row-major, `k` sorted distances per point.
-    sorted: Vec<f64>,
+    /// Row-major, `k` sorted distances per point ([`Frame::signature`]).
+    sorted: &'f [f64],
 }
 
 /// Entries of a signature: the nearest neighbours discriminate most (on the shared sets 32
@@ -251,22 +326,12 @@ const PROBES: [usize; 8] = [1, 2, 3, 4, 8, 16, 24, 31];
 /// First-reference choices whose compatible points are counted exactly.
 const FIRST_REF_FULL: usize = 4;
 
-impl Signatures {
-    fn new(f: &Frame) -> Self {
-        let m = f.pts.len();
-        let k = SIGNATURE_LEN.min(m);
-        let mut sorted = Vec::with_capacity(m * k);
-        let mut row = Vec::with_capacity(m);
-        for i in 0..m {
-            row.clear();
-            row.extend_from_slice(&f.dist[i * m..(i + 1) * m]);
-            if k < m {
-                row.select_nth_unstable_by(k - 1, f64::total_cmp);
-            }
-            row[..k].sort_unstable_by(f64::total_cmp);
-            sorted.extend_from_slice(&row[..k]);
+impl<'f> Signatures<'f> {
+    fn new(f: &'f Frame) -> Self {
+        Self {
+            k: SIGNATURE_LEN.min(f.pts.len()),
+            sorted: &f.signature,
         }
-        Self { k, sorted }
     }
 
     fn row(&self, i: usize) -> &[f64] {
@@ -304,8 +369,8 @@ struct Searcher<'a> {
     bands: Vec<Vec<usize>>,
     /// Per reference level, which points' signatures are compatible with the reference's.
     ref_ok: Vec<Vec<bool>>,
-    /// Rows of the distance matrix sorted by distance, built on first use.
-    rows: Vec<Option<Vec<(f64, u32)>>>,
+    /// The points by cell, for the nearest-admissible-image queries.
+    grid: Grid,
     nodes: u64,
     limits: Limits<'a>,
     status: SearchStatus,
@@ -313,22 +378,25 @@ struct Searcher<'a> {
     found: Vec<Found>,
     /// Distances to the centroid.
     norms: Vec<f64>,
-    /// Per point, the reference whose distance band holds the fewest candidates.
-    band_ref: Vec<u8>,
+    /// The last extension's matches, for [`Searcher::nearest`] to reuse.
+    prev: Matches,
     /// Scratch buffers of [`Searcher::extend`].
     perm_buf: Vec<u32>,
     used_buf: Vec<bool>,
-    /// Per point, its admissible images for the current reference images (built lazily,
-    /// valid when `cand_gen[i] == generation`): they do not depend on the fitted map, so
-    /// the refit rounds and both 2D handednesses share them.
-    cands: Vec<Vec<u32>>,
-    cand_gen: Vec<u32>,
-    generation: u32,
     /// The order in which [`Searcher::extend`] visits the points: a point whose image had
     /// no admissible match moves to the front, so the next wrong frame (which usually fails
     /// on the same few points) is rejected after one or two candidate lists instead of
     /// several. Any order gives the same answer; this one only fails sooner.
     order: Vec<u32>,
+}
+
+/// Per point, its nearest admissible image in the last extension, the image point `y` it
+/// was matched for, and the gap that separates it from the other admissible points
+/// ([`Searcher::nearest`]).
+struct Matches {
+    nn: Vec<u32>,
+    y: Vec<DVec3>,
+    gap: Vec<f64>,
 }
 
 /// Finds every permutation of the frame's points that preserves all pairwise distances
@@ -341,7 +409,6 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         .iter()
         .map(|&r| (0..m).map(|j| sig.compatible(r, j, tau)).collect())
         .collect();
-    let band_ref = narrowest_bands(f, &refs, tau);
     let match_r = MATCH_RADIUS_TAUS * tau;
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
     by_norm.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
@@ -364,19 +431,20 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         refs,
         bands,
         ref_ok,
-        rows: vec![None; m],
+        grid: Grid::new(&f.pts, GRID_CELL_TAUS * tau),
         nodes: (m * m) as u64,
         limits,
         status: SearchStatus::Complete,
         seen: HashSet::default(),
         found: Vec::new(),
         norms: f.pts.iter().map(|p| p.length()).collect(),
-        band_ref,
+        prev: Matches {
+            nn: vec![0; m],
+            y: vec![DVec3::ZERO; m],
+            gap: vec![0.0; m],
+        },
         perm_buf: Vec::new(),
         used_buf: Vec::new(),
-        cands: vec![Vec::new(); m],
-        cand_gen: vec![0; m],
-        generation: 0,
         order,
     };
     let mut images = Vec::with_capacity(4);
@@ -393,14 +461,16 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
 /// Among the points scoring at least [`REF_SCORE_FRACTION`] of the best score, the one with
 /// the fewest candidate images (`count`), ties to the higher score then the lower index.
 /// Returns it with the best score.
-fn pick(scores: &[f64], count: impl Fn(usize) -> usize) -> (usize, f64) {
+/// `count(i, limit)` may stop above `limit` (a choice with more candidates than the best so
+/// far cannot win).
+fn pick(scores: &[f64], count: impl Fn(usize, usize) -> usize) -> (usize, f64) {
     let best = scores.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let mut pick = (usize::MAX, usize::MAX, f64::NEG_INFINITY);
     for (i, &s) in scores.iter().enumerate() {
         if s < REF_SCORE_FRACTION * best {
             continue;
         }
-        let c = count(i);
+        let c = count(i, pick.0);
         if c < pick.0 || (c == pick.0 && s > pick.2) {
             pick = (c, i, s);
         }
@@ -414,39 +484,98 @@ fn pick(scores: &[f64], count: impl Fn(usize) -> usize) -> (usize, f64) {
 /// bounded first on a few signature entries ([`Signatures::probes`]) for every choice, then
 /// taken exactly for the [`FIRST_REF_FULL`] choices with the smallest bounds. Returns it
 /// with the largest distance.
-fn pick_first(norm: &[f64], sig: &Signatures, tau: f64) -> (usize, f64) {
+fn pick_first(norm: &[f64], sig: &Signatures<'_>, tau: f64) -> (usize, f64) {
     let m = norm.len();
     let best = norm.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let probes = sig.probes();
     let near = |a: f64, b: f64| (a - b).abs() <= tau;
-    let mut choices: Vec<(usize, usize)> = (0..m)
-        .filter(|&i| norm[i] >= REF_SCORE_FRACTION * best)
-        .map(|i| {
-            let (ri, bound) = (sig.row(i), &probes);
-            let c = (0..m)
-                .filter(|&j| {
-                    near(norm[j], norm[i]) && {
-                        let rj = sig.row(j);
-                        bound.iter().all(|&t| near(ri[t], rj[t]))
-                    }
-                })
-                .count();
-            (c, i)
-        })
+    // The count's candidates come from a window of the points sorted by the most spread of
+    // the tested values (the norm or a probe entry): the others fail that test.
+    let keys: Vec<Vec<f64>> = std::iter::once(norm.to_vec())
+        .chain(
+            probes
+                .iter()
+                .map(|&t| (0..m).map(|i| sig.row(i)[t]).collect()),
+        )
         .collect();
-    let key = |&(c, i): &(usize, usize)| (c, std::cmp::Reverse(norm[i].to_bits()), i);
-    choices.sort_unstable_by_key(key);
+    let spread = |v: &Vec<f64>| {
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+                (a.min(x), b.max(x))
+            });
+        hi - lo
+    };
+    let key = keys
+        .iter()
+        .max_by(|a, b| spread(a).total_cmp(&spread(b)))
+        .map_or(norm, |v| v.as_slice());
+    let sorted = sorted_by_value(key);
+    let order = |&(c, i): &(usize, usize)| (c, std::cmp::Reverse(norm[i].to_bits()), i);
+    // The FIRST_REF_FULL smallest bounds (in `order`); a bound above the largest of them
+    // need not be counted to the end.
+    let mut choices: Vec<(usize, usize)> = Vec::with_capacity(FIRST_REF_FULL + 1);
+    for i in (0..m).filter(|&i| norm[i] >= REF_SCORE_FRACTION * best) {
+        let limit = if choices.len() == FIRST_REF_FULL {
+            choices[FIRST_REF_FULL - 1].0
+        } else {
+            usize::MAX
+        };
+        let ri = sig.row(i);
+        let c = count_in_window(&sorted, key[i], tau, limit, |j| {
+            near(norm[j], norm[i]) && {
+                let rj = sig.row(j);
+                probes.iter().all(|&t| near(ri[t], rj[t]))
+            }
+        });
+        if c <= limit {
+            let at = choices.partition_point(|e| order(e) < order(&(c, i)));
+            choices.insert(at, (c, i));
+            choices.truncate(FIRST_REF_FULL);
+        }
+    }
     let exact = choices
         .iter()
-        .take(FIRST_REF_FULL)
         .map(|&(_, i)| {
-            let c = (0..m)
-                .filter(|&j| near(norm[j], norm[i]) && sig.compatible(i, j, tau))
-                .count();
+            let c = count_in_window(&sorted, key[i], tau, usize::MAX, |j| {
+                near(norm[j], norm[i]) && sig.compatible(i, j, tau)
+            });
             (c, i)
         })
-        .min_by_key(key);
+        .min_by_key(order);
     (exact.map_or(0, |e| e.1), best)
+}
+
+/// `(value, index)` pairs sorted by value.
+fn sorted_by_value(v: &[f64]) -> Vec<(f64, u32)> {
+    let mut s: Vec<(f64, u32)> = v.iter().copied().zip(0..v.len() as u32).collect();
+    s.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    s
+}
+
+/// How many points `j` pass `test`, where `test` implies `|value(j) − v| ≤ tau`, or some
+/// number above `limit` once more than `limit` pass: only the window of `sorted` (see
+/// [`sorted_by_value`]) around `v` is tested, widened far beyond round-off so that no
+/// point passing `test` lies outside it.
+fn count_in_window(
+    sorted: &[(f64, u32)],
+    v: f64,
+    tau: f64,
+    limit: usize,
+    test: impl Fn(usize) -> bool,
+) -> usize {
+    let pad = tau + 1e-9 * (tau + v.abs());
+    let a = sorted.partition_point(|e| e.0 < v - pad);
+    let mut c = 0;
+    for e in sorted[a..].iter().take_while(|e| e.0 <= v + pad) {
+        if test(e.1 as usize) {
+            c += 1;
+            if c > limit {
+                break;
+            }
+        }
+    }
+    c
 }
 
 /// A reference point must score (distance from the centroid, triangle area, tetrahedron
@@ -459,7 +588,7 @@ pub const REF_SCORE_FRACTION: f64 = 0.5;
 /// distances from the centroid and the earlier references), which keeps the depth-first
 /// search narrow: on a spherical set the farthest point is no better than any other, but a
 /// point whose distance to the first reference is rare has few candidate images.
-fn reference_points(f: &Frame, tau: f64, sig: &Signatures) -> Vec<usize> {
+fn reference_points(f: &Frame, tau: f64, sig: &Signatures<'_>) -> Vec<usize> {
     let m = f.pts.len();
     let norm: Vec<f64> = f.pts.iter().map(|p| p.length()).collect();
     let near = |a: f64, b: f64| (a - b).abs() <= tau;
@@ -467,10 +596,12 @@ fn reference_points(f: &Frame, tau: f64, sig: &Signatures) -> Vec<usize> {
     let mut refs = vec![r1];
     let a = f.pts[r1];
     let areas: Vec<f64> = f.pts.iter().map(|p| a.cross(*p).length()).collect();
-    let (r2, area) = pick(&areas, |i| {
-        (0..m)
-            .filter(|&j| near(norm[j], norm[i]) && near(f.d(j, r1), f.d(i, r1)))
-            .count()
+    // Candidates at a point's distance from `r1` come from a window of `r1`'s sorted row.
+    let row1 = sorted_by_value(&f.dist[r1 * m..(r1 + 1) * m]);
+    let (r2, area) = pick(&areas, |i, limit| {
+        count_in_window(&row1, f.d(i, r1), tau, limit, |j| {
+            near(norm[j], norm[i]) && near(f.d(j, r1), f.d(i, r1))
+        })
     });
     if area <= 1e-9 * n1 * n1 {
         return refs;
@@ -479,14 +610,12 @@ fn reference_points(f: &Frame, tau: f64, sig: &Signatures) -> Vec<usize> {
     if !f.planar {
         let n = a.cross(f.pts[r2]);
         let vols: Vec<f64> = f.pts.iter().map(|p| n.dot(*p).abs()).collect();
-        let (r3, vol) = pick(&vols, |i| {
-            (0..m)
-                .filter(|&j| {
-                    near(norm[j], norm[i])
-                        && near(f.d(j, r1), f.d(i, r1))
-                        && near(f.d(j, r2), f.d(i, r2))
-                })
-                .count()
+        let (r3, vol) = pick(&vols, |i, limit| {
+            count_in_window(&row1, f.d(i, r1), tau, limit, |j| {
+                near(norm[j], norm[i])
+                    && near(f.d(j, r1), f.d(i, r1))
+                    && near(f.d(j, r2), f.d(i, r2))
+            })
         });
         if vol > 1e-9 * n1 * n1 * n1 {
             refs.push(r3);
@@ -551,51 +680,94 @@ impl Searcher<'_> {
         }
     }
 
-    /// The points whose distance to `j` is within τ of `target`, into `out`: from `j`'s
-    /// sorted row by binary search once it is built, else by a scan of its distances (a
-    /// wrong frame is usually rejected after one or two bands, cheaper than sorting).
+    /// The points whose distance to `j` is within τ of `target`, into `out` (a scan of
+    /// `j`'s distances: the depth-first search reads a band only per candidate image of a
+    /// reference point).
     fn band(&mut self, j: usize, target: f64, out: &mut Vec<u32>) {
         let (lo, hi) = (target - self.tau, target + self.tau);
         out.clear();
-        if let Some(row) = self.rows[j].as_deref() {
-            let a = row.partition_point(|e| e.0 < lo);
-            out.extend(row[a..].iter().take_while(|e| e.0 <= hi).map(|e| e.1));
-        } else {
-            let m = self.f.pts.len();
-            self.nodes += (m / 16) as u64;
-            let d = &self.f.dist[j * m..(j + 1) * m];
-            out.extend((0..m as u32).filter(|&k| {
-                let x = d[k as usize];
-                x >= lo && x <= hi
-            }));
-        }
+        let m = self.f.pts.len();
+        self.nodes += (m / 16) as u64;
+        let d = &self.f.dist[j * m..(j + 1) * m];
+        out.extend((0..m as u32).filter(|&k| {
+            let x = d[k as usize];
+            x >= lo && x <= hi
+        }));
     }
 
-    /// Builds the row of `j` (distances to every point, sorted) if needed; `false` when the
-    /// work limit stops it.
-    fn ensure_row(&mut self, j: usize) -> bool {
-        if self.rows[j].is_some() {
-            return true;
+    /// The admissible image of `i` nearest to `y` within the match radius (ties to the
+    /// lower index): looked for first within [`FIRST_RADIUS_TAUS`]` · τ` (where it
+    /// almost always is, and a point found there is nearer than any outside), then within
+    /// the whole radius.
+    ///
+    /// With `reuse`, the previous extension's match of `i` (for the same reference images)
+    /// is kept without a query when `y` moved so little that the match's *gap* (a lower
+    /// bound on every other admissible point's distance from the previous image) still
+    /// separates it: `|x_j − y| < gap − |y − y_prev|` (with a margin far above round-off)
+    /// proves `j` is still the nearest. The refit after a frame fit moves images by about
+    /// the residuals, so the second extension of a true symmetry needs few queries.
+    fn nearest(&mut self, i: usize, y: DVec3, images: &[usize], reuse: bool) -> Option<u32> {
+        let margin = 1e-9 * (self.f.radius + self.match_r);
+        if reuse {
+            let j = self.prev.nn[i];
+            let lb = self.prev.gap[i] - y.distance(self.prev.y[i]) - margin;
+            if self.f.pts[j as usize].distance(y) + margin < lb {
+                self.prev.y[i] = y;
+                self.prev.gap[i] = lb;
+                return Some(j);
+            }
         }
-        let m = self.f.pts.len();
-        if !self.tick(m as u64) {
-            return false;
-        }
-        let mut row: Vec<(f64, u32)> = (0..m).map(|k| (self.f.d(j, k), k as u32)).collect();
-        row.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        self.rows[j] = Some(row);
-        true
+        let (j, gap) = self
+            .nearest_within(i, y, FIRST_RADIUS_TAUS * self.tau, images)
+            .or_else(|| self.nearest_within(i, y, self.match_r, images))?;
+        self.prev.nn[i] = j;
+        self.prev.y[i] = y;
+        self.prev.gap[i] = gap;
+        Some(j)
+    }
+
+    /// The admissible image of `i` nearest to `y` within `r`, with its gap: the distance of
+    /// the second nearest admissible point within `r`, or `r`.
+    fn nearest_within(&self, i: usize, y: DVec3, r: f64, images: &[usize]) -> Option<(u32, f64)> {
+        // Squared distances screen the grid's extra points (with room for the rounding of
+        // the square root, so no point within `r` is screened out).
+        let r2 = r * r * (1.0 + 1e-9);
+        let mut best: Option<(f64, u32)> = None;
+        let mut second = r;
+        self.grid.near(y, r, |j| {
+            let ds = (self.f.pts[j as usize] - y).length_squared();
+            if ds > r2 {
+                return;
+            }
+            let d = ds.sqrt();
+            if d > r {
+                return;
+            }
+            let better = best.is_none_or(|b| (d, j) < b);
+            if (better || d < second) && self.admissible(i, j as usize, images) {
+                if better {
+                    if let Some(b) = best {
+                        second = second.min(b.0);
+                    }
+                    best = Some((d, j));
+                } else {
+                    second = second.min(d);
+                }
+            }
+        });
+        best.map(|b| (b.1, second))
     }
 
     /// Whether `j` can be the image of `i` given the reference images: distances to the
     /// centroid and to every reference point kept within τ.
     fn admissible(&self, i: usize, j: usize, images: &[usize]) -> bool {
+        // Rows of the references and their images (the matrix is symmetric): each image
+        // point's candidates read one contiguous row per reference.
+        let m = self.f.pts.len();
         (self.norms[i] - self.norms[j]).abs() <= self.tau
-            && self
-                .refs
-                .iter()
-                .zip(images)
-                .all(|(&r, &img)| (self.f.d(i, r) - self.f.d(j, img)).abs() <= self.tau)
+            && self.refs.iter().zip(images).all(|(&r, &img)| {
+                (self.f.dist[r * m + i] - self.f.dist[img * m + j]).abs() <= self.tau
+            })
     }
 
     fn complete(&mut self, images: &[usize]) {
@@ -621,12 +793,6 @@ impl Searcher<'_> {
             // fewer than three references nothing sensible can be fitted here.
             Vec::new()
         };
-        // New reference images: every cached candidate list is stale.
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 {
-            self.cand_gen.fill(u32::MAX);
-            self.generation = 1;
-        }
         for q in qs {
             self.try_map(q, images);
         }
@@ -634,8 +800,8 @@ impl Searcher<'_> {
 
     fn try_map(&mut self, mut q: DMat3, images: &[usize]) {
         let mut perm = None;
-        for _ in 0..REFIT_ROUNDS {
-            let Some(p) = self.extend(q, images) else {
+        for round in 0..REFIT_ROUNDS {
+            let Some(p) = self.extend(q, images, round > 0) else {
                 return;
             };
             if perm.as_ref() == Some(&p) {
@@ -654,23 +820,23 @@ impl Searcher<'_> {
         if !self.tick(m * m / 16 + 1) {
             return;
         }
-        if self.f.breaks_near_pairs(&perm, self.tau) {
-            self.seen.insert(perm);
-            return;
-        }
-        let dev = self.f.pair_deviation(&perm, self.tau);
         self.seen.insert(perm.clone());
-        if dev > self.tau {
-            return;
-        }
+        let res: Vec<f64> = perm
+            .iter()
+            .enumerate()
+            .map(|(i, &j)| (q * self.f.pts[i] - self.f.pts[j as usize]).length())
+            .collect();
         let (mut rmax, mut rss) = (0.0f64, 0.0);
-        for (i, &j) in perm.iter().enumerate() {
-            let r = (q * self.f.pts[i] - self.f.pts[j as usize]).length();
+        for &r in &res {
             rmax = rmax.max(r);
             rss += r * r;
         }
         if rmax > self.match_r {
             return; // not close to any orthogonal map
+        }
+        let dev = self.f.pair_deviation_bounded(&perm, &res, q, self.tau);
+        if dev > self.tau {
+            return;
         }
         self.found.push(Found {
             perm,
@@ -706,59 +872,37 @@ impl Searcher<'_> {
         }
     }
 
-    /// Nearest admissible images, repaired into a bijection if needed. The admissible images
-    /// of point `i` keep its distance to the first reference point within τ, so they lie in
-    /// a band of the first reference image's sorted row: a binary search finds them, and no
-    /// spatial query is needed.
-    fn extend(&mut self, q: DMat3, images: &[usize]) -> Option<Vec<u32>> {
+    /// Nearest admissible images ([`Searcher::nearest`]), repaired into a bijection if
+    /// needed.
+    /// `reuse`: the previous extension (same reference images) matched every point.
+    fn extend(&mut self, q: DMat3, images: &[usize], reuse: bool) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
         let mut perm = std::mem::take(&mut self.perm_buf);
         perm.clear();
+        perm.resize(m, u32::MAX);
         let mut used = std::mem::take(&mut self.used_buf);
         used.clear();
         used.resize(m, false);
-        perm.resize(m, u32::MAX);
         let mut clash = false;
         let mut ok = true;
         let mut done = 0u64;
-        {
-            for o in 0..m {
-                let i = self.order[o] as usize;
-                if o == ROWS_AFTER {
-                    // The frame got this far: sort the images' rows for the other bands.
-                    for &j in images {
-                        if !self.ensure_row(j) {
-                            self.perm_buf = perm;
-                            self.used_buf = used;
-                            return None;
-                        }
-                    }
-                }
-                if self.cand_gen[i] != self.generation {
-                    self.fill_candidates(i, images);
-                }
-                let y = q * self.f.pts[i];
-                let mut best: Option<(f64, u32)> = None;
-                for &j in &self.cands[i] {
-                    let d = self.f.pts[j as usize].distance(y);
-                    if d <= self.match_r && best.is_none_or(|b| (d, j) < b) {
-                        best = Some((d, j));
-                    }
-                }
-                let Some((_, j)) = best else {
-                    self.order[..=o].rotate_right(1);
-                    ok = false;
-                    break;
-                };
-                perm[i] = j;
-                done += 1;
-                if std::mem::replace(&mut used[j as usize], true) {
-                    clash = true;
-                }
+        for o in 0..m {
+            let i = self.order[o] as usize;
+            let Some(j) = self.nearest(i, q * self.f.pts[i], images, reuse) else {
+                self.order[..=o].rotate_right(1);
+                ok = false;
+                break;
+            };
+            perm[i] = j;
+            done += 1;
+            if std::mem::replace(&mut used[j as usize], true) {
+                clash = true;
             }
         }
         let work = done + 1;
         self.used_buf = used;
+        // A failed extension leaves the previous matches partly overwritten, and
+        // `try_map` stops: nothing reuses them.
         if !ok || !self.tick(work) {
             self.perm_buf = perm;
             return None;
@@ -766,52 +910,53 @@ impl Searcher<'_> {
         if !clash {
             return Some(perm);
         }
+        let repaired = self.matching(q, images, &perm);
         self.perm_buf = perm;
-        self.matching(q)
+        repaired
     }
 
-    /// The admissible images of point `i` (in the narrowest reference band's row order).
-    fn fill_candidates(&mut self, i: usize, images: &[usize]) {
-        let l = self.band_ref[i] as usize;
-        let mut out = std::mem::take(&mut self.cands[i]);
-        self.band(images[l], self.f.d(i, self.refs[l]), &mut out);
-        out.retain(|&j| self.admissible(i, j as usize, images));
-        self.cands[i] = out;
-        self.cand_gen[i] = self.generation;
-    }
-
-    /// Kuhn's augmenting paths over the admissible candidates within the match radius,
-    /// nearest first (ties to the lower index). Called after [`Searcher::extend`] filled
-    /// every point's admissible images for these reference images, so the candidates are
-    /// read from those lists: no spatial query is needed.
-    fn matching(&mut self, q: DMat3) -> Option<Vec<u32>> {
-        let m = self.f.pts.len();
-        let mut cand: Vec<Vec<u32>> = Vec::with_capacity(m);
+    /// The admissible images of `i` within the match radius of `y`, nearest first (ties
+    /// to the lower index).
+    fn candidates(&self, i: usize, y: DVec3, images: &[usize]) -> Vec<u32> {
         let mut near: Vec<(f64, u32)> = Vec::new();
-        for i in 0..m {
-            let y = q * self.f.pts[i];
-            near.clear();
-            near.extend(self.cands[i].iter().filter_map(|&j| {
-                let d = self.f.pts[j as usize].distance(y);
-                (d <= self.match_r).then_some((d, j))
-            }));
-            if near.is_empty() {
-                return None;
+        self.grid.near(y, self.match_r, |j| {
+            let d = self.f.pts[j as usize].distance(y);
+            if d <= self.match_r && self.admissible(i, j as usize, images) {
+                near.push((d, j));
             }
-            near.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-            cand.push(near.iter().map(|e| e.1).collect());
-        }
-        let work: u64 = cand.iter().map(|c| c.len() as u64).sum();
-        if !self.tick(work) {
-            return None;
-        }
+        });
+        near.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        near.into_iter().map(|e| e.1).collect()
+    }
+
+    /// Kuhn's augmenting paths (points in index order) over the admissible candidates
+    /// within the match radius, nearest first. `nearest` is the extension's map, every
+    /// point's first candidate: a point's whole list is built only when a path needs more
+    /// than its first candidate, so a map with a few clashes costs a few lists (the result
+    /// is the one with every list built up front).
+    fn matching(&mut self, q: DMat3, images: &[usize], nearest: &[u32]) -> Option<Vec<u32>> {
+        let m = self.f.pts.len();
+        let mut c = Candidates {
+            s: self,
+            q,
+            images,
+            nearest,
+            full: vec![None; m],
+            work: 0,
+        };
         let mut owner = vec![u32::MAX; m];
         let mut visited = vec![false; m];
+        let mut ok = true;
         for i in 0..m {
             visited.fill(false);
-            if !augment(i, &cand, &mut owner, &mut visited) {
-                return None;
+            if !augment(i, &mut c, &mut owner, &mut visited) {
+                ok = false;
+                break;
             }
+        }
+        let work = c.work + m as u64;
+        if !self.tick(work) || !ok {
+            return None;
         }
         let mut perm = vec![0u32; m];
         for (j, &i) in owner.iter().enumerate() {
@@ -821,14 +966,41 @@ impl Searcher<'_> {
     }
 }
 
-fn augment(i: usize, cand: &[Vec<u32>], owner: &mut [u32], visited: &mut [bool]) -> bool {
-    for &j in &cand[i] {
+/// The candidate lists of [`Searcher::matching`], built on demand.
+struct Candidates<'s, 'a> {
+    s: &'s Searcher<'a>,
+    q: DMat3,
+    images: &'s [usize],
+    nearest: &'s [u32],
+    full: Vec<Option<Vec<u32>>>,
+    work: u64,
+}
+
+impl Candidates<'_, '_> {
+    /// The `t`-th candidate of point `i`.
+    fn get(&mut self, i: usize, t: usize) -> Option<u32> {
+        if t == 0 {
+            return Some(self.nearest[i]);
+        }
+        if self.full[i].is_none() {
+            let list = self.s.candidates(i, self.q * self.s.f.pts[i], self.images);
+            self.work += list.len() as u64;
+            self.full[i] = Some(list);
+        }
+        self.full[i].as_ref()?.get(t).copied()
+    }
+}
+
+fn augment(i: usize, c: &mut Candidates<'_, '_>, owner: &mut [u32], visited: &mut [bool]) -> bool {
+    let mut t = 0;
+    while let Some(j) = c.get(i, t) {
+        t += 1;
         let j = j as usize;
         if visited[j] {
             continue;
         }
         visited[j] = true;
-        if owner[j] == u32::MAX || augment(owner[j] as usize, cand, owner, visited) {
+        if owner[j] == u32::MAX || augment(owner[j] as usize, c, owner, visited) {
             owner[j] = i as u32;
             return true;
         }
