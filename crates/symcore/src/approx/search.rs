@@ -42,7 +42,7 @@ use std::hash::BuildHasherDefault;
 pub const MATCH_RADIUS_TAUS: f64 = 3.0;
 
 /// The extension looks for a point's image first within this many tolerances
-/// ([`Searcher::nearest`]); the fitted map of a true symmetry is usually much closer.
+/// (the nearest-point query); the fitted map of a true symmetry is usually much closer.
 pub const FIRST_RADIUS_TAUS: f64 = 0.5;
 
 /// Cell size of the extension's grid in tolerances: half the match radius, so the first
