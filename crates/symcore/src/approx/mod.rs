@@ -552,6 +552,8 @@ fn map_in_order<T: Send, U: Send>(
     parallel: bool,
     f: impl Fn(usize, T) -> U + Sync,
 ) -> Vec<U> {
+    #[cfg(not(feature = "parallel"))]
+    let _ = parallel;
     #[cfg(feature = "parallel")]
     if parallel && items.len() > 1 {
         use rayon::prelude::*;
@@ -574,6 +576,8 @@ fn join<A: Send, B: Send>(
     a: impl FnOnce() -> A + Send,
     b: impl FnOnce() -> B + Send,
 ) -> (A, B) {
+    #[cfg(not(feature = "parallel"))]
+    let _ = parallel;
     #[cfg(feature = "parallel")]
     if parallel {
         return rayon::join(a, b);
