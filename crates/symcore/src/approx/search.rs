@@ -184,30 +184,34 @@ impl Frame {
             let pi = perm[i] as usize;
             let row = &self.dist[i * m + i + 1..(i + 1) * m];
             let prow = &self.dist[pi * m..(pi + 1) * m];
-            let pj = &perm[i + 1..];
-            // Four independent running maxima: the max is exact in any order, and one
-            // chain of dependent maxima would be the bottleneck of this O(m²) loop.
-            let mut acc = [0.0f64; 4];
-            let (rc, pc) = (row.chunks_exact(4), pj.chunks_exact(4));
-            let (rr, pr) = (rc.remainder(), pc.remainder());
-            for (r, p) in rc.zip(pc) {
-                for t in 0..4 {
-                    let dev = (r[t] - prow[p[t] as usize]).abs();
-                    if dev > acc[t] {
-                        acc[t] = dev;
-                    }
-                }
-            }
-            for (r, &p) in rr.iter().zip(pr) {
-                worst = worst.max((r - prow[p as usize]).abs());
-            }
-            worst = worst.max(acc[0].max(acc[1]).max(acc[2].max(acc[3])));
+            worst = worst.max(row_deviation(row, prow, &perm[i + 1..]));
             if worst > stop_above {
                 return worst;
             }
         }
         worst
     }
+}
+
+/// `max_j |row[j] − prow[perm[j]]|` (0 for an empty row): one row of a permutation's pair
+/// deviation. Four independent running maxima: the max is exact in any order, and one chain
+/// of dependent maxima would be the bottleneck of this O(m) inner loop.
+fn row_deviation(row: &[f64], prow: &[f64], perm: &[u32]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (rc, pc) = (row.chunks_exact(4), perm.chunks_exact(4));
+    let (rr, pr) = (rc.remainder(), pc.remainder());
+    for (r, p) in rc.zip(pc) {
+        for t in 0..4 {
+            let dev = (r[t] - prow[p[t] as usize]).abs();
+            if dev > acc[t] {
+                acc[t] = dev;
+            }
+        }
+    }
+    for (r, &p) in rr.iter().zip(pr) {
+        acc[0] = acc[0].max((r - prow[p as usize]).abs());
+    }
+    acc[0].max(acc[1]).max(acc[2].max(acc[3]))
 }
 
 impl Frame {
@@ -251,21 +255,7 @@ impl Frame {
             let pi = perm[i] as usize;
             let row = &self.dist[i * m..(i + 1) * m];
             let prow = &self.dist[pi * m..(pi + 1) * m];
-            let mut acc = [0.0f64; 4];
-            let (rc, pc) = (row.chunks_exact(4), perm.chunks_exact(4));
-            let (rr, pr) = (rc.remainder(), pc.remainder());
-            for (r, p) in rc.zip(pc) {
-                for t in 0..4 {
-                    let d = (r[t] - prow[p[t] as usize]).abs();
-                    if d > acc[t] {
-                        acc[t] = d;
-                    }
-                }
-            }
-            for (r, &p) in rr.iter().zip(pr) {
-                worst = worst.max((r - prow[p as usize]).abs());
-            }
-            worst = worst.max(acc[0].max(acc[1]).max(acc[2].max(acc[3])));
+            worst = worst.max(row_deviation(row, prow, perm));
             if worst > stop_above {
                 return worst;
             }
