@@ -129,7 +129,6 @@ fn all_angles_flag_proves_every_angle_with_the_same_answer() {
         let text = sym(&args).unwrap_or_else(|e| panic!("{e}"));
         serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}"))
     };
-    let (pruned, all) = (report(&[]), report(&["--all-angles"]));
     let statuses = |v: &serde_json::Value| -> Vec<String> {
         v["per_angle"]
             .as_array()
@@ -138,21 +137,18 @@ fn all_angles_flag_proves_every_angle_with_the_same_answer() {
             .map(|a| a["status"].as_str().unwrap().to_string())
             .collect()
     };
-    assert_eq!(pruned["parameters"]["all_angles"], false);
-    assert_eq!(all["parameters"]["all_angles"], true);
-    assert!(statuses(&pruned).iter().any(|s| s == "pruned"));
-    assert!(statuses(&all).iter().all(|s| s == "optimal"));
-    for k in ["status", "axis", "pairs", "objective", "deformation"] {
-        assert_eq!(pruned[k], all[k], "{k}");
-    }
-    assert!(pruned["nodes"].as_u64().unwrap() < all["nodes"].as_u64().unwrap());
-    // --paper prunes the same way unless --all-angles asks for its per-angle table.
-    let (paper, paper_all) = (report(&["--paper"]), report(&["--paper", "--all-angles"]));
-    assert_eq!(paper["parameters"]["all_angles"], false);
-    assert_eq!(paper_all["parameters"]["all_angles"], true);
-    assert!(statuses(&paper).iter().any(|s| s == "pruned"));
-    assert!(statuses(&paper_all).iter().all(|s| s == "optimal"));
-    for k in ["status", "axis", "pairs", "objective", "deformation"] {
-        assert_eq!(paper[k], paper_all[k], "paper {k}");
+    // The default mode, and --paper, which prunes the same way unless --all-angles asks
+    // for its per-angle table.
+    for base in [&[][..], &["--paper"][..]] {
+        let pruned = report(base);
+        let all = report(&[base, &["--all-angles"][..]].concat());
+        assert_eq!(pruned["parameters"]["all_angles"], false, "{base:?}");
+        assert_eq!(all["parameters"]["all_angles"], true, "{base:?}");
+        assert!(statuses(&pruned).iter().any(|s| s == "pruned"), "{base:?}");
+        assert!(statuses(&all).iter().all(|s| s == "optimal"), "{base:?}");
+        for k in ["status", "axis", "pairs", "objective", "deformation"] {
+            assert_eq!(pruned[k], all[k], "{base:?} {k}");
+        }
+        assert!(pruned["nodes"].as_u64().unwrap() < all["nodes"].as_u64().unwrap());
     }
 }
