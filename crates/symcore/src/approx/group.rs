@@ -74,163 +74,101 @@ impl Hasher for FxHasher {
 /// `table[a * k + b]` = index of `perms[a] ∘ perms[b]` (apply b, then a), or `None` if some
 /// product is not in the set (the set is not a group).
 ///
-/// Closure is checked first ([`is_group`]); then each product is identified by its images
-/// of at most [`KEY_POINTS`] points that tell the permutations apart (chosen greedily), so
-/// the table costs `O(k²)` lookups rather than `O(k² m)`. Sets no four points tell apart
-/// compose in full.
+/// The closure check ([`is_group`]) grows the group from the identity by generators and
+/// records how it reached every element, `h = g ∘ x` for a generator `g` and an element `x`
+/// reached before `h`, and every generator's products `g ∘ c`. Row `h` of the table is
+/// then row `x` read through `g`'s products (`h ∘ b = g ∘ (x ∘ b)`): `O(k g m)` work for the
+/// closure and one indexed read per table entry, instead of a lookup per entry.
 pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
-    if !is_group(perms) {
-        return None;
-    }
+    let c = Closure::of(perms)?;
     let k = perms.len();
-    if let Some(pts) = distinguishing_points(perms) {
-        // `images[b]`: where `perms[b]` sends the key points; the product `a ∘ b` sends
-        // them to `perms[a]` of those.
-        let images: Vec<Vec<u32>> = perms
-            .iter()
-            .map(|p| pts.iter().map(|&x| p[x]).collect())
-            .collect();
-        let key = |img: &[u32], p: &[u32]| -> u128 {
-            img.iter().enumerate().fold(0u128, |acc, (s, &x)| {
-                acc | (u128::from(p[x as usize]) << (32 * s))
-            })
-        };
-        let id: Vec<u32> = (0..perms.first().map_or(0, |p| p.len()) as u32).collect();
-        let index: HashMap<u128, usize, BuildHasherDefault<FxHasher>> = images
-            .iter()
-            .enumerate()
-            .map(|(i, img)| (key(img, &id), i))
-            .collect();
-        let row = |a: usize, out: &mut [usize]| -> Option<()> {
-            for (slot, img) in out.iter_mut().zip(&images) {
-                *slot = *index.get(&key(img, perms[a]))?;
-            }
-            Some(())
-        };
-        let mut table = vec![0usize; k * k];
-        // Rows are independent: large tables fill in parallel (the same table on any
-        // thread count).
-        #[cfg(feature = "parallel")]
-        if k >= PARALLEL_MIN_ORDER {
-            use rayon::prelude::*;
-            let ok = table
-                .par_chunks_mut(k)
-                .enumerate()
-                .map(|(a, out)| row(a, out).is_some())
-                .reduce(|| true, |x, y| x && y);
-            return ok.then_some(table);
-        }
-        for (a, out) in table.chunks_mut(k).enumerate() {
-            row(a, out)?;
-        }
-        return Some(table);
-    }
-    let index: HashMap<&[u32], usize, BuildHasherDefault<FxHasher>> =
-        perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
-    let m = perms.first().map_or(0, |p| p.len());
     let mut table = vec![0usize; k * k];
-    let mut buf = vec![0u32; m];
-    for (a, pa) in perms.iter().enumerate() {
-        for (b, pb) in perms.iter().enumerate() {
-            for (slot, &x) in buf.iter_mut().zip(pb.iter()) {
-                *slot = pa[x as usize];
-            }
-            table[a * k + b] = *index.get(buf.as_slice())?;
+    for (b, slot) in table[c.identity * k..(c.identity + 1) * k]
+        .iter_mut()
+        .enumerate()
+    {
+        *slot = b;
+    }
+    for &(h, g, x) in &c.reached {
+        let left = &c.left[g];
+        for b in 0..k {
+            table[h * k + b] = left[table[x * k + b]];
         }
     }
     Some(table)
-}
-
-/// Sets of at least this many permutations fill their [`compose_table`] in parallel
-/// (smaller tables cost less than waking the worker threads).
-pub const PARALLEL_MIN_ORDER: usize = 160;
-
-/// At most this many points key a permutation in [`compose_table`].
-pub const KEY_POINTS: usize = 4;
-
-/// Up to [`KEY_POINTS`] points whose images tell every permutation apart, each chosen to
-/// split the most; `None` if they do not suffice.
-fn distinguishing_points(perms: &[&[u32]]) -> Option<Vec<usize>> {
-    let k = perms.len();
-    let m = perms.first().map_or(0, |p| p.len());
-    let mut pts: Vec<usize> = Vec::new();
-    let mut keys = vec![0u128; k];
-    let mut seen: HashMap<u128, (), BuildHasherDefault<FxHasher>> = HashMap::default();
-    for s in 0..KEY_POINTS.min(m) {
-        let mut best = (0usize, 0usize);
-        for x in 0..m {
-            seen.clear();
-            for (key, p) in keys.iter().zip(perms) {
-                seen.insert(key | (u128::from(p[x]) << (32 * s)), ());
-            }
-            if seen.len() > best.0 {
-                best = (seen.len(), x);
-            }
-            if best.0 == k {
-                break;
-            }
-        }
-        pts.push(best.1);
-        for (key, p) in keys.iter_mut().zip(perms) {
-            *key |= u128::from(p[best.1]) << (32 * s);
-        }
-        if best.0 == k {
-            return Some(pts);
-        }
-    }
-    None
 }
 
 /// Whether `perms` (distinct, all of one length) form a group, without the whole table:
 /// the subgroup generated so far is closed under left multiplication by its generators,
 /// and every permutation not yet in it becomes a generator. A product outside the set
 /// answers `false` at once. Work `O(k · g · m)` for `k` permutations of `m` points and
-/// `g ≤ log₂ k` generators, against `O(k² m)` for [`compose_table`].
+/// `g ≤ log₂ k` generators.
 pub fn is_group(perms: &[&[u32]]) -> bool {
-    let k = perms.len();
-    let Some(m) = perms.first().map(|p| p.len()) else {
-        return false;
-    };
-    let index: HashMap<&[u32], usize, BuildHasherDefault<FxHasher>> =
-        perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
-    if index.len() != k || perms.iter().any(|p| p.len() != m) {
-        return false;
-    }
-    let id: Vec<u32> = (0..m as u32).collect();
-    let Some(&e) = index.get(id.as_slice()) else {
-        return false;
-    };
-    let mut in_h = vec![false; k];
-    in_h[e] = true;
-    let mut h = vec![e];
-    let mut gens: Vec<usize> = Vec::new();
-    let mut buf = vec![0u32; m];
-    for s in 0..k {
-        if in_h[s] {
-            continue;
+    Closure::of(perms).is_some()
+}
+
+/// How [`is_group`] generated a group from its permutations.
+struct Closure {
+    /// Index of the identity.
+    identity: usize,
+    /// Every element but the identity as `(h, g, x)`: `perms[h] = perms[gens[g]] ∘
+    /// perms[x]`, in the order reached (so `x` is the identity or reached earlier).
+    reached: Vec<(usize, usize, usize)>,
+    /// Per generator `g`, `left[g][c]` = index of `perms[gens[g]] ∘ perms[c]`.
+    left: Vec<Vec<usize>>,
+}
+
+impl Closure {
+    /// The closure of `perms`, or `None` if they are not a group.
+    fn of(perms: &[&[u32]]) -> Option<Self> {
+        let k = perms.len();
+        let m = perms.first()?.len();
+        let index: HashMap<&[u32], usize, BuildHasherDefault<FxHasher>> =
+            perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
+        if index.len() != k || perms.iter().any(|p| p.len() != m) {
+            return None;
         }
-        gens.push(s);
-        // Close again from the start: the new generator must act on every element.
-        let mut i = 0;
-        while i < h.len() {
-            let x = perms[h[i]];
-            for &g in &gens {
-                let pg = perms[g];
-                for (slot, &xi) in buf.iter_mut().zip(x.iter()) {
-                    *slot = pg[xi as usize];
-                }
-                let Some(&y) = index.get(buf.as_slice()) else {
-                    return false;
-                };
-                if !in_h[y] {
-                    in_h[y] = true;
-                    h.push(y);
-                }
+        let id: Vec<u32> = (0..m as u32).collect();
+        let &e = index.get(id.as_slice())?;
+        let mut in_h = vec![false; k];
+        in_h[e] = true;
+        let mut h = vec![e];
+        let mut gens: Vec<usize> = Vec::new();
+        let mut left: Vec<Vec<usize>> = Vec::new();
+        let mut reached = Vec::with_capacity(k.saturating_sub(1));
+        let mut buf = vec![0u32; m];
+        for s in 0..k {
+            if in_h[s] {
+                continue;
             }
-            i += 1;
+            gens.push(s);
+            left.push(vec![usize::MAX; k]);
+            // Close again from the start: the new generator must act on every element.
+            let mut i = 0;
+            while i < h.len() {
+                let x = h[i];
+                for (gi, &g) in gens.iter().enumerate() {
+                    let pg = perms[g];
+                    for (slot, &xi) in buf.iter_mut().zip(perms[x].iter()) {
+                        *slot = pg[xi as usize];
+                    }
+                    let &y = index.get(buf.as_slice())?;
+                    left[gi][x] = y;
+                    if !in_h[y] {
+                        in_h[y] = true;
+                        h.push(y);
+                        reached.push((y, gi, x));
+                    }
+                }
+                i += 1;
+            }
         }
+        Some(Self {
+            identity: e,
+            reached,
+            left,
+        })
     }
-    true
 }
 
 /// Kinds of 3D operations.
@@ -485,6 +423,34 @@ mod tests {
             assert_eq!(g.len(), order, "{name}");
             assert_eq!(schoenflies(&g), name);
         }
+    }
+
+    #[test]
+    fn compose_table_matches_direct_composition() {
+        // D7 on a heptagon's vertices, listed in a scrambled order: every entry of the
+        // table read through the generators equals the product composed point by point.
+        let n = 7u32;
+        let mut perms: Vec<Vec<u32>> = (0..n)
+            .flat_map(|r| {
+                [
+                    (0..n).map(|i| (i + r) % n).collect::<Vec<u32>>(),
+                    (0..n).map(|i| (n + r - i) % n).collect(),
+                ]
+            })
+            .collect();
+        perms.sort_by_key(|p| std::cmp::Reverse(p.clone()));
+        perms.rotate_left(5);
+        let refs: Vec<&[u32]> = perms.iter().map(|p| p.as_slice()).collect();
+        let k = refs.len();
+        let t = compose_table(&refs).expect("D7 is a group");
+        for a in 0..k {
+            for b in 0..k {
+                let ab: Vec<u32> = refs[b].iter().map(|&x| refs[a][x as usize]).collect();
+                assert_eq!(refs[t[a * k + b]], ab.as_slice(), "{a} ∘ {b}");
+            }
+        }
+        // One permutation short of the group: not closed.
+        assert_eq!(compose_table(&refs[..k - 1]), None);
     }
 
     #[test]

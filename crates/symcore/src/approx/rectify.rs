@@ -18,6 +18,12 @@ pub const PARALLEL_MIN_ORDER: usize = 160;
 /// reasonable start.
 const ROUNDS: usize = 8;
 
+/// The averaging stops once a round moves no map entry by more than this: convergence is
+/// quadratic, so the next round would move them by about its square, i.e. round-off
+/// (further rounds only stir the last bits: on prism60's 240 maps a round moving them by
+/// 5e-7 is followed by 1e-14, then 1e-15 and 7e-16).
+const CONVERGED: f64 = 1e-9;
+
 /// Turns approximate maps into an exact representation of the group given by `table`
 /// (`table[a * k + b]` = index of `a ∘ b`).
 pub fn exact_representation(qs: &[DMat3], table: &[usize]) -> Vec<DMat3> {
@@ -50,7 +56,7 @@ pub fn exact_representation(qs: &[DMat3], table: &[usize]) -> Vec<DMat3> {
                 .fold(c, |a, d| a.max(d.abs()))
         });
         cur = next;
-        if change < 1e-15 {
+        if change < CONVERGED {
             break;
         }
     }
