@@ -109,16 +109,21 @@ pub struct GroupingLimits {
 /// one-class grouping, limited by `limits`. `points` must be finite (checked by the caller).
 pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Grouping> {
     let n = points.len();
-    let mut pairs: Vec<(f64, u32, u32)> = Vec::with_capacity(n * n.saturating_sub(1) / 2);
+    // Each pair as one integer key `(distance bits, i, j)`: distances are non-negative, so
+    // their bits order them as numbers, and integer keys sort several times faster than
+    // a comparison of (distance, i, j). The keys are distinct (each pair once), so the
+    // unstable sort gives the one order.
+    let mut keys: Vec<u128> = Vec::with_capacity(n * n.saturating_sub(1) / 2);
     for i in 0..n {
         for j in i + 1..n {
-            pairs.push((points[i].distance(points[j]), i as u32, j as u32));
+            let d = points[i].distance(points[j]);
+            keys.push((u128::from(d.to_bits()) << 64) | ((i as u128) << 32) | j as u128);
         }
     }
-    // The keys are distinct (each pair once), so the unstable sort gives the same order.
-    pairs.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    keys.sort_unstable();
+    let dist = |k: u128| f64::from_bits((k >> 64) as u64);
     let mut out = Vec::new();
-    let first = pairs.first().map_or(f64::INFINITY, |p| p.0);
+    let first = keys.first().map_or(f64::INFINITY, |&k| dist(k));
     let emit_ok = |classes: usize, lo: f64, out: &Vec<Grouping>| {
         classes >= limits.min_points.max(2)
             && lo < limits.max_tolerance
@@ -135,14 +140,14 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
     let mut dsu = Dsu::new(n);
     let mut classes = n;
     let mut k = 0;
-    while k < pairs.len() {
-        let d0 = pairs[k].0;
+    while k < keys.len() {
+        let d0 = dist(keys[k]);
         if d0 >= limits.max_tolerance || out.len() >= limits.max_groupings {
             break;
         }
         let mut end = k;
-        while end < pairs.len() && pairs[end].0 - d0 <= TIE_REL * pairs[end].0 {
-            let (_, a, b) = pairs[end];
+        while end < keys.len() && dist(keys[end]) - d0 <= TIE_REL * dist(keys[end]) {
+            let (a, b) = ((keys[end] >> 32) as u32, keys[end] as u32);
             if dsu.find(a as usize) != dsu.find(b as usize) {
                 classes -= 1;
             }
@@ -150,7 +155,7 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
             end += 1;
         }
         k = end;
-        let Some(next) = pairs.get(k).map(|p| p.0) else {
+        let Some(next) = keys.get(k).map(|&p| dist(p)) else {
             break; // the last level is the trivial one-class grouping
         };
         if dsu.incomplete == 0 && emit_ok(classes, d0, &out) {

@@ -16,7 +16,12 @@
 //! radius repair near ties, building a point's candidate list only when a path needs it),
 //! `Q` is refitted by least squares on all points and the match redone until it is stable
 //! (a point keeps its previous match without a query when its image moved less than the
-//! gap to the next admissible point). The permutation is kept if its residuals stay within
+//! gap to the next admissible point). A frame's first extension starts from a guess, the
+//! product of two permutations found before that sends the reference points to the frame's
+//! images, and keeps a guessed match without a query when the image lies within half of
+//! that point's nearest-neighbour distance (so it is the nearest point of all): a group's
+//! elements after the first few are all such products, and the search visits the first
+//! reference point's own branch (the identity and its stabiliser) first. The permutation is kept if its residuals stay within
 //! the match radius and every pairwise distance is preserved within τ (the maximum is
 //! exact; the residuals bound each pair's change, so only the rows of the points with large
 //! residuals are scanned).
@@ -34,7 +39,7 @@ use super::group::FxHasher;
 use super::linalg::{best_orthogonal, best_orthogonal_2d, outer};
 use crate::clock::Deadline;
 use glam::{DMat3, DVec3};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::hash::BuildHasherDefault;
 
 /// The image of a point must lie within this many tolerances of its match: the frame fit
@@ -88,49 +93,61 @@ pub struct Frame {
 /// Nearest neighbours per point checked before the full pair-deviation scan.
 pub const NEAR_K: usize = 4;
 
+/// The [`NEAR_K`] smallest `(distance bits, index)` of `row` without entry `skip`, in
+/// order (slots past the row's length hold `u64::MAX`).
+fn nearest_others(row: &[f64], skip: usize) -> [(u64, u32); NEAR_K] {
+    let mut best = [(u64::MAX, u32::MAX); NEAR_K];
+    for (j, d) in row.iter().enumerate() {
+        let key = (d.to_bits(), j as u32);
+        if j == skip || key >= best[NEAR_K - 1] {
+            continue;
+        }
+        let mut t = NEAR_K - 1;
+        while t > 0 && key < best[t - 1] {
+            best[t] = best[t - 1];
+            t -= 1;
+        }
+        best[t] = key;
+    }
+    best
+}
+
 impl Frame {
     /// Builds the frame from centred points.
     pub fn new(pts: Vec<DVec3>, planar: bool) -> Self {
         let m = pts.len();
-        let mut dist = vec![0.0; m * m];
-        for i in 0..m {
-            for j in i + 1..m {
-                let d = pts[i].distance(pts[j]);
-                dist[i * m + j] = d;
-                dist[j * m + i] = d;
-            }
+        // Whole rows in order (the same values as a mirrored half: `|a − b|` and `|b − a|`
+        // round alike), which is faster than writing the lower half column by column.
+        let mut dist = Vec::with_capacity(m * m);
+        for &p in &pts {
+            dist.extend(pts.iter().map(|&q| p.distance(q)));
         }
         let radius = pts.iter().map(|p| p.length()).fold(0.0, f64::max);
-        // One selection per row gives both the nearest neighbours and the signature: the
-        // row's `SIGNATURE_LEN + 1` smallest entries by (distance, index) hold the point
-        // itself, its nearest neighbours in order, and the signature's distances.
+        // Per row, the signature is a selection of its smallest values (distances are
+        // non-negative, so their bits order them as numbers, and integer keys select fast)
+        // and the nearest neighbours one pass keeping the best few by (distance, index).
         let k = NEAR_K.min(m.saturating_sub(1));
         let sk = SIGNATURE_LEN.min(m);
-        let kk = (SIGNATURE_LEN + 1).min(m);
         let mut near = Vec::with_capacity(m * k);
         let mut signature = Vec::with_capacity(m * sk);
         let mut nn: Vec<f64> = Vec::with_capacity(m);
-        // Keys `(distance bits, index)`: distances are non-negative, so their bits order
-        // them as numbers, and integer keys select fast.
-        let mut row: Vec<u128> = Vec::with_capacity(m);
-        let dist_of = |e: u128| f64::from_bits((e >> 32) as u64);
+        let mut bits: Vec<u64> = Vec::with_capacity(m);
         for i in 0..m {
-            row.clear();
-            row.extend(
-                dist[i * m..(i + 1) * m]
-                    .iter()
-                    .zip(0u32..)
-                    .map(|(d, j)| (u128::from(d.to_bits()) << 32) | u128::from(j)),
-            );
-            if kk < m {
-                row.select_nth_unstable(kk - 1);
+            let row = &dist[i * m..(i + 1) * m];
+            bits.clear();
+            bits.extend(row.iter().map(|d| d.to_bits()));
+            if sk < m {
+                bits.select_nth_unstable(sk - 1);
             }
-            row[..kk].sort_unstable();
-            signature.extend(row[..sk].iter().map(|&e| dist_of(e)));
-            let mut others = row[..kk].iter().filter(|&&e| e as u32 as usize != i);
-            let first = others.next();
-            nn.push(first.map_or(f64::INFINITY, |&e| dist_of(e)));
-            near.extend(first.into_iter().chain(others).take(k).map(|&e| e as u32));
+            bits[..sk].sort_unstable();
+            signature.extend(bits[..sk].iter().map(|&b| f64::from_bits(b)));
+            let best = nearest_others(row, i);
+            nn.push(
+                best.first()
+                    .filter(|_| k > 0)
+                    .map_or(f64::INFINITY, |e| f64::from_bits(e.0)),
+            );
+            near.extend(best[..k].iter().map(|e| e.1));
         }
         nn.sort_by(f64::total_cmp);
         let spacing = nn
@@ -378,6 +395,29 @@ struct Searcher<'a> {
     /// on the same few points) is rejected after one or two candidate lists instead of
     /// several. Any order gives the same answer; this one only fails sooner.
     order: Vec<u32>,
+    /// Guesses for the extension, from the permutations found so far ([`Known`]).
+    known: Known,
+    /// Scratch buffer of [`Searcher::guess`].
+    guess_buf: Vec<u32>,
+    /// Each point's distance to its nearest neighbour: an image nearer to a point than
+    /// half of it has that point as its nearest point of all.
+    isolation: Vec<f64>,
+}
+
+/// The permutations found so far, indexed by their images of the reference points, so that
+/// a new frame's permutation can be guessed as a product of two of them
+/// ([`Searcher::guess`]): a group's elements are products of the elements found before
+/// them, and a guess costs a few array reads per point where a nearest-point query costs a
+/// grid scan. Guesses are checked point by point ([`Searcher::nearest`]); a wrong one only
+/// costs the check.
+#[derive(Default)]
+struct Known {
+    /// Per found permutation, its inverse.
+    inverse: Vec<Vec<u32>>,
+    /// Found permutation by its images of the reference points (unused slots `u32::MAX`).
+    by_refs: HashMap<[u32; 3], usize, BuildHasherDefault<FxHasher>>,
+    /// Whether some found permutation sends the first reference point to this point.
+    first_image: Vec<bool>,
 }
 
 /// Per point, its nearest admissible image in the last extension, the image point `y` it
@@ -436,6 +476,12 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         perm_buf: Vec::new(),
         used_buf: Vec::new(),
         order,
+        known: Known {
+            first_image: vec![false; m],
+            ..Known::default()
+        },
+        guess_buf: Vec::new(),
+        isolation: isolation(f),
     };
     let mut images = Vec::with_capacity(4);
     s.dfs(&mut images);
@@ -446,6 +492,29 @@ pub fn search(f: &Frame, tau: f64, limits: Limits<'_>) -> Outcome {
         nodes: s.nodes,
         status: s.status,
     }
+}
+
+/// [`Known::by_refs`]'s key: the images of the (at most three) reference points.
+fn refs_key(images: impl Iterator<Item = u32>) -> [u32; 3] {
+    let mut key = [u32::MAX; 3];
+    for (slot, j) in key.iter_mut().zip(images) {
+        *slot = j;
+    }
+    key
+}
+
+/// Each point's distance to its nearest other point (infinite for a single point).
+fn isolation(f: &Frame) -> Vec<f64> {
+    let m = f.pts.len();
+    let k = f.near.len().checked_div(m).unwrap_or(0);
+    (0..m)
+        .map(|i| {
+            f.near
+                .get(i * k)
+                .filter(|_| k > 0)
+                .map_or(f64::INFINITY, |&j| f.d(i, j as usize))
+        })
+        .collect()
 }
 
 /// Among the points scoring at least [`REF_SCORE_FRACTION`] of the best score, the one with
@@ -501,6 +570,11 @@ fn pick_first(norm: &[f64], sig: &Signatures<'_>, tau: f64) -> (usize, f64) {
         .max_by(|a, b| spread(a).total_cmp(&spread(b)))
         .map_or(norm, |v| v.as_slice());
     let sorted = sorted_by_value(key);
+    // The tested values of each point in one row: its norm and its probe entries.
+    let width = keys.len();
+    let tested: Vec<f64> = (0..m)
+        .flat_map(|i| keys.iter().map(move |v| v[i]))
+        .collect();
     let order = |&(c, i): &(usize, usize)| (c, std::cmp::Reverse(norm[i].to_bits()), i);
     // The FIRST_REF_FULL smallest bounds (in `order`); a bound above the largest of them
     // need not be counted to the end.
@@ -511,12 +585,14 @@ fn pick_first(norm: &[f64], sig: &Signatures<'_>, tau: f64) -> (usize, f64) {
         } else {
             usize::MAX
         };
-        let ri = sig.row(i);
+        let ti = &tested[i * width..(i + 1) * width];
         let c = count_in_window(&sorted, key[i], tau, limit, |j| {
-            near(norm[j], norm[i]) && {
-                let rj = sig.row(j);
-                probes.iter().all(|&t| near(ri[t], rj[t]))
-            }
+            let tj = &tested[j * width..(j + 1) * width];
+            // All values compared at once: no branch per value in this O(m²) loop.
+            ti.iter()
+                .zip(tj)
+                .fold(0.0f64, |w, (a, b)| w.max((a - b).abs()))
+                <= tau
         });
         if c <= limit {
             let at = choices.partition_point(|e| order(e) < order(&(c, i)));
@@ -639,8 +715,13 @@ impl Searcher<'_> {
         }
         let r = self.refs[level];
         let cands: Vec<usize> = if level == 0 {
+            // The first reference point's own branch first: it holds the identity and the
+            // other symmetries fixing that point, from which the later frames' permutations
+            // are guessed. (The set found does not depend on the order.)
             let ok = &self.ref_ok[0];
-            self.bands[0].iter().copied().filter(|&j| ok[j]).collect()
+            std::iter::once(r)
+                .chain(self.bands[0].iter().copied().filter(|&j| j != r && ok[j]))
+                .collect()
         } else {
             // Candidates at the right distance from the first image.
             let target = self.f.d(r, self.refs[0]);
@@ -696,8 +777,26 @@ impl Searcher<'_> {
     /// separates it: `|x_j − y| < gap − |y − y_prev|` (with a margin far above round-off)
     /// proves `j` is still the nearest. The refit after a frame fit moves images by about
     /// the residuals, so the second extension of a true symmetry needs few queries.
-    fn nearest(&mut self, i: usize, y: DVec3, images: &[usize], reuse: bool) -> Option<u32> {
+    ///
+    /// A `guess` ([`Searcher::guess`]) is returned without a query when
+    /// [`Searcher::confirm`] proves it is the answer.
+    fn nearest(
+        &mut self,
+        i: usize,
+        y: DVec3,
+        images: &[usize],
+        reuse: bool,
+        guess: Option<u32>,
+    ) -> Option<u32> {
         let margin = 1e-9 * (self.f.radius + self.match_r);
+        if let Some(j) = guess
+            && let Some(gap) = self.confirm(i, j, y, images, margin)
+        {
+            self.prev.nn[i] = j;
+            self.prev.y[i] = y;
+            self.prev.gap[i] = gap;
+            return Some(j);
+        }
         if reuse {
             let j = self.prev.nn[i];
             let lb = self.prev.gap[i] - y.distance(self.prev.y[i]) - margin;
@@ -714,6 +813,60 @@ impl Searcher<'_> {
         self.prev.y[i] = y;
         self.prev.gap[i] = gap;
         Some(j)
+    }
+
+    /// Whether `j` is what the two queries of [`Searcher::nearest`] return for the image
+    /// `y` of `i`, proven without them; then a lower bound on its gap. It is when `j` is
+    /// admissible, passes a query's radius test (the first radius, else the match radius,
+    /// as the queries test it) and `y` lies within half of `j`'s isolation `s`: every other
+    /// point `k` is then farther, `|x_k − y| ≥ |x_k − x_j| − |x_j − y| ≥ s − d > d`, so no
+    /// query finds another point at least as near (and the first query finds none at all
+    /// when `j` is outside its radius). The gap is at least `s − d`, capped by the radius.
+    fn confirm(&self, i: usize, j: u32, y: DVec3, images: &[usize], margin: f64) -> Option<f64> {
+        let ds = (self.f.pts[j as usize] - y).length_squared();
+        let d = ds.sqrt();
+        let s = self.isolation[j as usize];
+        if 2.0 * d + margin >= s {
+            return None;
+        }
+        let r = [FIRST_RADIUS_TAUS * self.tau, self.match_r]
+            .into_iter()
+            .find(|&r| ds <= r * r * (1.0 + 1e-9) && d <= r)?;
+        self.admissible(i, j as usize, images)
+            .then(|| (s - d - margin).min(r))
+    }
+
+    /// A guess at the permutation of the frame `images` (into `out`): `p ∘ s` for found
+    /// permutations `p` and `s` where `s` sends the reference points to `p⁻¹(images)`, so
+    /// that `p ∘ s` sends them to `images`. If the found permutations are part of a group,
+    /// the frame's permutation is such a product once enough of the group is known.
+    fn guess(&self, images: &[usize], out: &mut Vec<u32>) -> bool {
+        let k = &self.known;
+        for (p, inv) in self.found.iter().zip(&k.inverse) {
+            if !k.first_image[inv[images[0]] as usize] {
+                continue;
+            }
+            let Some(&s) = k.by_refs.get(&refs_key(images.iter().map(|&j| inv[j]))) else {
+                continue;
+            };
+            out.clear();
+            out.extend(self.found[s].perm.iter().map(|&x| p.perm[x as usize]));
+            return true;
+        }
+        false
+    }
+
+    /// Records a found permutation for [`Searcher::guess`].
+    fn remember(&mut self, perm: &[u32]) {
+        let index = self.found.len();
+        let mut inverse = vec![0u32; perm.len()];
+        for (i, &j) in perm.iter().enumerate() {
+            inverse[j as usize] = i as u32;
+        }
+        self.known.inverse.push(inverse);
+        let key = refs_key(self.refs.iter().map(|&r| perm[r]));
+        self.known.by_refs.entry(key).or_insert(index);
+        self.known.first_image[perm[self.refs[0]] as usize] = true;
     }
 
     /// The admissible image of `i` nearest to `y` within `r`, with its gap: the distance of
@@ -790,8 +943,12 @@ impl Searcher<'_> {
 
     fn try_map(&mut self, mut q: DMat3, images: &[usize]) {
         let mut perm = None;
+        let mut guess = std::mem::take(&mut self.guess_buf);
+        let guessed = self.guess(images, &mut guess);
         for round in 0..REFIT_ROUNDS {
-            let Some(p) = self.extend(q, images, round > 0) else {
+            let hint = (round == 0 && guessed).then_some(guess.as_slice());
+            let Some(p) = self.extend(q, images, round > 0, hint) else {
+                self.guess_buf = guess;
                 return;
             };
             if perm.as_ref() == Some(&p) {
@@ -800,6 +957,7 @@ impl Searcher<'_> {
             q = self.refit(&p);
             perm = Some(p);
         }
+        self.guess_buf = guess;
         let Some(perm) = perm else {
             return;
         };
@@ -828,6 +986,7 @@ impl Searcher<'_> {
         if dev > self.tau {
             return;
         }
+        self.remember(&perm);
         self.found.push(Found {
             perm,
             q,
@@ -865,7 +1024,14 @@ impl Searcher<'_> {
     /// Nearest admissible images ([`Searcher::nearest`]), repaired into a bijection if
     /// needed.
     /// `reuse`: the previous extension (same reference images) matched every point.
-    fn extend(&mut self, q: DMat3, images: &[usize], reuse: bool) -> Option<Vec<u32>> {
+    /// `guess`: a guessed permutation ([`Searcher::guess`]), checked point by point.
+    fn extend(
+        &mut self,
+        q: DMat3,
+        images: &[usize],
+        reuse: bool,
+        guess: Option<&[u32]>,
+    ) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
         let mut perm = std::mem::take(&mut self.perm_buf);
         perm.clear();
@@ -878,7 +1044,8 @@ impl Searcher<'_> {
         let mut done = 0u64;
         for o in 0..m {
             let i = self.order[o] as usize;
-            let Some(j) = self.nearest(i, q * self.f.pts[i], images, reuse) else {
+            let Some(j) = self.nearest(i, q * self.f.pts[i], images, reuse, guess.map(|g| g[i]))
+            else {
                 self.order[..=o].rotate_right(1);
                 ok = false;
                 break;
