@@ -130,12 +130,7 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
             && out.len() < limits.max_groupings
     };
     if first > 0.0 && emit_ok(n, 0.0, &out) {
-        out.push(Grouping {
-            merge_distance: 0.0,
-            next_distance: first,
-            classes: (0..n).map(|i| vec![i]).collect(),
-            centroids: points.to_vec(),
-        });
+        out.push(singletons(points, first));
     }
     let mut dsu = Dsu::new(n);
     let mut classes = n;
@@ -163,6 +158,29 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
         }
     }
     out
+}
+
+/// The raw set as the first grouping, as [`consistent_groupings`] lists it when no two
+/// points coincide (and the limits allow it): every point its own class, valid below the
+/// smallest pair distance. `None` when two points coincide. `O(n²)` without a sort, so a
+/// caller can start on it before stage 1 ends.
+pub fn raw_grouping(points: &[DVec3]) -> Option<Grouping> {
+    let mut first = f64::INFINITY;
+    for (i, p) in points.iter().enumerate() {
+        for q in &points[i + 1..] {
+            first = first.min(p.distance(*q));
+        }
+    }
+    (first > 0.0 && first.is_finite()).then(|| singletons(points, first))
+}
+
+fn singletons(points: &[DVec3], next_distance: f64) -> Grouping {
+    Grouping {
+        merge_distance: 0.0,
+        next_distance,
+        classes: (0..points.len()).map(|i| vec![i]).collect(),
+        centroids: points.to_vec(),
+    }
 }
 
 fn snapshot(dsu: &mut Dsu, points: &[DVec3], lo: f64, hi: f64) -> Grouping {
@@ -267,6 +285,23 @@ mod tests {
                 .collect();
             assert_eq!(got, brute(&pts));
         }
+    }
+
+    #[test]
+    fn the_raw_grouping_is_what_stage_one_lists_first() {
+        let mut rng = crate::splitmix::SplitMix64(7);
+        let mut pts: Vec<DVec3> = (0..40)
+            .map(|_| DVec3::new(rng.unit(), rng.unit(), rng.unit()))
+            .collect();
+        let first = consistent_groupings(&pts, all()).into_iter().next();
+        assert_eq!(raw_grouping(&pts), first);
+        assert!(raw_grouping(&pts).is_some());
+        // Two coincident points: stage 1 merges them at distance 0 and lists no raw set.
+        pts.push(pts[3]);
+        assert_eq!(raw_grouping(&pts), None);
+        let gs = consistent_groupings(&pts, all());
+        assert_eq!(gs[0].merge_distance, 0.0);
+        assert_eq!(gs[0].centroids.len(), 40);
     }
 
     #[test]

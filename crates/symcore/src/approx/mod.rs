@@ -383,36 +383,66 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         min_points: opts.min_points,
         max_tolerance: opts.max_tolerance_rel * radius,
     };
-    let groupings = grouping::consistent_groupings(&pts, limits);
-    let mut status = Status::Complete;
-    // Scan every grouping (one search each at the top of its range), then choose the
-    // tolerance (fixed, or one automatic value for the whole set), then finish each.
-    // The automatic choice never goes above the smallest scan top, so once one grouping has
-    // set it, the others need not search higher.
-    // The automatic tops depend only on each grouping's spacing and the earlier groupings'
-    // tops, so they are fixed before any search, and the searches (independent, each with
-    // its own node limit) run in parallel, collected in grouping order: the same result on
-    // any thread count.
-    // Small sets run on the calling thread: a rayon hand-off costs more than they do.
-    let parallel =
-        groupings.iter().map(|g| g.centroids.len()).sum::<usize>() >= PARALLEL_MIN_POINTS;
     let dim = match cloud.dim {
         Dim::Two => 2,
         Dim::Three => 3,
     };
-    if let Some(eps) = opts.eps {
-        // A fixed tolerance needs no joint choice: each grouping is prepared, searched and
-        // finished in one task, so a large grouping's work does not wait at a barrier.
-        let out: Vec<GroupingResult> =
-            map_in_order(groupings.iter().collect(), parallel, |_, g| {
-                let mut prep = prepare(g, cloud.dim);
-                prep.top = eps;
-                (!deadline.expired()).then(|| {
-                    let outcome = scan(&prep, opts, &deadline);
-                    finish(g, prep.into_scan(outcome), opts, None)
-                })
+    // Stage 1 sorts all pairs before any grouping is known, but the raw set is the first
+    // grouping whenever no two points coincide (and it has enough points), and its scan top
+    // depends only on its own spacing: on a large set it is analysed alongside stage 1 and
+    // the other groupings, and kept when stage 1 lists it first (it always does then).
+    let raw = (pts.len() >= PARALLEL_MIN_POINTS && pts.len() >= opts.min_points.max(2))
+        .then(|| grouping::raw_grouping(&pts))
+        .flatten();
+    let ctx = Context {
+        dim: cloud.dim,
+        opts,
+        deadline: &deadline,
+    };
+    // Every other grouping: stage 1, then the groupings it lists (without the raw set when
+    // that is analysed on its own), in parallel when there are enough points. Groupings
+    // are collected in order and a time limit drops the later ones, so the result is the
+    // same on any thread count.
+    let stage1_and_rest = |raw_top: Option<f64>| {
+        let groupings = grouping::consistent_groupings(&pts, limits);
+        let skip = usize::from(raw.as_ref().is_some_and(|r| groupings.first() == Some(r)));
+        let rest = &groupings[skip..];
+        let parallel = points_in(rest) >= PARALLEL_MIN_POINTS;
+        let out = match opts.eps {
+            Some(_) => {
+                let each = |_, g: &grouping::Grouping| ctx.analyse_fixed(g);
+                Analysed::Fixed(map_in_order(rest.iter().collect(), parallel, each))
+            }
+            None => {
+                let cap = raw_top.filter(|_| skip == 1);
+                Analysed::Scans(ctx.scan_all(rest, cap, parallel))
+            }
+        };
+        (groupings, skip, out)
+    };
+    let (raw_out, (groupings, skip, rest_out)) = match &raw {
+        Some(g) if opts.eps.is_some() => {
+            let (a, b) = join(true, || ctx.analyse_fixed(g), || stage1_and_rest(None));
+            (Some(Analysed::Fixed(vec![a])), b)
+        }
+        Some(g) => {
+            let mut prep = prepare(&g.centroids, cloud.dim);
+            prep.top = AUTO_TOP_SPACING * prep.frame.spacing;
+            let top = prep.top;
+            let (a, b) = join(true, || ctx.search(&prep), || stage1_and_rest(Some(top)));
+            (Some(Analysed::Scans(vec![(prep, a)])), b)
+        }
+        None => (None, stage1_and_rest(None)),
+    };
+    // The raw set's analysis counts only if stage 1 listed it.
+    let parts = raw_out.filter(|_| skip == 1).into_iter().chain([rest_out]);
+    let mut status = Status::Complete;
+    if opts.eps.is_some() {
+        let out: Vec<GroupingResult> = parts
+            .flat_map(|a| match a {
+                Analysed::Fixed(v) => v,
+                Analysed::Scans(_) => Vec::new(),
             })
-            .into_iter()
             .map_while(|r| r)
             .collect();
         if out.len() < groupings.len() {
@@ -428,60 +458,35 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
             time_ms: deadline.elapsed_ms(),
         });
     }
-    // The first grouping's scan top depends on its own spacing only, so its search (usually
-    // the largest) starts as soon as it is prepared, alongside the preparation and searches
-    // of the others.
-    let mut scans: Vec<Scan> = Vec::with_capacity(groupings.len());
-    if let Some((g0, rest)) = groupings.split_first() {
-        let mut prep0 = prepare(g0, cloud.dim);
-        prep0.top = AUTO_TOP_SPACING * prep0.frame.spacing;
-        let top0 = prep0.top;
-        let search = |prep: &Prepared| (!deadline.expired()).then(|| scan(prep, opts, &deadline));
-        let (out0, (preps, outs)) = join(
-            parallel,
-            || search(&prep0),
-            || {
-                let mut preps = map_in_order(rest.iter().collect(), parallel, |_, g| {
-                    prepare(g, cloud.dim)
-                });
-                let mut cap = top0;
-                for prep in &mut preps {
-                    prep.top = (AUTO_TOP_SPACING * prep.frame.spacing).min(cap);
-                    cap = cap.min(prep.top);
-                }
-                let outs = map_in_order(preps.iter().collect(), parallel, |_, p| search(p));
-                (preps, outs)
-            },
-        );
-        scans = std::iter::once((out0, prep0))
-            .chain(outs.into_iter().zip(preps))
-            .map_while(|(outcome, prep)| outcome.map(|o| prep.into_scan(o)))
-            .collect();
-    }
+    // Scan every grouping (one search each at the top of its range), then choose one
+    // automatic tolerance for the whole set, then finish each.
+    let mut scans: Vec<Scan> = parts
+        .flat_map(|a| match a {
+            Analysed::Scans(v) => v,
+            Analysed::Fixed(_) => Vec::new(),
+        })
+        .map_while(|(prep, outcome)| outcome.map(|o| prep.into_scan(o)))
+        .collect();
     if scans.len() < groupings.len() {
         status = Status::TimeLimit;
     }
     for s in &scans {
         status = merge_status(status, s.outcome.status);
     }
-    let choice = match opts.eps {
-        Some(_) => None,
-        None => {
-            let mut curves: Vec<tolerance::Curve<'_>> = scans
-                .iter_mut()
-                .map(|s| tolerance::Curve {
-                    perms_by_dev: s
-                        .by_dev
-                        .iter()
-                        .map(|&k| s.outcome.found[k].perm.as_slice())
-                        .collect(),
-                    sweep: &mut s.sweep,
-                    top: s.prep.top,
-                })
-                .collect();
-            tolerance::choose_joint(&mut curves)
-        }
-    };
+    let mut curves: Vec<tolerance::Curve<'_>> = scans
+        .iter_mut()
+        .map(|s| tolerance::Curve {
+            perms_by_dev: s
+                .by_dev
+                .iter()
+                .map(|&k| s.outcome.found[k].perm.as_slice())
+                .collect(),
+            sweep: &mut s.sweep,
+            top: s.prep.top,
+        })
+        .collect();
+    let choice = tolerance::choose_joint(&mut curves);
+    let parallel = points_in(&groupings) >= PARALLEL_MIN_POINTS;
     let out: Vec<GroupingResult> = map_in_order(
         groupings.iter().zip(scans).collect(),
         parallel,
@@ -493,6 +498,65 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         status,
         time_ms: deadline.elapsed_ms(),
     })
+}
+
+/// The points of all `groupings` together (small sets stay on the calling thread: a rayon
+/// hand-off costs more than they do).
+fn points_in(groupings: &[grouping::Grouping]) -> usize {
+    groupings.iter().map(|g| g.centroids.len()).sum()
+}
+
+/// What one side of [`detect`]'s work hands back: finished groupings (fixed tolerance) or
+/// scans waiting for the automatic choice.
+enum Analysed {
+    Fixed(Vec<Option<GroupingResult>>),
+    Scans(Vec<(Prepared, Option<search::Outcome>)>),
+}
+
+/// What every grouping's analysis shares.
+#[derive(Clone, Copy)]
+struct Context<'a> {
+    dim: Dim,
+    opts: &'a ApproxOptions,
+    deadline: &'a Deadline,
+}
+
+impl Context<'_> {
+    /// One grouping's search at its scan top, unless the time is up.
+    fn search(&self, prep: &Prepared) -> Option<search::Outcome> {
+        (!self.deadline.expired()).then(|| scan(prep, self.opts, self.deadline))
+    }
+
+    /// With a fixed tolerance a grouping needs no joint choice: it is prepared, searched
+    /// and finished in one task, so a large grouping's work does not wait at a barrier.
+    fn analyse_fixed(&self, g: &grouping::Grouping) -> Option<GroupingResult> {
+        let mut prep = prepare(&g.centroids, self.dim);
+        prep.top = self.opts.eps.unwrap_or(f64::INFINITY);
+        let outcome = self.search(&prep)?;
+        Some(finish(g, prep.into_scan(outcome), self.opts, None))
+    }
+
+    /// The automatic mode's scans: each grouping searched at [`AUTO_TOP_SPACING`] times its
+    /// spacing, at most the tops before it (starting from `cap`). The tops depend only on
+    /// the spacings, so they are fixed before any search and the searches (independent,
+    /// each with its own node limit) run in parallel.
+    fn scan_all(
+        &self,
+        groupings: &[grouping::Grouping],
+        cap: Option<f64>,
+        parallel: bool,
+    ) -> Vec<(Prepared, Option<search::Outcome>)> {
+        let mut preps = map_in_order(groupings.iter().collect(), parallel, |_, g| {
+            prepare(&g.centroids, self.dim)
+        });
+        let mut cap = cap.unwrap_or(f64::INFINITY);
+        for prep in &mut preps {
+            prep.top = (AUTO_TOP_SPACING * prep.frame.spacing).min(cap);
+            cap = cap.min(prep.top);
+        }
+        let outs = map_in_order(preps.iter().collect(), parallel, |_, p| self.search(p));
+        preps.into_iter().zip(outs).collect()
+    }
 }
 
 /// The analysis status after one more search: a time limit outranks a node limit.
@@ -588,10 +652,10 @@ fn join<A: Send, B: Send>(
 /// Centres and aligns one grouping's points (its `top` is set by the caller: the fixed
 /// tolerance, or in automatic mode [`AUTO_TOP_SPACING`] times its point spacing, at most
 /// the earlier groupings' tops).
-fn prepare(g: &grouping::Grouping, dim: Dim) -> Prepared {
-    let m = g.centroids.len();
-    let c = g.centroids.iter().sum::<DVec3>() / m as f64;
-    let centred: Vec<DVec3> = g.centroids.iter().map(|p| *p - c).collect();
+fn prepare(centroids: &[DVec3], dim: Dim) -> Prepared {
+    let m = centroids.len();
+    let c = centroids.iter().sum::<DVec3>() / m as f64;
+    let centred: Vec<DVec3> = centroids.iter().map(|p| *p - c).collect();
     let (basis, planar) = working_basis(&centred, dim);
     let local: Vec<DVec3> = centred
         .iter()

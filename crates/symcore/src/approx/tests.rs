@@ -90,6 +90,28 @@ fn duplicates_and_tiny_sets_do_not_panic() {
 }
 
 #[test]
+fn a_large_set_with_a_doubled_point_drops_the_speculative_raw_grouping() {
+    // 72 points: enough that the raw set is analysed alongside stage 1, which then lists
+    // the doubled point merged instead; the answer is the 72-gon's, in both modes.
+    let mut pts: Vec<DVec2> = (0..72)
+        .map(|k| {
+            let a = k as f64 * std::f64::consts::TAU / 72.0;
+            DVec2::new(a.cos(), a.sin())
+        })
+        .collect();
+    pts.push(pts[0]);
+    let cloud = PointCloud::planar(pts);
+    for opts in [ApproxOptions::default(), ApproxOptions::default().eps(1e-3)] {
+        let r = detect(&cloud, &opts).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(r.status, Status::Complete);
+        assert_eq!(r.groupings[0].points, 72);
+        assert_eq!(r.groupings[0].classes[0], vec![0, 72]);
+        assert_eq!(r.groupings[0].symmetries, 144, "{opts:?}");
+        assert_eq!(r.groupings[0].group.name, "D72");
+    }
+}
+
+#[test]
 fn limits_return_a_status_not_an_error() {
     let r = detect(&square(), &ApproxOptions::default().node_limit(3))
         .unwrap_or_else(|e| panic!("{e}"));
