@@ -57,6 +57,10 @@ pub const GRID_CELL_TAUS: f64 = 1.5;
 /// Refit-and-rematch rounds after the frame fit; the match is stable after one or two.
 const REFIT_ROUNDS: usize = 3;
 
+/// A frame's first extension looks for a guess ([`Searcher::extend`]) once this many
+/// points are matched.
+const GUESS_AFTER: usize = 2;
+
 /// Why a search stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -914,6 +918,15 @@ impl Searcher<'_> {
     }
 
     fn complete(&mut self, images: &[usize]) {
+        // Admissibility does not depend on the map: if the point that rejected the last
+        // frame has no admissible image at all here, every extension of this frame fails
+        // on it, so the frame is dropped before a map is fitted (on a set where every
+        // point is compatible with every other most frames end here).
+        if let Some(&i) = self.order.first()
+            && !(0..self.f.pts.len()).any(|j| self.admissible(i as usize, j, images))
+        {
+            return;
+        }
         let pairs: Vec<(DVec3, DVec3)> = self
             .refs
             .iter()
@@ -943,12 +956,8 @@ impl Searcher<'_> {
 
     fn try_map(&mut self, mut q: DMat3, images: &[usize]) {
         let mut perm = None;
-        let mut guess = std::mem::take(&mut self.guess_buf);
-        let guessed = self.guess(images, &mut guess);
         for round in 0..REFIT_ROUNDS {
-            let hint = (round == 0 && guessed).then_some(guess.as_slice());
-            let Some(p) = self.extend(q, images, round > 0, hint) else {
-                self.guess_buf = guess;
+            let Some(p) = self.extend(q, images, round > 0) else {
                 return;
             };
             if perm.as_ref() == Some(&p) {
@@ -957,7 +966,6 @@ impl Searcher<'_> {
             q = self.refit(&p);
             perm = Some(p);
         }
-        self.guess_buf = guess;
         let Some(perm) = perm else {
             return;
         };
@@ -1023,15 +1031,11 @@ impl Searcher<'_> {
 
     /// Nearest admissible images ([`Searcher::nearest`]), repaired into a bijection if
     /// needed.
-    /// `reuse`: the previous extension (same reference images) matched every point.
-    /// `guess`: a guessed permutation ([`Searcher::guess`]), checked point by point.
-    fn extend(
-        &mut self,
-        q: DMat3,
-        images: &[usize],
-        reuse: bool,
-        guess: Option<&[u32]>,
-    ) -> Option<Vec<u32>> {
+    /// `reuse`: the previous extension (same reference images) matched every point; else
+    /// the matches are guessed ([`Searcher::guess`]) once the first [`GUESS_AFTER`] points
+    /// have theirs (those are the points that rejected recent frames: most wrong frames
+    /// fail there, before a guess is worth looking for).
+    fn extend(&mut self, q: DMat3, images: &[usize], reuse: bool) -> Option<Vec<u32>> {
         let m = self.f.pts.len();
         let mut perm = std::mem::take(&mut self.perm_buf);
         perm.clear();
@@ -1042,10 +1046,15 @@ impl Searcher<'_> {
         let mut clash = false;
         let mut ok = true;
         let mut done = 0u64;
+        let mut guess = std::mem::take(&mut self.guess_buf);
+        let mut guessed = false;
         for o in 0..m {
+            if o == GUESS_AFTER && !reuse {
+                guessed = self.guess(images, &mut guess);
+            }
             let i = self.order[o] as usize;
-            let Some(j) = self.nearest(i, q * self.f.pts[i], images, reuse, guess.map(|g| g[i]))
-            else {
+            let hint = guessed.then(|| guess[i]);
+            let Some(j) = self.nearest(i, q * self.f.pts[i], images, reuse, hint) else {
                 self.order[..=o].rotate_right(1);
                 ok = false;
                 break;
@@ -1058,6 +1067,7 @@ impl Searcher<'_> {
         }
         let work = done + 1;
         self.used_buf = used;
+        self.guess_buf = guess;
         // A failed extension leaves the previous matches partly overwritten, and
         // `try_map` stops: nothing reuses them.
         if !ok || !self.tick(work) {
