@@ -102,9 +102,24 @@ pub fn compose_table(perms: &[&[u32]]) -> Option<Vec<usize>> {
 /// the subgroup generated so far is closed under left multiplication by its generators,
 /// and every permutation not yet in it becomes a generator. A product outside the set
 /// answers `false` at once. Work `O(k · g · m)` for `k` permutations of `m` points and
-/// `g ≤ log₂ k` generators.
+/// `g ≤ log₂ k` generators (each element times each generator once).
 pub fn is_group(perms: &[&[u32]]) -> bool {
     Closure::of(perms).is_some()
+}
+
+/// A permutation as a hash key that hashes only its first [`KEY_PREFIX`] images (equality
+/// still compares all of them): distinct elements of a group rarely agree on so many, and
+/// hashing a whole permutation of a large set cost more than composing it.
+#[derive(PartialEq, Eq)]
+struct PermKey<'a>(&'a [u32]);
+
+/// Images hashed by [`PermKey`].
+const KEY_PREFIX: usize = 8;
+
+impl std::hash::Hash for PermKey<'_> {
+    fn hash<H: Hasher>(&self, h: &mut H) {
+        self.0[..KEY_PREFIX.min(self.0.len())].hash(h);
+    }
 }
 
 /// How [`is_group`] generated a group from its permutations.
@@ -123,13 +138,16 @@ impl Closure {
     fn of(perms: &[&[u32]]) -> Option<Self> {
         let k = perms.len();
         let m = perms.first()?.len();
-        let index: HashMap<&[u32], usize, BuildHasherDefault<FxHasher>> =
-            perms.iter().enumerate().map(|(i, p)| (*p, i)).collect();
+        let index: HashMap<PermKey<'_>, usize, BuildHasherDefault<FxHasher>> = perms
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (PermKey(p), i))
+            .collect();
         if index.len() != k || perms.iter().any(|p| p.len() != m) {
             return None;
         }
         let id: Vec<u32> = (0..m as u32).collect();
-        let &e = index.get(id.as_slice())?;
+        let &e = index.get(&PermKey(&id))?;
         let mut in_h = vec![false; k];
         in_h[e] = true;
         let mut h = vec![e];
@@ -137,22 +155,26 @@ impl Closure {
         let mut left: Vec<Vec<usize>> = Vec::new();
         let mut reached = Vec::with_capacity(k.saturating_sub(1));
         let mut buf = vec![0u32; m];
+        // How many generators have acted on each element so far: each product is taken once.
+        let mut applied = vec![0usize; k];
         for s in 0..k {
             if in_h[s] {
                 continue;
             }
             gens.push(s);
             left.push(vec![usize::MAX; k]);
-            // Close again from the start: the new generator must act on every element.
+            // Close again from the start: the new generator must act on every element, the
+            // older ones only on the elements it brings in.
             let mut i = 0;
             while i < h.len() {
                 let x = h[i];
-                for (gi, &g) in gens.iter().enumerate() {
+                let from = std::mem::replace(&mut applied[x], gens.len());
+                for (gi, &g) in gens.iter().enumerate().skip(from) {
                     let pg = perms[g];
                     for (slot, &xi) in buf.iter_mut().zip(perms[x].iter()) {
                         *slot = pg[xi as usize];
                     }
-                    let &y = index.get(buf.as_slice())?;
+                    let &y = index.get(&PermKey(&buf))?;
                     left[gi][x] = y;
                     if !in_h[y] {
                         in_h[y] = true;
