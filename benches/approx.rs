@@ -133,6 +133,19 @@ fn growth(c: &mut Criterion) {
                 )
             })
         });
+        // Every level read (no grouping limit): the worst case, all pairs sorted.
+        g.bench_function(BenchmarkId::new("stage1_all_levels", n), |b| {
+            b.iter(|| {
+                grouping::consistent_groupings(
+                    black_box(&pts),
+                    grouping::GroupingLimits {
+                        max_groupings: usize::MAX,
+                        min_points: 2,
+                        max_tolerance: f64::INFINITY,
+                    },
+                )
+            })
+        });
         g.bench_function(BenchmarkId::new("detect_first_grouping_eps", n), |b| {
             b.iter(|| {
                 detect(

@@ -120,14 +120,13 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
             keys.push((u128::from(d.to_bits()) << 64) | ((i as u128) << 32) | j as u128);
         }
     }
-    keys.sort_unstable();
+    let mut keys = SortedKeys::new(keys);
     let dist = |k: u128| f64::from_bits((k >> 64) as u64);
     let mut out = Vec::new();
-    let first = keys.first().map_or(f64::INFINITY, |&k| dist(k));
+    let first = keys.get(0).map_or(f64::INFINITY, dist);
+    let min_classes = limits.min_points.max(2);
     let emit_ok = |classes: usize, lo: f64, out: &Vec<Grouping>| {
-        classes >= limits.min_points.max(2)
-            && lo < limits.max_tolerance
-            && out.len() < limits.max_groupings
+        classes >= min_classes && lo < limits.max_tolerance && out.len() < limits.max_groupings
     };
     if first > 0.0 && emit_ok(n, 0.0, &out) {
         out.push(singletons(points, first));
@@ -135,14 +134,19 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
     let mut dsu = Dsu::new(n);
     let mut classes = n;
     let mut k = 0;
-    while k < keys.len() {
-        let d0 = dist(keys[k]);
+    // Classes only merge, so once there are too few no later level can be listed.
+    while let Some(key) = keys.get(k)
+        && classes >= min_classes
+    {
+        let d0 = dist(key);
         if d0 >= limits.max_tolerance || out.len() >= limits.max_groupings {
             break;
         }
         let mut end = k;
-        while end < keys.len() && dist(keys[end]) - d0 <= TIE_REL * dist(keys[end]) {
-            let (a, b) = ((keys[end] >> 32) as u32, keys[end] as u32);
+        while let Some(e) = keys.get(end)
+            && dist(e) - d0 <= TIE_REL * dist(e)
+        {
+            let (a, b) = ((e >> 32) as u32, e as u32);
             if dsu.find(a as usize) != dsu.find(b as usize) {
                 classes -= 1;
             }
@@ -150,7 +154,7 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
             end += 1;
         }
         k = end;
-        let Some(next) = keys.get(k).map(|&p| dist(p)) else {
+        let Some(next) = keys.get(k).map(dist) else {
             break; // the last level is the trivial one-class grouping
         };
         if dsu.incomplete == 0 && emit_ok(classes, d0, &out) {
@@ -158,6 +162,39 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
         }
     }
     out
+}
+
+/// The pair keys, put in order one block at a time as stage 1 reads them (each block the
+/// smallest keys left, selected in linear time, then sorted; blocks double in size): a run
+/// that stops early, at the grouping limit or the largest tolerance, sorts only what it
+/// read, and a full run costs about one sort.
+struct SortedKeys {
+    keys: Vec<u128>,
+    /// `keys[..sorted]` is in order and holds the smallest keys.
+    sorted: usize,
+}
+
+/// The first block of [`SortedKeys`].
+const FIRST_BLOCK: usize = 4096;
+
+impl SortedKeys {
+    fn new(keys: Vec<u128>) -> Self {
+        Self { keys, sorted: 0 }
+    }
+
+    /// The `k`-th smallest key.
+    fn get(&mut self, k: usize) -> Option<u128> {
+        while k >= self.sorted && self.sorted < self.keys.len() {
+            let rest = &mut self.keys[self.sorted..];
+            let block = self.sorted.max(FIRST_BLOCK).min(rest.len());
+            if block < rest.len() {
+                rest.select_nth_unstable(block - 1);
+            }
+            rest[..block].sort_unstable();
+            self.sorted += block;
+        }
+        self.keys.get(k).copied()
+    }
 }
 
 /// The raw set as the first grouping, as [`consistent_groupings`] lists it when no two
@@ -285,6 +322,23 @@ mod tests {
                 .collect();
             assert_eq!(got, brute(&pts));
         }
+    }
+
+    #[test]
+    fn sorted_keys_read_in_order_across_blocks() {
+        let mut rng = crate::splitmix::SplitMix64(11);
+        // Several blocks, with repeated values (distinct keys in use, but the order must
+        // not depend on that).
+        let keys: Vec<u128> = (0..5 * FIRST_BLOCK + 123)
+            .map(|_| u128::from(rng.next_u64() % 20_000))
+            .collect();
+        let mut want = keys.clone();
+        want.sort_unstable();
+        let mut lazy = SortedKeys::new(keys);
+        assert_eq!(lazy.get(3), Some(want[3]));
+        let got: Vec<u128> = (0..want.len()).map_while(|k| lazy.get(k)).collect();
+        assert_eq!(got, want);
+        assert_eq!(lazy.get(want.len()), None);
     }
 
     #[test]
