@@ -580,30 +580,33 @@ fn pick_first(norm: &[f64], sig: &Signatures<'_>, tau: f64) -> (usize, f64) {
         .flat_map(|i| keys.iter().map(move |v| v[i]))
         .collect();
     let order = |&(c, i): &(usize, usize)| (c, std::cmp::Reverse(norm[i].to_bits()), i);
-    // The FIRST_REF_FULL smallest bounds (in `order`); a bound above the largest of them
-    // need not be counted to the end.
-    let mut choices: Vec<(usize, usize)> = Vec::with_capacity(FIRST_REF_FULL + 1);
-    for i in (0..m).filter(|&i| norm[i] >= REF_SCORE_FRACTION * best) {
-        let limit = if choices.len() == FIRST_REF_FULL {
-            choices[FIRST_REF_FULL - 1].0
-        } else {
-            usize::MAX
-        };
-        let ti = &tested[i * width..(i + 1) * width];
-        let c = count_in_window(&sorted, key[i], tau, limit, |j| {
-            let tj = &tested[j * width..(j + 1) * width];
+    // Every point's bound at once: the test is symmetric, so each pair inside the sorted
+    // key's window (wider than τ, so it holds every pair passing the test) is tested once
+    // and counts for both points; each point also counts itself.
+    let pad = tau + 1e-9 * (tau + key.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+    let mut bound = vec![1usize; m];
+    for (a, &(va, i)) in sorted.iter().enumerate() {
+        let ti = &tested[i as usize * width..(i as usize + 1) * width];
+        for &(_, j) in sorted[a + 1..].iter().take_while(|e| e.0 <= va + pad) {
+            let tj = &tested[j as usize * width..(j as usize + 1) * width];
             // All values compared at once: no branch per value in this O(m²) loop.
-            ti.iter()
+            let w = ti
+                .iter()
                 .zip(tj)
-                .fold(0.0f64, |w, (a, b)| w.max((a - b).abs()))
-                <= tau
-        });
-        if c <= limit {
-            let at = choices.partition_point(|e| order(e) < order(&(c, i)));
-            choices.insert(at, (c, i));
-            choices.truncate(FIRST_REF_FULL);
+                .fold(0.0f64, |w, (x, y)| w.max((x - y).abs()));
+            if w <= tau {
+                bound[i as usize] += 1;
+                bound[j as usize] += 1;
+            }
         }
     }
+    // The FIRST_REF_FULL smallest bounds (in `order`) among the far points.
+    let mut choices: Vec<(usize, usize)> = (0..m)
+        .filter(|&i| norm[i] >= REF_SCORE_FRACTION * best)
+        .map(|i| (bound[i], i))
+        .collect();
+    choices.sort_unstable_by_key(order);
+    choices.truncate(FIRST_REF_FULL);
     let exact = choices
         .iter()
         .map(|&(_, i)| {
