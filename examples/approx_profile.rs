@@ -2,9 +2,9 @@
 //! whole criterion run (`benches/approx.rs` gives the reported numbers).
 //!
 //! `cargo run --release --example approx_profile -- [set] [repeats] [eps|auto]
-//! [max-groupings]` (default prism60, 50, automatic, 32): prints the minimum and median wall time of `detect`, and per
-//! grouping its points, symmetries and search nodes. `RAYON_NUM_THREADS=1` runs it on one
-//! thread.
+//! [max-groupings]` (default prism60, 50, automatic, 32): prints the minimum and median
+//! wall time of `detect`, and per grouping its points, symmetries and search nodes.
+//! `RAYON_NUM_THREADS=1` runs it on one thread.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -20,9 +20,13 @@ fn main() {
         "{}/../shared/data/pointsets/{name}.json",
         env!("CARGO_MANIFEST_DIR")
     );
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let fail = |e: &dyn std::fmt::Display| -> ! {
+        eprintln!("approx_profile: {path}: {e}");
+        std::process::exit(2)
+    };
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| fail(&e));
     let cloud: PointCloud = symcore::formats::read_points(&text, symcore::formats::Format::Json)
-        .unwrap_or_else(|e| panic!("{path}: {e}"));
+        .unwrap_or_else(|e| fail(&e));
     let groupings: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(32);
     let opts = match eps {
         Some(e) => ApproxOptions::default().eps(e),
@@ -33,12 +37,14 @@ fn main() {
     let mut last = None;
     for _ in 0..reps {
         let t = Instant::now();
-        let r = detect(black_box(&cloud), &opts).expect("detect");
+        let r = detect(black_box(&cloud), &opts).unwrap_or_else(|e| fail(&e));
         times.push(t.elapsed().as_secs_f64() * 1e3);
         last = Some(r);
     }
     times.sort_by(f64::total_cmp);
-    let r = last.expect("at least one run");
+    let Some(r) = last else {
+        fail(&"no runs (repeats must be at least 1)")
+    };
     println!(
         "{name}: {} grouping(s), min {:.3} ms, median {:.3} ms over {reps} runs",
         r.groupings.len(),

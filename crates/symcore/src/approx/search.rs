@@ -21,10 +21,10 @@
 //! images, and keeps a guessed match without a query when the image lies within half of
 //! that point's nearest-neighbour distance (so it is the nearest point of all): a group's
 //! elements after the first few are all such products, and the search visits the first
-//! reference point's own branch (the identity and its stabiliser) first. The permutation is kept if its residuals stay within
-//! the match radius and every pairwise distance is preserved within τ (the maximum is
-//! exact; the residuals bound each pair's change, so only the rows of the points with large
-//! residuals are scanned).
+//! reference point's own branch (the identity and its stabiliser) first. The permutation
+//! is kept if its residuals stay within the match radius and every pairwise distance is
+//! preserved within τ (the maximum is exact; the residuals bound each pair's change, so
+//! only the rows of the points with large residuals are scanned).
 //!
 //! Every shortcut here returns exactly what the plain procedure returns (the nearest
 //! admissible point, the matching, the maximum deviation); only the work counted in
