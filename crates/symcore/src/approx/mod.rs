@@ -399,52 +399,24 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         opts,
         deadline: &deadline,
     };
-    // Every other grouping: stage 1, then the groupings it lists (without the raw set when
-    // that is analysed on its own), in parallel when there are enough points. Groupings
-    // are collected in order and a time limit drops the later ones, so the result is the
-    // same on any thread count.
-    let stage1_and_rest = |raw_top: Option<f64>| {
-        let groupings = grouping::consistent_groupings(&pts, limits);
-        let skip = usize::from(raw.as_ref().is_some_and(|r| groupings.first() == Some(r)));
-        let rest = &groupings[skip..];
-        let parallel = points_in(rest) >= PARALLEL_MIN_POINTS;
-        let out = match opts.eps {
-            Some(_) => {
-                let each = |_, g: &grouping::Grouping| ctx.analyse_fixed(g);
-                Analysed::Fixed(map_in_order(rest.iter().collect(), parallel, each))
-            }
-            None => {
-                let cap = raw_top.filter(|_| skip == 1);
-                Analysed::Scans(ctx.scan_all(rest, cap, parallel))
-            }
-        };
-        (groupings, skip, out)
-    };
-    let (raw_out, (groupings, skip, rest_out)) = match &raw {
-        Some(g) if opts.eps.is_some() => {
-            let (a, b) = join(true, || ctx.analyse_fixed(g), || stage1_and_rest(None));
-            (Some(Analysed::Fixed(vec![a])), b)
-        }
-        Some(g) => {
-            let mut prep = prepare(&g.centroids, cloud.dim);
-            prep.top = AUTO_TOP_SPACING * prep.frame.spacing;
-            let top = prep.top;
-            let (a, b) = join(true, || ctx.search(&prep), || stage1_and_rest(Some(top)));
-            (Some(Analysed::Scans(vec![(prep, a)])), b)
-        }
-        None => (None, stage1_and_rest(None)),
-    };
-    // The raw set's analysis counts only if stage 1 listed it.
-    let parts = raw_out.filter(|_| skip == 1).into_iter().chain([rest_out]);
     let mut status = Status::Complete;
     if opts.eps.is_some() {
-        let out: Vec<GroupingResult> = parts
-            .flat_map(|a| match a {
-                Analysed::Fixed(v) => v,
-                Analysed::Scans(_) => Vec::new(),
-            })
-            .map_while(|r| r)
-            .collect();
+        // A fixed tolerance needs no joint choice: each grouping is prepared, searched and
+        // finished in one task, so a large grouping's work does not wait at a barrier.
+        let (groupings, done) = alongside_stage1(
+            &pts,
+            limits,
+            raw.as_ref().map(|g| (g, || ctx.analyse_fixed(g))),
+            |rest, _| {
+                let each = |_, g: &grouping::Grouping| ctx.analyse_fixed(g);
+                map_in_order(
+                    rest.iter().collect(),
+                    points_in(rest) >= PARALLEL_MIN_POINTS,
+                    each,
+                )
+            },
+        );
+        let out: Vec<GroupingResult> = done.into_iter().map_while(|r| r).collect();
         if out.len() < groupings.len() {
             status = Status::TimeLimit;
         }
@@ -459,12 +431,30 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         });
     }
     // Scan every grouping (one search each at the top of its range), then choose one
-    // automatic tolerance for the whole set, then finish each.
-    let mut scans: Vec<Scan> = parts
-        .flat_map(|a| match a {
-            Analysed::Scans(v) => v,
-            Analysed::Fixed(_) => Vec::new(),
-        })
+    // automatic tolerance for the whole set, then finish each. The raw set's top (known
+    // once it is prepared) caps the tops of the groupings after it.
+    let raw_prep = raw.as_ref().map(|g| {
+        let mut prep = prepare(&g.centroids, cloud.dim);
+        prep.top = auto_top(&prep, f64::INFINITY);
+        prep
+    });
+    let raw_top = raw_prep.as_ref().map(|p| p.top);
+    let (groupings, scanned) = alongside_stage1(
+        &pts,
+        limits,
+        raw.as_ref().zip(raw_prep).map(|(g, prep)| {
+            (g, move || {
+                let outcome = ctx.search(&prep);
+                (prep, outcome)
+            })
+        }),
+        |rest, listed| {
+            let cap = raw_top.filter(|_| listed);
+            ctx.scan_all(rest, cap, points_in(rest) >= PARALLEL_MIN_POINTS)
+        },
+    );
+    let mut scans: Vec<Scan> = scanned
+        .into_iter()
         .map_while(|(prep, outcome)| outcome.map(|o| prep.into_scan(o)))
         .collect();
     if scans.len() < groupings.len() {
@@ -506,11 +496,39 @@ fn points_in(groupings: &[grouping::Grouping]) -> usize {
     groupings.iter().map(|g| g.centroids.len()).sum()
 }
 
-/// What one side of [`detect`]'s work hands back: finished groupings (fixed tolerance) or
-/// scans waiting for the automatic choice.
-enum Analysed {
-    Fixed(Vec<Option<GroupingResult>>),
-    Scans(Vec<(Prepared, Option<search::Outcome>)>),
+/// Stage 1, with the raw set's analysis (`raw`: the raw grouping, when the set is large and
+/// no two points coincide, and its work) alongside it, then the work of the groupings
+/// stage 1 lists (`rest_work`, told whether the raw set was listed and so left out): the
+/// groupings and every grouping's result, in order. The raw set's result counts only if
+/// stage 1 lists it first (it always does when no two points coincide).
+fn alongside_stage1<T: Send>(
+    pts: &[DVec3],
+    limits: grouping::GroupingLimits,
+    raw: Option<(&grouping::Grouping, impl FnOnce() -> T + Send)>,
+    rest_work: impl Fn(&[grouping::Grouping], bool) -> Vec<T> + Sync,
+) -> (Vec<grouping::Grouping>, Vec<T>) {
+    let raw_grouping = raw.as_ref().map(|r| r.0);
+    let stage1_and_rest = || {
+        let groupings = grouping::consistent_groupings(pts, limits);
+        let listed = raw_grouping.is_some_and(|r| groupings.first() == Some(r));
+        let rest = rest_work(&groupings[usize::from(listed)..], listed);
+        (groupings, listed, rest)
+    };
+    let (first, (groupings, listed, rest)) = match raw {
+        Some((_, work)) => {
+            let (a, b) = join(true, work, stage1_and_rest);
+            (Some(a), b)
+        }
+        None => (None, stage1_and_rest()),
+    };
+    let out = first.filter(|_| listed).into_iter().chain(rest).collect();
+    (groupings, out)
+}
+
+/// The automatic mode's scan top of a grouping: [`AUTO_TOP_SPACING`] times its spacing, at
+/// most `cap`.
+fn auto_top(prep: &Prepared, cap: f64) -> f64 {
+    (AUTO_TOP_SPACING * prep.frame.spacing).min(cap)
 }
 
 /// What every grouping's analysis shares.
@@ -551,7 +569,7 @@ impl Context<'_> {
         });
         let mut cap = cap.unwrap_or(f64::INFINITY);
         for prep in &mut preps {
-            prep.top = (AUTO_TOP_SPACING * prep.frame.spacing).min(cap);
+            prep.top = auto_top(prep, cap);
             cap = cap.min(prep.top);
         }
         let outs = map_in_order(preps.iter().collect(), parallel, |_, p| self.search(p));
