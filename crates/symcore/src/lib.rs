@@ -12,6 +12,16 @@
 //! - [`write_shape`], [`write_document`], [`write_points`] — the writers (exact round trips).
 //! - [`validate`] (shapes), [`validate_points`] (point sets) — the one input policy.
 //!
+//! ## Feature layers (GIS)
+//! - [`read_feature_collection`], [`SeqReader`] (GeoJSONSeq, streamed), `GpkgReader` /
+//!   `GpkgWriter` (GeoPackage, `gpkg` feature), [`CollectionWriter`], [`write_seq_feature`] —
+//!   layers of [`Feature`]s with a [`Geometry`], properties and the layer's [`Crs`]
+//!   ([`LayerInfo`]); [`decode_wkb`] / [`encode_gpkg_blob`] for WKB and GeoPackage blobs.
+//! - [`symmetrize_feature`], [`symmetrize_features`] (in parallel, in order) — one
+//!   symmetrization per feature ([`BatchOptions`] → [`FeatureOutcome`] with a
+//!   [`FeatureStatus`], the `sym_*` properties and a report line); geographic coordinates are
+//!   solved in a local metric frame ([`SolveFrame`]).
+//!
 //! ## Exact symmetry (Wolter, Woo, Volz)
 //! - [`detect_exact`] — the symmetry group of an [`Input`] with [`ExactOptions`], the
 //!   algorithm chosen by the input: [`detect_exact_shape`] (KMP on polygons and multi-ring
@@ -64,6 +74,7 @@
 //! ```
 
 mod approx;
+mod batch;
 mod clock;
 mod error;
 mod exact;
@@ -83,6 +94,11 @@ pub use approx::{
     ApproxOptions, ApproxResult, ApproxStatus, GroupInfo, GroupingResult, Isometry, Plateau,
     Rectified, detect as detect_approx, rectify,
 };
+pub use batch::{
+    BATCH_TIME_LIMIT_S, BatchOptions, CrsMode, FeatureOutcome, FeatureStatus, LocalFrame,
+    SINGLE_TIME_LIMIT_S, SolveFrame, is_valid_output, symmetrize_feature, symmetrize_features,
+    symmetrize_geometry,
+};
 pub use error::{
     Error, FormatError, FormatErrorKind, GeometryError, OptionError, Position, Result,
 };
@@ -93,9 +109,15 @@ pub use exact::{
     detect_shape as detect_exact_shape,
 };
 pub use formats::{
-    Document, FeatureMeta, Format, MAX_NESTING, read_document, read_points, read_shape,
-    write_document, write_points, write_shape,
+    CollectionWriter, Column, Coord, Crs, Document, Feature, FeatureCollection, FeatureGeometry,
+    FeatureMeta, Format, Geometry, LayerInfo, MAX_NESTING, RawGeometry, SeqReader, ShapeRefusal,
+    WGS84_WKT, decode_gpkg_blob, decode_wkb, encode_gpkg_blob, encode_wkb, feature_from_json,
+    feature_to_json, geometry_from_json, geometry_to_json, is_feature_collection, read_document,
+    read_feature_collection, read_points, read_shape, write_document, write_feature_collection,
+    write_points, write_seq_feature, write_shape,
 };
+#[cfg(feature = "gpkg")]
+pub use formats::{GpkgReader, GpkgWriter, gpkg_layers};
 pub use geometry::{BBox, Circle, Crossing, min_enclosing_circle, self_intersections};
 pub use input::{Converted, Input, ReadAs, convert, read_input};
 pub use miqp::{MiqpError, MiqpOptions, MiqpStatus, QpOptions};

@@ -1,12 +1,31 @@
 //! Readers and writers for the file formats the tools speak: one module per format, and the
 //! dispatch by [`Format`] (whose docs list the formats and the guarantees).
 
+mod feature;
+mod feature_json;
 mod geojson;
+#[cfg(feature = "gpkg")]
+mod gpkg;
 mod json;
 mod obj;
 mod svg;
 mod text;
+mod wkb;
 mod wkt;
+
+pub use feature::{
+    Column, Coord, Crs, Feature, FeatureCollection, FeatureGeometry, Geometry, LayerInfo,
+    RawGeometry, ShapeRefusal, WGS84_WKT,
+};
+pub use feature_json::{
+    CollectionWriter, SeqReader, feature_from_json, feature_to_json, geometry_from_json,
+    geometry_to_json, is_collection as is_feature_collection,
+    read_collection as read_feature_collection, write_collection as write_feature_collection,
+    write_seq_feature,
+};
+#[cfg(feature = "gpkg")]
+pub use gpkg::{GpkgReader, GpkgWriter, gpkg_layers};
+pub use wkb::{decode_gpkg_blob, decode_wkb, encode_gpkg_blob, encode_wkb};
 
 use crate::error::{FormatError, FormatErrorKind, Position};
 use crate::shape::{Dim, PointCloud, Shape};
@@ -23,9 +42,15 @@ pub const MAX_NESTING: usize = 64;
 /// | OBJ (`v`, `f`, `l`) | `obj` | `.obj` | shapes, point sets (`v`) | shapes, point sets |
 /// | plain text (`x y [z]`, blank line between rings) | `txt` | `.txt` `.xy` `.xyz` | shapes, point sets | shapes, point sets |
 /// | GeoJSON (RFC 7946) | `geojson` | `.geojson` | shapes (+ Feature properties), point sets | shapes, point sets |
+/// | GeoJSONSeq (RFC 8142) | `geojsonseq` | `.geojsons` `.geojsonl` | as GeoJSON (the lines' features) | as GeoJSON, one Feature a line |
 /// | WKT | `wkt` | `.wkt` | shapes, point sets (`MULTIPOINT`) | shapes, point sets |
 /// | SVG | `svg` | `.svg` | shapes (`polygon`, `polyline`, `path`), point sets (`circle`) | shapes, 2D point sets |
 /// | JSON (`{"points": …}` / `{"rings": …}`) | `json` | `.json` | point sets, shapes | point sets, shapes |
+///
+/// These are the text formats. Feature layers (GeoJSON FeatureCollections, GeoJSONSeq read
+/// as a stream, and GeoPackage `.gpkg` files with the `gpkg` cargo feature) are read
+/// feature by feature through [`read_feature_collection`], [`SeqReader`] and
+/// `GpkgReader`, each feature a [`Feature`] with a [`Geometry`].
 ///
 /// # Untrusted input
 /// Readers return a typed [`FormatError`] with the line (and column where it is known) and
@@ -63,17 +88,20 @@ pub enum Format {
     Svg,
     /// JSON `{"points": [[x, y], …]}` point sets (or `{"rings": …}` shapes).
     Json,
+    /// GeoJSONSeq (RFC 8142): one GeoJSON Feature (or Geometry) per line.
+    GeoJsonSeq,
 }
 
 impl Format {
     /// Every format, in a fixed order.
-    pub const ALL: [Format; 6] = [
+    pub const ALL: [Format; 7] = [
         Format::Obj,
         Format::Text,
         Format::GeoJson,
         Format::Wkt,
         Format::Svg,
         Format::Json,
+        Format::GeoJsonSeq,
     ];
 
     /// Short name, as `--from/--to` spell it.
@@ -85,6 +113,7 @@ impl Format {
             Format::Wkt => "wkt",
             Format::Svg => "svg",
             Format::Json => "json",
+            Format::GeoJsonSeq => "geojsonseq",
         }
     }
 
@@ -105,17 +134,20 @@ impl Format {
             "wkt" => Ok(Format::Wkt),
             "svg" => Ok(Format::Svg),
             "json" => Ok(Format::Json),
+            "geojsonseq" | "geojsons" | "geojsonl" => Ok(Format::GeoJsonSeq),
             other => Err(FormatError::new(
                 "unknown",
                 0,
                 FormatErrorKind::UnknownFormat,
-                format!("unknown format `{other}` (known: obj, txt, geojson, wkt, svg, json)"),
+                format!(
+                    "unknown format `{other}` (known: obj, txt, geojson, geojsonseq, wkt, svg, json)"
+                ),
             )),
         }
     }
 
     /// Guesses the format from a file name's extension
-    /// (`.obj .txt .xy .xyz .geojson .json .wkt .svg`).
+    /// (`.obj .txt .xy .xyz .geojson .geojsons .geojsonl .json .wkt .svg`).
     pub fn from_path(path: &str) -> Result<Format, FormatError> {
         let file = path.rsplit(['/', '\\']).next().unwrap_or(path);
         let ext = file.rsplit_once('.').map(|(_, e)| e).unwrap_or("");
@@ -132,6 +164,7 @@ impl Format {
 
 impl Format {
     /// Guesses the format of a text from its content (for stdin without `--from`): `<` → SVG,
+    /// a record separator or several lines that each hold a JSON object → GeoJSONSeq,
     /// a JSON object or array → GeoJSON when it has a `"type"` member, else JSON, a WKT
     /// keyword → WKT, an OBJ element tag (`v`, `f`, `l`, `o`, `g`, …) → OBJ, a number → text.
     ///
@@ -147,6 +180,8 @@ impl Format {
         let t = strip_bom(text).trim_start();
         match t.chars().next()? {
             '<' => return Some(Format::Svg),
+            '\u{1e}' => return Some(Format::GeoJsonSeq),
+            '{' if is_json_sequence(t) => return Some(Format::GeoJsonSeq),
             '{' | '[' => {
                 return Some(if t.contains("\"type\"") {
                     Format::GeoJson
@@ -190,6 +225,16 @@ impl Format {
             None
         }
     }
+}
+
+/// Whether a text's first line is a whole JSON object and another line follows.
+fn is_json_sequence(t: &str) -> bool {
+    let Some((first, rest)) = t.split_once('\n') else {
+        return false;
+    };
+    !rest.trim().is_empty()
+        && rest.trim_start().starts_with('{')
+        && serde_json::from_str::<serde_json::Value>(first).is_ok_and(|v| v.is_object())
 }
 
 impl std::fmt::Display for Format {
@@ -244,7 +289,16 @@ pub fn read_shape(text: &str, format: Format) -> Result<Shape, FormatError> {
         Format::Wkt => wkt::read_shape(text),
         Format::Svg => svg::read_shape(text),
         Format::Json => json::read_shape(text),
+        Format::GeoJsonSeq => geojson::read(&feature_json::seq_as_collection(text)?)
+            .map(|d| d.shape)
+            .map_err(seq_error),
     }
+}
+
+/// A GeoJSON error found while reading a GeoJSONSeq text.
+fn seq_error(mut e: FormatError) -> FormatError {
+    e.format = "geojsonseq";
+    e
 }
 
 /// Reads a shape and its metadata (GeoJSON Feature ids and properties).
@@ -266,6 +320,9 @@ pub fn read_shape(text: &str, format: Format) -> Result<Shape, FormatError> {
 pub fn read_document(text: &str, format: Format) -> Result<Document, FormatError> {
     match format {
         Format::GeoJson => geojson::read(text),
+        Format::GeoJsonSeq => {
+            geojson::read(&feature_json::seq_as_collection(text)?).map_err(seq_error)
+        }
         _ => Ok(Document {
             shape: read_shape(text, format)?,
             features: Vec::new(),
@@ -293,6 +350,10 @@ pub fn write_shape(shape: &Shape, format: Format) -> String {
         Format::Wkt => wkt::write_shape(shape),
         Format::Svg => svg::write_shape(shape),
         Format::Json => json::write_shape(shape),
+        Format::GeoJsonSeq => feature_json::collection_as_seq(&geojson::write(&Document {
+            shape: shape.clone(),
+            features: Vec::new(),
+        })),
     }
 }
 
@@ -315,6 +376,7 @@ pub fn write_shape(shape: &Shape, format: Format) -> String {
 pub fn write_document(doc: &Document, format: Format) -> String {
     match format {
         Format::GeoJson => geojson::write(doc),
+        Format::GeoJsonSeq => feature_json::collection_as_seq(&geojson::write(doc)),
         _ => write_shape(&doc.shape, format),
     }
 }
@@ -343,6 +405,9 @@ pub fn read_points(text: &str, format: Format) -> Result<PointCloud, FormatError
         Format::Wkt => wkt::read_points(text),
         Format::Svg => svg::read_points(text),
         Format::Json => json::read_points(text),
+        Format::GeoJsonSeq => {
+            geojson::read_points(&feature_json::seq_as_collection(text)?).map_err(seq_error)
+        }
     }
 }
 
@@ -378,6 +443,7 @@ pub fn write_points(cloud: &PointCloud, format: Format) -> Result<String, Format
             svg::write_points(cloud)
         }
         Format::Json => json::write_points(cloud),
+        Format::GeoJsonSeq => feature_json::collection_as_seq(&geojson::write_points(cloud)),
     })
 }
 
