@@ -1,6 +1,8 @@
 //! Root package of the workspace: it owns the integration tests in `tests/` and the
 //! criterion benches in `benches/`. The library itself is `symcore`; the CLI is `symcli`.
 //!
-//! [`fixtures`] holds the shapes those tests, benches and examples share.
+//! [`fixtures`] holds the shapes those tests, benches and examples share; [`footprints`]
+//! makes synthetic building footprints for the GIS batch tests and benches.
 
 pub mod fixtures;
+pub mod footprints;

@@ -16,6 +16,8 @@ pub enum CliError {
     Io(String),
     /// No solution exists (exit 6).
     NoSolution(String),
+    /// A batch ran to the end but some features failed (exit 7); their input was kept.
+    SomeFailed(String),
 }
 
 impl CliError {
@@ -27,6 +29,7 @@ impl CliError {
             CliError::Geometry(_) => 4,
             CliError::Io(_) => 5,
             CliError::NoSolution(_) => 6,
+            CliError::SomeFailed(_) => 7,
         }
     }
 
@@ -48,7 +51,8 @@ impl std::fmt::Display for CliError {
             | CliError::Input(m)
             | CliError::Geometry(m)
             | CliError::Io(m)
-            | CliError::NoSolution(m) => f.write_str(m),
+            | CliError::NoSolution(m)
+            | CliError::SomeFailed(m) => f.write_str(m),
         }
     }
 }

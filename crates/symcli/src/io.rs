@@ -77,7 +77,15 @@ pub struct LoadedShape {
 
 /// Reads and validates a shape; errors carry the path.
 pub fn load_shape(path: &str, from: Option<&str>) -> Result<LoadedShape, CliError> {
-    let (Input::Shape { document, warnings }, format) = load(path, from, ReadAs::Shape)? else {
+    let (text, format) = read_source(path, from)?;
+    shape_from_text(path, &text, format)
+}
+
+/// Validates a shape from a text already read from `path`; errors carry the path.
+pub fn shape_from_text(path: &str, text: &str, format: Format) -> Result<LoadedShape, CliError> {
+    let input =
+        symcore::read_input(text, format, ReadAs::Shape).map_err(|e| CliError::about(path, e))?;
+    let Input::Shape { document, warnings } = input else {
         return Err(other_kind(path));
     };
     let (shape, path) = (document.shape, path.to_string());

@@ -12,7 +12,9 @@
 //! | 4 | invalid geometry (non-finite coordinates, too few vertices, ...) |
 //! | 5 | I/O error (cannot open or write a file) |
 //! | 6 | the problem has no solution (e.g. an infeasible MIQP) |
+//! | 7 | a batch (a feature layer) finished, but some features failed: their input was kept and their `sym_status`/report line says why |
 
+pub mod batch;
 pub mod commands;
 pub mod error;
 pub mod io;

@@ -201,6 +201,8 @@ pub fn is_valid_output(report: &SymmetrizeReport) -> bool {
 #[non_exhaustive]
 pub struct BatchOptions {
     /// Options of every feature's symmetrization (`threads` is ignored: see above).
+    /// Default: [`SymmetrizeOptions::default`] with a [`BATCH_TIME_LIMIT_S`] time limit and
+    /// `remove_degenerate` (a GIS layer wants no repeated vertices).
     pub symmetrize: SymmetrizeOptions,
     /// Geographic or planar coordinates.
     pub crs_mode: CrsMode,
@@ -215,7 +217,9 @@ pub struct BatchOptions {
 impl Default for BatchOptions {
     fn default() -> Self {
         Self {
-            symmetrize: SymmetrizeOptions::default().time_limit_s(Some(BATCH_TIME_LIMIT_S)),
+            symmetrize: SymmetrizeOptions::default()
+                .time_limit_s(Some(BATCH_TIME_LIMIT_S))
+                .remove_degenerate(true),
             crs_mode: CrsMode::Auto,
             layer_crs: None,
             rfc7946: false,

@@ -23,6 +23,9 @@ pub struct ConvertArgs {
     /// points anyway.
     #[arg(long)]
     pub points: bool,
+    /// GeoPackage input: the feature table to read (default: the first).
+    #[arg(long)]
+    pub layer: Option<String>,
 }
 
 /// Runs `sym convert`.
@@ -32,6 +35,20 @@ pub fn run(args: ConvertArgs, diag: Diag, out: &mut dyn Write) -> Result<(), Cli
         CliError::Input(m) => CliError::Usage(m),
         e => e,
     })?;
+    if !args.points
+        && crate::batch::convert(
+            &args.input,
+            &args.output,
+            args.from.as_deref(),
+            args.to.as_deref(),
+            args.layer.as_deref(),
+            diag,
+            out,
+        )?
+        .is_some()
+    {
+        return Ok(());
+    }
     let (text, from) = io::read_source(&args.input, args.from.as_deref())?;
     let path = &args.input;
     let converted =

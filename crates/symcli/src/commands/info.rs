@@ -13,14 +13,38 @@ pub struct InfoArgs {
     /// Input format (obj, txt, geojson, wkt, svg, json); default: from the extension.
     #[arg(long)]
     pub from: Option<String>,
-    /// Print one JSON object instead of text.
+    /// Print one JSON object instead of text (a feature layer: one JSON line per feature).
     #[arg(long)]
     pub json: bool,
+    /// Feature layers: one result per feature unless --as-one.
+    #[command(flatten)]
+    pub layer: crate::batch::LayerArgs,
 }
 
 /// Runs `sym info`.
 pub fn run(args: InfoArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
-    let loaded = io::load_shape(&args.input, args.from.as_deref())?;
+    let (text, format) = match crate::batch::open(&args.input, args.from.as_deref(), &args.layer)? {
+        crate::batch::Opened::Text(text, format) => (text, format),
+        crate::batch::Opened::Layer(source) => {
+            return crate::batch::per_feature(source, "info", args.json, out, &|input, summary| {
+                let shape = input
+                    .shape()
+                    .ok_or_else(|| CliError::Input("no shape".into()))?;
+                let info = ShapeInfo::of(shape, input.warnings());
+                let text = format!(
+                    "{} rings, {} vertices, area {}, {} crossing edge pairs\n",
+                    summary.rings,
+                    summary.vertices,
+                    info.area,
+                    info.self_intersections.len()
+                );
+                let v = serde_json::to_value(Report::new("info", summary.clone(), info))
+                    .map_err(|e| CliError::Io(format!("json: {e}")))?;
+                Ok((v, text))
+            });
+        }
+    };
+    let loaded = io::shape_from_text(&args.input, &text, format)?;
     let info = ShapeInfo::of(&loaded.shape, &loaded.warnings);
     let input = InputSummary::of_shape(&loaded.path, loaded.format.name(), &loaded.shape);
     // Diagnostics go to stderr in both modes; the JSON report carries them as well.

@@ -82,7 +82,8 @@ pub struct SymmetrizeArgs {
     /// Do not refine the swept axis continuously.
     #[arg(long)]
     pub no_refine: bool,
-    /// Wall-clock limit of the whole run in seconds (a status, not an error).
+    /// Wall-clock limit in seconds (a status, not an error): of the whole run for one shape
+    /// (default 120), of each feature in a batch (default 2).
     #[arg(long)]
     pub time_limit: Option<f64>,
     /// Branch-and-bound node limit per axis (deterministic).
@@ -117,6 +118,9 @@ pub struct SymmetrizeArgs {
     /// Picture size in pixels: `W` or `WxH`.
     #[arg(long, default_value = "1200x600", value_parser = parse_size)]
     pub size: (u32, u32),
+    /// Feature layers (GeoJSON FeatureCollection, GeoJSONSeq, GeoPackage): batch flags.
+    #[command(flatten)]
+    pub batch: crate::batch::BatchArgs,
 }
 
 /// Parses `--axis`.
@@ -158,7 +162,7 @@ pub fn settings_of(args: &SymmetrizeArgs) -> Result<SymmetrizeOptions, CliError>
     s.axis = parse_axis(&args.axis)?;
     s.step_deg = args.step;
     s.hv_deg = args.hv;
-    s.time_limit_s = args.time_limit;
+    s.time_limit_s = Some(args.time_limit.unwrap_or(symcore::SINGLE_TIME_LIMIT_S));
     s.threads = args.threads;
     s.strict = args.strict;
     s.remove_degenerate = args.remove_degenerate;
@@ -312,26 +316,51 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
             "-o - and --report - both want stdout: give one of them a file".into(),
         ));
     }
-    let shape_format = match &args.output {
-        Some(p) => Some(io::pick_format(p, args.to.as_deref())?),
-        None => None,
-    };
     let png = args.png.as_ref().map(|p| (p.as_str(), PictureFormat::Png));
     let svg = args.svg.as_ref().map(|p| (p.as_str(), PictureFormat::Svg));
     let layout = match args.layout {
         LayoutArg::Side => Layout::SideBySide,
         LayoutArg::Overlay => Layout::Overlay,
     };
-    let loaded = io::load_shape(&args.input, args.from.as_deref())?;
+    let (text, format) =
+        match crate::batch::open(&args.input, args.from.as_deref(), &args.batch.layer)? {
+            crate::batch::Opened::Text(text, format) => (text, format),
+            crate::batch::Opened::Layer(source) => {
+                let mut settings = settings;
+                settings.time_limit_s =
+                    Some(args.time_limit.unwrap_or(symcore::BATCH_TIME_LIMIT_S));
+                if args.png.is_some() || args.svg.is_some() {
+                    return Err(CliError::Usage(
+                        "--png/--svg draw one shape: add --as-one, or symmetrize one feature"
+                            .into(),
+                    ));
+                }
+                return crate::batch::symmetrize(
+                    source,
+                    settings,
+                    &args.batch,
+                    args.output.as_deref(),
+                    args.to.as_deref(),
+                    args.report.as_deref(),
+                    diag,
+                    out,
+                );
+            }
+        };
+    let shape_format = match &args.output {
+        Some(p) => Some(io::pick_format(p, args.to.as_deref())?),
+        None => None,
+    };
+    let loaded = io::shape_from_text(&args.input, &text, format)?;
     for w in &loaded.warnings {
         diag.warn(w);
     }
     let bar = (std::io::stderr().is_terminal() && !diag.quiet && settings.axis == AxisMode::Sweep)
         .then(|| {
             let b = indicatif::ProgressBar::new(0);
-            if let Ok(style) =
-                indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} axes")
-            {
+            if let Ok(style) = indicatif::ProgressStyle::with_template(
+                "{msg} [{bar:30}] {pos}/{len} axes {per_sec} ETA {eta}",
+            ) {
                 b.set_style(style);
             }
             b.set_message("symmetrize");

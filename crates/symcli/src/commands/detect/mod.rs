@@ -43,13 +43,79 @@ pub struct DetectArgs {
     /// Also draw the result to this PNG file.
     #[arg(long)]
     pub png: Option<String>,
+    /// Feature layers: one result per feature unless --as-one.
+    #[command(flatten)]
+    pub layer: crate::batch::LayerArgs,
 }
 
 /// Runs `sym detect`.
 pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
+    if !args.layer.as_one
+        && crate::batch::LayerKind::of(&args.input, args.from.as_deref()).is_some()
+    {
+        return per_feature(args, diag, out);
+    }
     if args.approx {
         approx::run(args, diag, out)
     } else {
         exact::run(args, diag, out)
     }
+}
+
+/// `sym detect` on a feature layer: one exact (or, with `--approx`, approximate) result per
+/// feature; a file that is no layer after all (a single GeoJSON Feature) takes the usual path.
+fn per_feature(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
+    use crate::batch::{Opened, open};
+    if args.png.is_some() || args.points || args.axis.is_some() {
+        return Err(CliError::Usage(
+            "--png, --points and --axis take one input: add --as-one for a feature layer".into(),
+        ));
+    }
+    let source = match open(&args.input, args.from.as_deref(), &args.layer)? {
+        Opened::Layer(s) => s,
+        Opened::Text(..) => {
+            let mut args = args;
+            args.layer.as_one = true;
+            return run(args, diag, out);
+        }
+    };
+    let exact = {
+        let mut o = symcore::ExactOptions::default();
+        if let Some(eps) = args.eps {
+            o.eps = eps;
+        }
+        o.validate()?;
+        o
+    };
+    let approx = crate::commands::approx_options(args.eps, args.max_groupings);
+    approx.validate()?;
+    let json = args.json;
+    crate::batch::per_feature(source, "detect", json, out, &|input, summary| {
+        if args.approx {
+            let cloud =
+                symcore::PointCloud::from_shape(input.shape().unwrap_or(&Default::default()));
+            let r = symcore::detect_approx(&cloud, &approx)?;
+            let report = symcore::ApproxReport::from(r);
+            let groups: Vec<String> = report
+                .result
+                .groupings
+                .iter()
+                .map(|g| g.group.name.clone())
+                .collect();
+            let text = format!("approx groupings: {}\n", groups.join(", "));
+            let v = serde_json::to_value(symcore::Report::new("detect", summary.clone(), report))
+                .map_err(|e| CliError::Io(format!("json: {e}")))?;
+            Ok((v, text))
+        } else {
+            let report = symcore::detect_exact(input, &exact)?;
+            let r = &report.result;
+            let text = format!(
+                "group {} (order {}), {} mirror(s)\n",
+                r.group.name, r.group.order, r.mirror_count
+            );
+            let v = serde_json::to_value(symcore::Report::new("detect", summary.clone(), report))
+                .map_err(|e| CliError::Io(format!("json: {e}")))?;
+            Ok((v, text))
+        }
+    })
 }
