@@ -1,6 +1,7 @@
 //! Shapes shared by the integration tests, benches and examples: the paper's shapes and the
-//! reference gear from `../shared` (read by path, never copied into the project), and
-//! generated noisy mirror-symmetric polygons with a known axis.
+//! reference gear from `../shared` (read by path, never copied into the project), generated
+//! noisy mirror-symmetric polygons with a known axis, and the exact detector's workloads.
+//! (Helpers only the tests use live in `tests/support/`.)
 
 use glam::DVec2;
 use rand::rngs::SmallRng;
@@ -52,54 +53,6 @@ pub fn planted_mirror_polygon(h: usize, seed: u64, alpha: f64, noise: f64) -> Sh
             })
             .collect(),
     )
-}
-
-/// Runs the `sym` command line in-process (`args` without the program name) and returns
-/// the bytes it wrote to stdout; a parse failure is a [`symcli::CliError::Usage`].
-pub fn sym_bytes(args: &[&str]) -> Result<Vec<u8>, symcli::CliError> {
-    use clap::Parser as _;
-    let cli = symcli::Cli::try_parse_from(std::iter::once("sym").chain(args.iter().copied()))
-        .map_err(|e| symcli::CliError::Usage(e.to_string()))?;
-    let mut out = Vec::new();
-    symcli::run(cli, &mut out)?;
-    Ok(out)
-}
-
-/// [`sym_bytes`] as text.
-pub fn sym(args: &[&str]) -> Result<String, symcli::CliError> {
-    sym_bytes(args).map(|out| String::from_utf8_lossy(&out).into_owned())
-}
-
-/// Runs `sym` in-process as the binary would exit: `(exit code, stdout)`, with clap's own
-/// codes for parse failures and `--help` / `--version` (0).
-pub fn sym_exit(args: &[&str]) -> (u8, String) {
-    use clap::Parser as _;
-    let argv = std::iter::once("sym").chain(args.iter().copied());
-    let cli = match symcli::Cli::try_parse_from(argv) {
-        Ok(c) => c,
-        Err(e) => return (e.exit_code() as u8, String::new()),
-    };
-    let mut out = Vec::new();
-    let code = match symcli::run(cli, &mut out) {
-        Ok(()) => 0,
-        Err(e) => e.exit_code(),
-    };
-    (code, String::from_utf8_lossy(&out).into_owned())
-}
-
-/// A path for a scratch file `name` in a folder of its own per test binary (`tag`) and
-/// process, under the system's temporary directory.
-pub fn scratch_path(tag: &str, name: &str) -> String {
-    let dir = std::env::temp_dir().join(format!("{tag}_{}", std::process::id()));
-    let _ = std::fs::create_dir_all(&dir);
-    dir.join(name).to_string_lossy().into_owned()
-}
-
-/// Writes `text` to [`scratch_path`]`(tag, name)` and returns the path.
-pub fn scratch_file(tag: &str, name: &str, text: &str) -> String {
-    let path = scratch_path(tag, name);
-    std::fs::write(&path, text).unwrap_or_else(|e| panic!("{path}: {e}"));
-    path
 }
 
 // Exact-detection workloads (benches/exact.rs, examples/exact_profile.rs).

@@ -1,5 +1,6 @@
-//! Root package of the workspace: it owns the integration tests in `tests/` and the
-//! criterion benches in `benches/`. The library itself is `symcore`; the CLI is `symcli`.
+//! Root package of the workspace: it owns the integration tests (one binary,
+//! `tests/integration/`, with its helpers in `tests/support/`) and the criterion benches in
+//! `benches/`. The library itself is `symcore`; the CLI is `symcli`.
 //!
 //! [`fixtures`] holds the shapes those tests, benches and examples share.
 

@@ -1,11 +1,12 @@
 //! The paper's 12 OBJ files: ring and vertex counts, exact round trips through every
 //! format, and `sym info --json` on the self-intersecting one.
 
-use serde_json::Value;
+use crate::support::cli::sym_json;
+use crate::support::compare::shape_bits as bits;
+use crate::support::data::{PAPER, read_shape_file};
+use crate::support::oracles::proper_crossings;
 use symcore::Format;
 use symcore::validate;
-
-const PAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/paper");
 
 /// (file, rings, vertices), counted from the files' `f` lines and `v` lines.
 const FILES: [(&str, usize, usize); 12] = [
@@ -23,23 +24,10 @@ const FILES: [(&str, usize, usize); 12] = [
     ("tree.obj", 1, 51),
 ];
 
-fn bits(s: &symcore::Shape) -> Vec<Vec<(u64, u64)>> {
-    s.rings
-        .iter()
-        .map(|r| {
-            r.points
-                .iter()
-                .map(|p| (p.x.to_bits(), p.y.to_bits()))
-                .collect()
-        })
-        .collect()
-}
-
 #[test]
 fn counts_and_round_trips() {
     for (file, rings, vertices) in FILES {
-        let text = std::fs::read_to_string(format!("{PAPER}/{file}")).unwrap();
-        let raw = symcore::read_shape(&text, Format::Obj).unwrap();
+        let raw = read_shape_file(&format!("{PAPER}/{file}"));
         let (shape, warnings) = validate(&raw).unwrap();
         assert_eq!(
             (shape.rings.len(), shape.vertex_count()),
@@ -67,12 +55,8 @@ fn counts_and_round_trips() {
 
 #[test]
 fn info_json_reports_the_three_crossings() {
-    use clap::Parser;
     let path = format!("{PAPER}/self_intersection.obj");
-    let cli = symcli::Cli::try_parse_from(["sym", "info", path.as_str(), "--json"]).unwrap();
-    let mut out = Vec::new();
-    symcli::run(cli, &mut out).unwrap();
-    let v: Value = serde_json::from_slice(&out).unwrap();
+    let v = sym_json(&["info", &path, "--json"]);
     assert_eq!(v["schema_version"], 1);
     assert_eq!(v["tool"], "sym");
     assert_eq!(v["command"], "info");
@@ -85,21 +69,5 @@ fn info_json_reports_the_three_crossings() {
         .collect();
     assert_eq!(pairs.len(), 3, "{pairs:?}");
     // Oracle: brute force over all pairs of non-adjacent edges, proper crossings only.
-    let text = std::fs::read_to_string(&path).unwrap();
-    let shape = symcore::read_shape(&text, Format::Obj).unwrap();
-    let edges: Vec<_> = shape.edges().collect();
-    let orient = |a: glam::DVec2, b: glam::DVec2, c: glam::DVec2| (b - a).perp_dot(c - a).signum();
-    let mut brute = Vec::new();
-    for (i, e) in edges.iter().enumerate() {
-        for f in &edges[i + 1..] {
-            let adjacent = e.end == f.start || f.end == e.start;
-            if !adjacent
-                && orient(e.a, e.b, f.a) * orient(e.a, e.b, f.b) < 0.0
-                && orient(f.a, f.b, e.a) * orient(f.a, f.b, e.b) < 0.0
-            {
-                brute.push([e.id as u64, f.id as u64]);
-            }
-        }
-    }
-    assert_eq!(pairs, brute);
+    assert_eq!(pairs, proper_crossings(&read_shape_file(&path)));
 }

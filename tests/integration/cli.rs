@@ -1,15 +1,12 @@
 //! `sym info` / `sym convert` end to end (in process): outputs and exit codes
 //! (2 usage, 3 unreadable input, 4 invalid geometry, 5 I/O).
 
+use crate::support::cli::{scratch_file, scratch_path, sym_exit as sym};
+use crate::support::data::{BAD_INPUTS as BAD, PAPER, POINTSETS as POINTS, ROOT};
 use serde_json::Value;
-use symmetry::fixtures::{scratch_path, sym_exit as sym};
-
-const BAD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/bad_inputs");
-const PAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/paper");
-const POINTS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/pointsets");
 
 fn tmp(name: &str) -> String {
-    scratch_path("sym-cli-test", name)
+    scratch_path("cli", name)
 }
 
 #[test]
@@ -51,10 +48,7 @@ fn exit_codes() {
         3
     );
     assert_eq!(sym(&["info", &format!("{BAD}/manifest.json")]).0, 3);
-    assert_eq!(
-        sym(&["info", concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml")]).0,
-        3
-    );
+    assert_eq!(sym(&["info", &format!("{ROOT}/Cargo.toml")]).0, 3);
     // 4: invalid geometry.
     assert_eq!(
         sym(&["info", &format!("{BAD}/txt_two_vertex_ring.txt")]).0,
@@ -87,16 +81,15 @@ fn convert_through_every_format_is_exact() {
 
 #[test]
 fn convert_keeps_geojson_properties() {
-    let src = tmp("props.geojson");
-    std::fs::write(
-        &src,
+    let src = scratch_file(
+        "cli",
+        "props.geojson",
         r#"{"type": "FeatureCollection", "features": [
   {"type": "Feature", "id": "a", "properties": {"name": "left", "n": 1},
    "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 1], [0, 0]]]}},
   {"type": "Feature", "properties": {"name": "right"},
    "geometry": {"type": "LineString", "coordinates": [[5, 0], [6, 1]]}}]}"#,
-    )
-    .unwrap();
+    );
     let (code, out) = sym(&["convert", &src, "-", "--to", "geojson"]);
     assert_eq!(code, 0);
     let v: Value = serde_json::from_str(&out).unwrap();

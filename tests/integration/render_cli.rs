@@ -1,9 +1,14 @@
 //! `sym render` from the command line: options reach the renderer, several inputs are
 //! composed side by side, and bad arguments are typed errors with the documented exit codes.
 
+use crate::support::cli::{scratch_path, sym_bytes as sym};
+use crate::support::data::{read_shape_file, valid};
+use crate::support::pixels::decode;
 use image::RgbaImage;
 use symcore::render::{self, RenderOptions, ShapeScene};
-use symmetry::fixtures::sym_bytes as sym;
+
+/// A channel may differ by this much between the CLI's picture and the library's.
+const CHANNEL_TOLERANCE: u8 = 8;
 
 const BUILDING: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -12,24 +17,15 @@ const BUILDING: &str = concat!(
 const TREE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/paper/tree.obj");
 
 fn tmp(name: &str) -> String {
-    format!("{}/cli_render_{name}", env!("CARGO_TARGET_TMPDIR"))
+    scratch_path("render_cli", name)
 }
 
 fn load(path: &str) -> symcore::Shape {
-    let text = std::fs::read_to_string(path).unwrap();
-    let raw = symcore::read_shape(&text, symcore::Format::Obj).unwrap();
-    symcore::validate(&raw).unwrap().0
-}
-
-fn decode(bytes: &[u8]) -> RgbaImage {
-    image::load_from_memory(bytes).unwrap().to_rgba8()
+    valid(&read_shape_file(path))
 }
 
 fn differing(a: &RgbaImage, b: &RgbaImage) -> usize {
-    a.pixels()
-        .zip(b.pixels())
-        .filter(|(p, q)| p.0.iter().zip(q.0.iter()).any(|(x, y)| x.abs_diff(*y) > 8))
-        .count()
+    crate::support::pixels::differing(a, b, CHANNEL_TOLERANCE)
 }
 
 #[test]

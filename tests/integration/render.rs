@@ -6,8 +6,11 @@
 //! transparent, the angle of the axis, the colours of paired and unpaired edges).
 //!
 //! Regenerate the golden images after an intended change of the pictures with
-//! `SYM_REGEN_GOLDEN=1 cargo test --test render_golden` and look at them before committing.
+//! `SYM_REGEN_GOLDEN=1 cargo test --test integration render::` and look at them before
+//! committing.
 
+use crate::support::data::{GOLDEN, PAPER, read_shape_file, valid};
+use crate::support::pixels::{decode, differing};
 use glam::DVec2;
 use image::RgbaImage;
 use symcore::render::{
@@ -20,23 +23,17 @@ const CHANNEL_TOLERANCE: u8 = 24;
 /// This fraction of pixels may exceed the channel tolerance.
 const MAX_BAD_FRACTION: f64 = 0.002;
 
-fn decode(png: &[u8]) -> RgbaImage {
-    image::load_from_memory(png)
-        .expect("renderer output is a valid PNG")
-        .to_rgba8()
-}
-
 /// Compares with `tests/golden/<name>.png`, or rewrites it when `SYM_REGEN_GOLDEN` is set.
 fn golden(name: &str, png: &[u8]) -> RgbaImage {
-    let path = format!("{}/tests/golden/{name}.png", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{GOLDEN}/{name}.png");
     let got = decode(png);
     if std::env::var_os("SYM_REGEN_GOLDEN").is_some() {
-        std::fs::create_dir_all(format!("{}/tests/golden", env!("CARGO_MANIFEST_DIR"))).unwrap();
+        std::fs::create_dir_all(GOLDEN).unwrap();
         std::fs::write(&path, png).unwrap();
         return got;
     }
     let bytes = std::fs::read(&path).unwrap_or_else(|e| {
-        panic!("{path}: {e}; run `SYM_REGEN_GOLDEN=1 cargo test --test render_golden`")
+        panic!("{path}: {e}; run `SYM_REGEN_GOLDEN=1 cargo test --test integration render::`")
     });
     let want = decode(&bytes);
     assert_eq!(got.dimensions(), want.dimensions(), "{name}: size");
@@ -51,14 +48,7 @@ fn golden(name: &str, png: &[u8]) -> RgbaImage {
 
 /// Pixels where some channel differs by more than [`CHANNEL_TOLERANCE`].
 fn bad_pixels(got: &RgbaImage, want: &RgbaImage) -> usize {
-    got.pixels()
-        .zip(want.pixels())
-        .filter(|(a, b)| {
-            a.0.iter()
-                .zip(b.0.iter())
-                .any(|(x, y)| x.abs_diff(*y) > CHANNEL_TOLERANCE)
-        })
-        .count()
+    differing(got, want, CHANNEL_TOLERANCE)
 }
 
 fn px(img: &RgbaImage, x: u32, y: u32) -> [u8; 4] {
@@ -438,13 +428,7 @@ fn detection_shows_centre_axes_and_rotation_marker() {
 
 #[test]
 fn paper_shape_golden() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../shared/data/paper/building_2_windows.obj"
-    );
-    let text = std::fs::read_to_string(path).unwrap();
-    let raw = symcore::read_shape(&text, symcore::Format::Obj).unwrap();
-    let (shape, _) = symcore::validate(&raw).unwrap();
+    let shape = valid(&read_shape_file(&format!("{PAPER}/building_2_windows.obj")));
     let scene = ShapeScene {
         shape,
         show_vertices: true,

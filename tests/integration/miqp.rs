@@ -3,13 +3,12 @@
 //! (indicators of the ones enforced, mixed constraints with z plugged in). The B&B optimum
 //! must equal the enumeration's to 1e-9 relative on every seed.
 
-use symcore::miqp::{
-    BinaryLinear, BranchRule, LinearConstraint, MiqpOptions, MiqpStatus, NodeSelection, Problem,
-    QpOptions, Sense,
-};
-use symcore::miqp::{Qp, QpStatus};
-
+use crate::support::compare::close;
+use crate::support::oracles::miqp_by_enumeration as enumerate;
 use symcore::SplitMix64 as Rng;
+use symcore::miqp::{
+    BinaryLinear, BranchRule, MiqpOptions, MiqpStatus, NodeSelection, Problem, Sense,
+};
 
 fn random_problem(seed: u64) -> Problem {
     let mut rng = Rng(seed.wrapping_mul(0x2545_F491_4F6C_DD1D) ^ 0xABCD);
@@ -111,70 +110,6 @@ fn random_problem(seed: u64) -> Problem {
     p
 }
 
-/// The exact optimum by enumeration: min over feasible z of the QP with z's constraints.
-fn enumerate(p: &Problem) -> Option<f64> {
-    let mut best: Option<f64> = None;
-    for mask in 0u32..(1 << p.m) {
-        let z: Vec<bool> = (0..p.m).map(|k| mask >> k & 1 == 1).collect();
-        let zf: Vec<f64> = z.iter().map(|&b| f64::from(u8::from(b))).collect();
-        let ok = p.binary_linear.iter().all(|c| {
-            let lhs: f64 =
-                c.z.iter()
-                    .enumerate()
-                    .map(|(i, &k)| c.coef_at(i) * zf[k])
-                    .sum();
-            match c.sense {
-                Sense::Le => lhs <= c.b + 1e-9,
-                Sense::Eq => (lhs - c.b).abs() <= 1e-9,
-            }
-        });
-        if !ok {
-            continue;
-        }
-        let mut cons: Vec<LinearConstraint> = p.linear.clone();
-        for ind in &p.indicators {
-            if z[ind.z] {
-                cons.push(LinearConstraint {
-                    a: ind.a.clone(),
-                    sense: ind.sense,
-                    b: ind.b,
-                });
-            }
-        }
-        for mc in &p.mixed {
-            let dz: f64 = mc.d.iter().zip(&zf).map(|(a, b)| a * b).sum();
-            cons.push(LinearConstraint {
-                a: mc.a.clone(),
-                sense: mc.sense,
-                b: mc.b - dz,
-            });
-        }
-        let qp = Qp {
-            n: p.n,
-            h: p.h.clone(),
-            g: p.g.clone(),
-            constraints: cons,
-            lower: p.lower.clone(),
-            upper: p.upper.clone(),
-        };
-        let s = qp.solve(&QpOptions::default(), None).expect("valid QP");
-        match s.status {
-            QpStatus::Optimal => {
-                let zc: f64 = (0..p.m).filter(|&k| z[k]).map(|k| p.c[k]).sum();
-                let v = s.objective + zc + p.constant;
-                best = Some(best.map_or(v, |b: f64| b.min(v)));
-            }
-            QpStatus::Infeasible => {}
-            other => panic!("enumeration QP ended {other:?}"),
-        }
-    }
-    best
-}
-
-fn close(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
-}
-
 #[test]
 fn branch_and_bound_matches_enumeration() {
     let seeds = 2500u64;
@@ -204,7 +139,7 @@ fn branch_and_bound_matches_enumeration() {
                 feasible += 1;
                 assert_eq!(r.status, MiqpStatus::Optimal, "seed {seed}: {r:?}");
                 assert!(
-                    close(r.objective, v),
+                    close(r.objective, v, 1e-9),
                     "seed {seed}: B&B {} vs enumeration {v}",
                     r.objective
                 );
@@ -212,7 +147,10 @@ fn branch_and_bound_matches_enumeration() {
                     p.max_violation(&r.x, &r.z) <= 1e-7,
                     "seed {seed}: infeasible answer"
                 );
-                assert!(close(p.objective(&r.x, &r.z), r.objective), "seed {seed}");
+                assert!(
+                    close(p.objective(&r.x, &r.z), r.objective, 1e-9),
+                    "seed {seed}"
+                );
                 assert!(
                     r.bound <= r.objective + 1e-12 && r.gap <= 1e-9,
                     "seed {seed}"

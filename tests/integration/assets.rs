@@ -2,15 +2,14 @@
 //! byte, and every asset reads by its extension, validates without warnings and has the
 //! rings, vertices and structure `assets/README.md` describes.
 
-#[path = "../examples/make_assets.rs"]
+#[path = "../../examples/make_assets.rs"]
 mod make_assets;
 
+use crate::support::cli::sym_json;
+use crate::support::data::{ASSETS, asset, read_points_file, read_text};
 use symcore::Dim;
-use symcore::Format;
 use symcore::self_intersections;
 use symcore::validate;
-
-const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets");
 
 /// (file, rings, vertices) of the shape assets.
 const SHAPES: [(&str, usize, usize); 8] = [
@@ -35,8 +34,7 @@ fn regenerating_gives_identical_files() {
     let generated = make_assets::assets();
     assert_eq!(generated.len(), SHAPES.len() + POINTS.len());
     for (name, text) in generated {
-        let on_disk = std::fs::read_to_string(format!("{DIR}/{name}"))
-            .unwrap_or_else(|e| panic!("assets/{name}: {e}"));
+        let on_disk = read_text(&format!("{ASSETS}/{name}"));
         assert!(
             on_disk == text,
             "assets/{name} is stale: run `cargo run --example make_assets`"
@@ -47,9 +45,7 @@ fn regenerating_gives_identical_files() {
 #[test]
 fn every_shape_asset_reads_and_validates() {
     for (name, rings, vertices) in SHAPES {
-        let text = std::fs::read_to_string(format!("{DIR}/{name}")).unwrap();
-        let format = Format::from_path(name).unwrap();
-        let raw = symcore::read_shape(&text, format).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let raw = asset(name);
         let (shape, warnings) = validate(&raw).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(warnings.is_empty(), "{name}: {warnings:?}");
         assert_eq!(shape, raw, "{name}: validation changed nothing");
@@ -75,9 +71,7 @@ fn every_shape_asset_reads_and_validates() {
 #[test]
 fn every_point_asset_reads() {
     for (name, n, dim) in POINTS {
-        let text = std::fs::read_to_string(format!("{DIR}/{name}")).unwrap();
-        let format = Format::from_path(name).unwrap();
-        let cloud = symcore::read_points(&text, format).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let cloud = read_points_file(&format!("{ASSETS}/{name}"));
         assert_eq!((cloud.points.len(), cloud.dim), (n, dim), "{name}");
         assert!(cloud.points.iter().all(|p| p.is_finite()), "{name}");
     }
@@ -85,14 +79,8 @@ fn every_point_asset_reads() {
 
 #[test]
 fn sym_info_runs_on_every_shape_asset() {
-    use clap::Parser;
     for (name, rings, _) in SHAPES {
-        let path = format!("{DIR}/{name}");
-        let cli =
-            symcli::Cli::try_parse_from(["sym", "-q", "info", path.as_str(), "--json"]).unwrap();
-        let mut out = Vec::new();
-        symcli::run(cli, &mut out).unwrap_or_else(|e| panic!("{name}: {e}"));
-        let v: serde_json::Value = serde_json::from_slice(&out).unwrap();
+        let v = sym_json(&["-q", "info", &format!("{ASSETS}/{name}"), "--json"]);
         assert_eq!(v["input"]["rings"], rings, "{name}");
     }
 }
@@ -111,9 +99,8 @@ fn planted_symmetries_are_detected() {
         ("leaf.txt", "C1"),
     ];
     for (name, group) in groups {
-        let text = std::fs::read_to_string(format!("{DIR}/{name}")).unwrap();
-        let shape = symcore::read_shape(&text, Format::from_path(name).unwrap()).unwrap();
-        let r = symcore::detect_exact_shape(&shape, &symcore::ExactOptions::default()).unwrap();
+        let r =
+            symcore::detect_exact_shape(&asset(name), &symcore::ExactOptions::default()).unwrap();
         assert_eq!(r.group.name, group, "{name}");
     }
 }
@@ -121,9 +108,7 @@ fn planted_symmetries_are_detected() {
 /// The symmetrization demo: the butterfly's mirror axis comes back at the planted 12°.
 #[test]
 fn butterfly_symmetrizes_about_the_planted_axis() {
-    let text = std::fs::read_to_string(format!("{DIR}/butterfly.obj")).unwrap();
-    let shape = symcore::read_shape(&text, Format::Obj).unwrap();
-    let r = symcore::symmetrize(&shape, &Default::default()).unwrap();
+    let r = symcore::symmetrize(&asset("butterfly.obj"), &Default::default()).unwrap();
     let angle = r.report.axis.angle_deg.rem_euclid(180.0);
     assert!((angle - 12.0).abs() < 1.0, "axis at {angle}°");
 }

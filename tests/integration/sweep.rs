@@ -3,6 +3,7 @@
 //! (`SymmetrizeOptions::all_angles`), its reports do not depend on the thread count, and it makes
 //! exactly symmetric shapes fast (our D24 gear) while staying idempotent on them.
 
+use crate::support::data::asset;
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 use symcore::MiqpStatus;
@@ -10,16 +11,7 @@ use symcore::Shape;
 use symcore::{
     AngleResult, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized, symmetrize,
 };
-use symcore::{Format, read_shape};
 use symmetry::fixtures::{paper_shape, planted_mirror_polygon};
-
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
-
-fn asset(name: &str) -> Shape {
-    let path = format!("{ROOT}/assets/{name}");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    read_shape(&text, Format::from_path(&path).unwrap()).unwrap()
-}
 
 fn run(shape: &Shape, s: &SymmetrizeOptions) -> Symmetrized {
     symmetrize(shape, s).unwrap()

@@ -1,22 +1,25 @@
 //! `sym detect --approx` and `sym rectify` end to end: outputs, the JSON envelope, the
 //! picture, exit codes for bad input, and determinism.
 
-use symmetry::fixtures::{scratch_path, sym};
-
-const SETS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/pointsets/");
+use crate::support::cli::{scratch_file, scratch_path, sym, sym_json as json};
+use crate::support::data::POINTSETS;
 
 fn tmp(name: &str) -> String {
     scratch_path("approx_cli", name)
 }
 
-fn json(args: &[&str]) -> serde_json::Value {
-    let text = sym(args).unwrap_or_else(|e| panic!("{args:?}: {e}"));
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}: {text}"))
+/// Writes a scratch input file and returns its path.
+fn input_file(name: &str, text: &str) -> String {
+    scratch_file("approx_cli", name, text)
+}
+
+fn set(name: &str) -> String {
+    format!("{POINTSETS}/{name}.json")
 }
 
 #[test]
 fn detect_reports_the_papers_cube2_groupings() {
-    let file = format!("{SETS}cube2.json");
+    let file = set("cube2");
     let text = sym(&["detect", &file, "--approx"]).unwrap_or_else(|e| panic!("{e}"));
     assert!(text.contains("grouping 0 (default): 10 points"), "{text}");
     assert!(text.contains("group C3v (order 6"), "{text}");
@@ -46,7 +49,7 @@ fn detect_reports_the_papers_cube2_groupings() {
 
 #[test]
 fn eps_and_max_groupings_are_honoured() {
-    let file = format!("{SETS}penta_2d.json");
+    let file = set("penta_2d");
     let v = json(&[
         "detect",
         &file,
@@ -71,21 +74,17 @@ fn eps_and_max_groupings_are_honoured() {
 #[test]
 fn polygon_files_and_plain_text_points_work() {
     // A polygon file: its vertices (a noisy square).
-    let obj = tmp("square.obj");
-    std::fs::write(
-        &obj,
+    let obj = input_file(
+        "square.obj",
         "v 1 1.01 0\nv -0.99 1 0\nv -1 -1 0\nv 1 -0.98 0\nf 1 2 3 4\n",
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    );
     let v = json(&["detect", &obj, "--approx", "--points", "--json"]);
     assert_eq!(v["groupings"][0]["symmetries"], 8);
     // Plain `x y z` points: a noisy octahedron.
-    let xyz = tmp("octa.xyz");
-    std::fs::write(
-        &xyz,
+    let xyz = input_file(
+        "octa.xyz",
         "1 0 0\n-1 0.01 0\n0 1 0\n0 -1 0.01\n0 0 1\n0.01 0 -1\n",
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    );
     let v = json(&["detect", &xyz, "--approx", "--json"]);
     assert_eq!(v["dim"], 3);
     assert_eq!(v["groupings"][0]["group"]["name"], "Oh");
@@ -93,7 +92,7 @@ fn polygon_files_and_plain_text_points_work() {
 
 #[test]
 fn rectify_writes_an_exactly_symmetric_set() {
-    let file = format!("{SETS}cube2.json");
+    let file = set("cube2");
     let out = tmp("cube8.xyz");
     let s = sym(&["rectify", &file, "-o", &out, "--grouping", "1", "--json"])
         .unwrap_or_else(|e| panic!("{e}"));
@@ -130,13 +129,13 @@ fn rectify_writes_an_exactly_symmetric_set() {
 
 #[test]
 fn png_is_written() {
-    let file = format!("{SETS}hexx2_2d.json");
+    let file = set("hexx2_2d");
     let png = tmp("hexx2.png");
     sym(&["detect", &file, "--approx", "--png", &png]).unwrap_or_else(|e| panic!("{e}"));
     let bytes = std::fs::read(&png).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(&bytes[1..4], b"PNG");
     let png3 = tmp("icosa.png");
-    let file3 = format!("{SETS}icosa1.json");
+    let file3 = set("icosa1");
     sym(&["detect", &file3, "--approx", "--png", &png3]).unwrap_or_else(|e| panic!("{e}"));
     assert!(std::fs::metadata(&png3).is_ok_and(|m| m.len() > 100));
 }
@@ -145,18 +144,15 @@ fn png_is_written() {
 fn bad_inputs_give_typed_errors_and_exit_codes() {
     let code = |args: &[&str]| sym(args).err().map(|e| e.exit_code());
     assert_eq!(code(&["detect", "/nonexistent/p.xyz", "--approx"]), Some(5));
-    let bad = tmp("bad.xyz");
-    std::fs::write(&bad, "1 2 3\n4 five 6\n").unwrap_or_else(|e| panic!("{e}"));
+    let bad = input_file("bad.xyz", "1 2 3\n4 five 6\n");
     assert_eq!(code(&["detect", &bad, "--approx"]), Some(3));
-    let one = tmp("one.xyz");
-    std::fs::write(&one, "1 2 3\n").unwrap_or_else(|e| panic!("{e}"));
+    let one = input_file("one.xyz", "1 2 3\n");
     assert_eq!(code(&["detect", &one, "--approx"]), Some(4));
-    let same = tmp("same.xyz");
-    std::fs::write(&same, "1 2 3\n1 2 3\n1 2 3\n").unwrap_or_else(|e| panic!("{e}"));
+    let same = input_file("same.xyz", "1 2 3\n1 2 3\n1 2 3\n");
     let e = sym(&["detect", &same, "--approx"]).err();
     assert_eq!(e.as_ref().map(|e| e.exit_code()), Some(4));
     assert!(e.is_some_and(|e| e.to_string().contains("same.xyz")));
-    let sq = format!("{SETS}square2_2d.json");
+    let sq = set("square2_2d");
     assert_eq!(code(&["detect", &sq, "--approx", "--eps", "-1"]), Some(2));
     assert_eq!(
         code(&["detect", &sq, "--approx", "--max-groupings", "0"]),
@@ -178,7 +174,7 @@ fn bad_inputs_give_typed_errors_and_exit_codes() {
 
 #[test]
 fn output_is_deterministic() {
-    let file = format!("{SETS}snubcube.json");
+    let file = set("snubcube");
     let strip = |mut v: serde_json::Value| {
         v["time_ms"] = serde_json::Value::Null;
         v

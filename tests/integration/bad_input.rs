@@ -2,15 +2,14 @@
 //! and checks the error kind and line; then feeds every bad file to every reader in every
 //! mode to check that none panics.
 
+use crate::support::data::{BAD_INPUTS, read_text};
 use serde_json::Value;
 use symcore::Format;
 use symcore::validate;
 
-const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/bad_inputs");
-
 fn manifest() -> Vec<Value> {
-    let text = std::fs::read_to_string(format!("{DIR}/manifest.json")).unwrap();
-    let v: Value = serde_json::from_str(&text).unwrap();
+    let v: Value =
+        serde_json::from_str(&read_text(&format!("{BAD_INPUTS}/manifest.json"))).unwrap();
     v["cases"].as_array().unwrap().clone()
 }
 
@@ -21,7 +20,7 @@ fn every_case_fails_with_its_kind() {
     let mut failures = Vec::new();
     for c in &cases {
         let file = c["file"].as_str().unwrap();
-        let text = std::fs::read_to_string(format!("{DIR}/{file}")).unwrap();
+        let text = read_text(&format!("{BAD_INPUTS}/{file}"));
         let format = Format::from_name(c["format"].as_str().unwrap()).unwrap();
         let expect = c["expect"].as_str().unwrap();
         let points = c["read_as"] == "points";
@@ -65,7 +64,7 @@ fn every_case_fails_with_its_kind() {
 fn no_reader_panics_on_any_bad_file() {
     for c in manifest() {
         let file = c["file"].as_str().unwrap();
-        let text = std::fs::read_to_string(format!("{DIR}/{file}")).unwrap();
+        let text = read_text(&format!("{BAD_INPUTS}/{file}"));
         for f in Format::ALL {
             // Results do not matter here, only that each call returns; truncations
             // at every char boundary probe unterminated constructs.

@@ -2,10 +2,9 @@
 //! (envelope, axis convention, per-angle rows, the exact detector's certificate), the
 //! before/after picture, and exit codes for bad options and input.
 
+use crate::support::cli::{scratch_file, scratch_path, sym};
+use crate::support::data::{ASSETS, read_shape_file};
 use symcli::CliError;
-use symmetry::fixtures::{scratch_path, sym};
-
-const ASSETS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/");
 
 fn tmp(name: &str) -> String {
     scratch_path("symmetrize_cli", name)
@@ -13,7 +12,7 @@ fn tmp(name: &str) -> String {
 
 #[test]
 fn butterfly_report_shape_and_picture_agree() {
-    let input = format!("{ASSETS}butterfly.obj");
+    let input = format!("{ASSETS}/butterfly.obj");
     let shape_out = tmp("butterfly_sym.obj");
     let png = tmp("butterfly.png");
     let text = sym(&[
@@ -51,11 +50,7 @@ fn butterfly_report_shape_and_picture_agree() {
     assert!(v["gap"].as_f64().unwrap() <= 1e-6);
 
     // The written shape is what the report describes: symmetric about the reported axis.
-    let out = symcore::read_shape(
-        &std::fs::read_to_string(&shape_out).unwrap(),
-        symcore::Format::Obj,
-    )
-    .unwrap();
+    let out = read_shape_file(&shape_out);
     let p = glam::DVec2::new(
         v["axis"]["point"][0].as_f64().unwrap(),
         v["axis"]["point"][1].as_f64().unwrap(),
@@ -85,7 +80,7 @@ fn butterfly_report_shape_and_picture_agree() {
 
 #[test]
 fn deterministic_across_runs_and_threads() {
-    let input = format!("{ASSETS}butterfly.obj");
+    let input = format!("{ASSETS}/butterfly.obj");
     let strip = |s: String| -> serde_json::Value {
         let mut v: serde_json::Value = serde_json::from_str(&s).unwrap();
         // Wall times differ; everything else must not.
@@ -103,7 +98,7 @@ fn deterministic_across_runs_and_threads() {
 
 #[test]
 fn bad_options_and_input_are_typed_errors() {
-    let input = format!("{ASSETS}butterfly.obj");
+    let input = format!("{ASSETS}/butterfly.obj");
     for args in [
         vec!["symmetrize", input.as_str(), "--lambda", "-1"],
         vec!["symmetrize", input.as_str(), "--lambda", "NaN"],
@@ -116,8 +111,11 @@ fn bad_options_and_input_are_typed_errors() {
             other => panic!("{args:?}: expected a usage error, got {other:?}"),
         }
     }
-    let bad = tmp("bad.obj");
-    std::fs::write(&bad, "v 0 0 0\nv nan 1 0\nv 1 1 0\nf 1 2 3\n").unwrap();
+    let bad = scratch_file(
+        "symmetrize_cli",
+        "bad.obj",
+        "v 0 0 0\nv nan 1 0\nv 1 1 0\nf 1 2 3\n",
+    );
     assert!(matches!(
         sym(&["symmetrize", &bad]),
         Err(CliError::Input(_) | CliError::Geometry(_))
@@ -126,7 +124,7 @@ fn bad_options_and_input_are_typed_errors() {
 
 #[test]
 fn all_angles_flag_proves_every_angle_with_the_same_answer() {
-    let input = format!("{ASSETS}butterfly.obj");
+    let input = format!("{ASSETS}/butterfly.obj");
     let report = |extra: &[&str]| -> serde_json::Value {
         let mut args = vec!["symmetrize", input.as_str(), "--report", "-"];
         args.extend_from_slice(extra);

@@ -4,29 +4,17 @@
 //! passes, every writer writes and every reader reads back bit for bit. A second property
 //! round-trips random shapes and point sets through every format.
 
+use crate::support::compare::{point_bits, shape_bits as bits};
+use crate::support::data::PAPER;
 use glam::{DVec2, DVec3};
 use proptest::prelude::*;
 use symcore::Format;
 use symcore::validate;
 use symcore::{PointCloud, Ring, Shape};
 
-const PAPER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/paper");
-
 /// Characters that matter to some reader's syntax, so mutations reach deep parser states.
 const ALPHABET: &[u8] = b"0123456789.-+eE \n\t,;/()[]{}<>\"'=#:vflMLHVZCQSTAmlhvzcqstaPOLYGNIRT\
 MUSXx";
-
-fn bits(s: &Shape) -> Vec<Vec<(u64, u64)>> {
-    s.rings
-        .iter()
-        .map(|r| {
-            r.points
-                .iter()
-                .map(|p| (p.x.to_bits(), p.y.to_bits()))
-                .collect()
-        })
-        .collect()
-}
 
 /// Valid seed files: two paper OBJ files and a two-ring shape written in every format.
 fn seeds() -> Vec<(String, Format)> {
@@ -89,11 +77,7 @@ fn exercise(text: &str) {
                     if let Ok(out) = symcore::write_points(&cloud, g) {
                         let back = symcore::read_points(&out, g)
                             .unwrap_or_else(|e| panic!("{f}->{g}: {e}\n{out}"));
-                        let same = back.points.len() == cloud.points.len()
-                            && back.points.iter().zip(&cloud.points).all(|(a, b)| {
-                                a.to_array().map(f64::to_bits) == b.to_array().map(f64::to_bits)
-                            });
-                        assert!(same, "{f}->{g}\n{out}");
+                        assert_eq!(point_bits(&back), point_bits(&cloud), "{f}->{g}\n{out}");
                     }
                 }
             }
@@ -233,11 +217,10 @@ proptest! {
                 Ok(out) => {
                     let back = symcore::read_points(&out, f).unwrap_or_else(|e| panic!("{f}: {e}\n{out}"));
                     // A 3D set whose z are all 0 reads back as planar: compare coordinates.
-                    let xyz = |c: &PointCloud| c.points.iter().map(|p| p.to_array().map(f64::to_bits)).collect::<Vec<_>>();
                     if three && cloud.points.iter().all(|p| p.z == 0.0) {
                         prop_assert_eq!(back.points.len(), cloud.points.len());
                     } else {
-                        prop_assert_eq!(xyz(&back), xyz(&cloud), "{}\n{}", f, out);
+                        prop_assert_eq!(point_bits(&back), point_bits(&cloud), "{}\n{}", f, out);
                     }
                 }
                 Err(_) => prop_assert!(f == Format::Svg && three),

@@ -2,65 +2,16 @@
 //! (`../shared/data/pointsets/`, after Table 1 of Mills et al. 2001), planted symmetries
 //! under random rigid motions and noise, and a brute-force oracle on small sets.
 
-use glam::{DMat3, DVec3};
+use crate::support::data::{PointSet, point_set, point_sets};
+use crate::support::oracles::distance_preserving_permutations;
+use crate::support::planted::{
+    cube_point, group_closure, planar_group, planted, point_group_generators, random_rotation,
+};
+use crate::support::threads::on_threads;
+use glam::DVec3;
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
-use symcore::{ApproxOptions, ApproxResult, Format, PointCloud, detect_approx as detect};
-
-const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/pointsets/");
-
-struct Set {
-    name: String,
-    cloud: PointCloud,
-    eps: f64,
-    max_tol: f64,
-    /// (points, symmetries, point group, eps window)
-    expected: Vec<(usize, usize, String, [f64; 2])>,
-}
-
-fn load_sets() -> Vec<Set> {
-    let mut paths: Vec<_> = std::fs::read_dir(DIR)
-        .unwrap_or_else(|e| panic!("{DIR}: {e}"))
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "json"))
-        .collect();
-    paths.sort();
-    assert!(paths.len() >= 20, "expected the shared sets in {DIR}");
-    paths
-        .iter()
-        .map(|p| {
-            let text = std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{p:?}: {e}"));
-            let v: serde_json::Value =
-                serde_json::from_str(&text).unwrap_or_else(|e| panic!("{e}"));
-            let f = |x: &serde_json::Value| x.as_f64().unwrap_or(f64::NAN);
-            // The project's own reader (it ignores the metadata members).
-            let cloud =
-                symcore::read_points(&text, Format::Json).unwrap_or_else(|e| panic!("{p:?}: {e}"));
-            let expected = v["expected"]
-                .as_array()
-                .map(|a| {
-                    a.iter()
-                        .map(|e| {
-                            (
-                                e["points"].as_u64().unwrap_or(0) as usize,
-                                e["symmetries"].as_u64().unwrap_or(0) as usize,
-                                e["point_group_3d"].as_str().unwrap_or("").to_string(),
-                                [f(&e["eps_window"][0]), f(&e["eps_window"][1])],
-                            )
-                        })
-                        .collect()
-                })
-                .unwrap_or_default();
-            Set {
-                name: v["name"].as_str().unwrap_or("?").to_string(),
-                cloud,
-                eps: f(&v["eps"]),
-                max_tol: v["grouping_max_tol"].as_f64().unwrap_or(f64::INFINITY),
-                expected,
-            }
-        })
-        .collect()
-}
+use symcore::{ApproxOptions, ApproxResult, PointCloud, detect_approx as detect};
 
 /// The (points, symmetries, 3D group) of the listed groupings (merge distance below the
 /// set's `grouping_max_tol`).
@@ -72,8 +23,11 @@ fn listed(r: &ApproxResult, max_tol: f64) -> Vec<(usize, usize, String)> {
         .collect()
 }
 
-fn expected(s: &Set) -> Vec<(usize, usize, String)> {
-    s.expected.iter().map(|e| (e.0, e.1, e.2.clone())).collect()
+fn expected(s: &PointSet) -> Vec<(usize, usize, String)> {
+    s.expected
+        .iter()
+        .map(|e| (e.points, e.symmetries, e.point_group_3d.clone()))
+        .collect()
 }
 
 /// Independent closure oracle: identity first, every product and inverse in the set, and
@@ -103,7 +57,7 @@ fn assert_is_group(perms: &[Vec<usize>], what: &str) {
 
 #[test]
 fn table1_sets_with_the_files_eps() {
-    for s in load_sets() {
+    for s in point_sets() {
         let r = detect(&s.cloud, &ApproxOptions::default().eps(s.eps))
             .unwrap_or_else(|e| panic!("{}: {e}", s.name));
         assert_eq!(listed(&r, s.max_tol), expected(&s), "{}", s.name);
@@ -120,7 +74,7 @@ fn table1_sets_with_the_files_eps() {
 #[test]
 fn table1_sets_with_the_automatic_tolerance() {
     let mut failed = Vec::new();
-    for s in load_sets() {
+    for s in point_sets() {
         for opts in [
             ApproxOptions::default().max_groupings(s.expected.len().max(1)),
             ApproxOptions::default(),
@@ -128,7 +82,7 @@ fn table1_sets_with_the_automatic_tolerance() {
             let r = detect(&s.cloud, &opts).unwrap_or_else(|e| panic!("{}: {e}", s.name));
             assert!(r.groupings.len() >= s.expected.len(), "{}", s.name);
             for (g, e) in r.groupings.iter().zip(&s.expected) {
-                assert_eq!(g.points, e.0, "{}", s.name);
+                assert_eq!(g.points, e.points, "{}", s.name);
                 assert!(g.closed, "{}", s.name);
                 let plateau = g.eps_plateau.unwrap_or_else(|| panic!("{}", s.name));
                 assert!(
@@ -137,15 +91,23 @@ fn table1_sets_with_the_automatic_tolerance() {
                     s.name,
                     g.eps
                 );
-                if (g.symmetries, g.group.point_group_3d.as_str()) != (e.1, e.2.as_str()) {
+                if (g.symmetries, g.group.point_group_3d.as_str())
+                    != (e.symmetries, e.point_group_3d.as_str())
+                {
                     failed.push(format!(
                         "{} ({}): got {} {} at eps {}, expected {} {}",
-                        s.name, e.0, g.symmetries, g.group.point_group_3d, g.eps, e.1, e.2
+                        s.name,
+                        e.points,
+                        g.symmetries,
+                        g.group.point_group_3d,
+                        g.eps,
+                        e.symmetries,
+                        e.point_group_3d
                     ));
-                } else if !(e.3[0] <= g.eps && g.eps <= e.3[1]) {
+                } else if !(e.eps_window[0] <= g.eps && g.eps <= e.eps_window[1]) {
                     failed.push(format!(
                         "{} ({}): eps {} outside the window {:?}",
-                        s.name, e.0, g.eps, e.3
+                        s.name, e.points, g.eps, e.eps_window
                     ));
                 }
             }
@@ -166,10 +128,7 @@ fn table1_sets_with_the_automatic_tolerance() {
 
 #[test]
 fn the_papers_cube2_example() {
-    let s = load_sets()
-        .into_iter()
-        .find(|s| s.name == "cube2")
-        .unwrap_or_else(|| panic!("cube2"));
+    let s = point_set("cube2");
     let r = detect(&s.cloud, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
     let got: Vec<(usize, usize)> = r
         .groupings
@@ -184,7 +143,7 @@ fn the_papers_cube2_example() {
 
 #[test]
 fn rectified_sets_are_exactly_symmetric() {
-    for s in load_sets() {
+    for s in point_sets() {
         let r = detect(&s.cloud, &ApproxOptions::default().eps(s.eps))
             .unwrap_or_else(|e| panic!("{}: {e}", s.name));
         for g in r.groupings.iter().filter(|g| g.symmetries > 1) {
@@ -215,106 +174,11 @@ fn rectified_sets_are_exactly_symmetric() {
 
 // ---------- planted symmetries ----------
 
-fn random_rotation(rng: &mut SmallRng) -> DMat3 {
-    let axis = DVec3::new(
-        rng.random_range(-1.0..1.0),
-        rng.random_range(-1.0..1.0),
-        rng.random_range(-1.0..1.0),
-    );
-    let axis = if axis.length() < 1e-3 {
-        DVec3::Z
-    } else {
-        axis.normalize()
-    };
-    DMat3::from_axis_angle(axis, rng.random_range(0.0..std::f64::consts::TAU))
-}
-
-/// Closes generators into a group of matrices.
-fn close(gens: &[DMat3]) -> Vec<DMat3> {
-    let mut g = vec![DMat3::IDENTITY];
-    let same = |a: &DMat3, b: &DMat3| (*a - *b).to_cols_array().iter().all(|d| d.abs() < 1e-6);
-    let mut k = 0;
-    while k < g.len() {
-        for s in gens {
-            let p = *s * g[k];
-            if !g.iter().any(|h| same(h, &p)) {
-                g.push(p);
-            }
-        }
-        k += 1;
-    }
-    g
-}
-
-/// The orbits of generic seed points under a group, rigidly moved, with noise.
-fn planted(
-    group: &[DMat3],
-    seeds: &[DVec3],
-    noise: f64,
-    rng: &mut SmallRng,
-    planar: bool,
-) -> Vec<DVec3> {
-    let motion = if planar {
-        DMat3::from_rotation_z(rng.random_range(0.0..6.3))
-    } else {
-        random_rotation(rng)
-    };
-    let shift = DVec3::new(
-        rng.random_range(-5.0..5.0),
-        rng.random_range(-5.0..5.0),
-        if planar {
-            0.0
-        } else {
-            rng.random_range(-5.0..5.0)
-        },
-    );
-    seeds
-        .iter()
-        .flat_map(|s| group.iter().map(move |q| (*q, *s)))
-        .map(|(q, seed_pt)| {
-            let mut n = DVec3::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-            ) * noise;
-            if planar {
-                n.z = 0.0;
-            }
-            motion * (q * seed_pt) + shift + n
-        })
-        .collect()
-}
-
 #[test]
 fn planted_3d_groups_are_found_under_motion_and_noise() {
-    let pi = std::f64::consts::PI;
-    let rz = |n: f64| DMat3::from_rotation_z(2.0 * pi / n);
-    let rx = DMat3::from_rotation_x(pi);
-    let sz = DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0));
-    let sx = DMat3::from_diagonal(DVec3::new(-1.0, 1.0, 1.0));
-    let inv = -DMat3::IDENTITY;
-    let c3 = DMat3::from_axis_angle(DVec3::ONE.normalize(), 2.0 * pi / 3.0);
-    let phi = (1.0 + 5f64.sqrt()) / 2.0;
-    let c5 = DMat3::from_axis_angle(DVec3::new(0.0, 1.0, phi).normalize(), 2.0 * pi / 5.0);
-    let cases: Vec<(Vec<DMat3>, &str)> = vec![
-        (vec![rz(5.0)], "C5"),
-        (vec![rz(3.0), sx], "C3v"),
-        (vec![rz(4.0), sz], "C4h"),
-        (vec![rz(4.0) * sz], "S4"),
-        (vec![rz(3.0), rx], "D3"),
-        (vec![rz(4.0), rx, sz], "D4h"),
-        (vec![rz(4.0) * sz, rx], "D2d"),
-        (vec![rx, c3], "T"),
-        (vec![rz(4.0) * sz, c3], "Td"),
-        (vec![rx, c3, inv], "Th"),
-        (vec![rz(4.0), c3], "O"),
-        (vec![rz(4.0), c3, inv], "Oh"),
-        (vec![rx, c3, c5], "I"),
-        (vec![rx, c3, c5, inv], "Ih"),
-    ];
     let mut rng = SmallRng::seed_from_u64(7);
-    for (gens, name) in cases {
-        let g = close(&gens);
+    for (name, gens) in point_group_generators() {
+        let g = group_closure(&gens);
         // Two generic orbits: one orbit of a cyclic group is a planar polygon with more
         // symmetry than the group.
         let seeds = [DVec3::new(0.9, 0.35, 0.2), DVec3::new(-0.3, 0.55, 0.75)];
@@ -349,13 +213,7 @@ fn planted_3d_groups_are_found_under_motion_and_noise() {
             .fold(f64::INFINITY, f64::min);
         let loud: Vec<DVec3> = pts
             .iter()
-            .map(|p| {
-                *p + DVec3::new(
-                    rng.random_range(-1.0..1.0),
-                    rng.random_range(-1.0..1.0),
-                    rng.random_range(-1.0..1.0),
-                ) * spacing
-            })
+            .map(|p| *p + cube_point(&mut rng) * spacing)
             .collect();
         let loud = PointCloud::spatial(loud);
         let r = detect(&loud, &ApproxOptions::default().eps(0.05 * spacing))
@@ -373,12 +231,7 @@ fn planted_2d_groups_are_found_under_motion_and_noise() {
     let mut rng = SmallRng::seed_from_u64(11);
     for n in 2..=9usize {
         for dihedral in [false, true] {
-            let rot = DMat3::from_rotation_z(std::f64::consts::TAU / n as f64);
-            let mut gens = vec![rot];
-            if dihedral {
-                gens.push(DMat3::from_diagonal(DVec3::new(1.0, -1.0, 1.0)));
-            }
-            let g = close(&gens);
+            let g = planar_group(n, dihedral);
             // Two generic orbits: one orbit of Cn alone is a regular n-gon (Dn).
             let seeds = [DVec3::new(1.0, 0.3, 0.0), DVec3::new(0.2, -0.5, 0.0)];
             let pts = planted(&g, &seeds, 0.002, &mut rng, true);
@@ -420,38 +273,6 @@ fn planted_2d_groups_are_found_under_motion_and_noise() {
 
 // ---------- brute force ----------
 
-/// All permutations preserving every distance within eps, by enumeration.
-fn brute_count(pts: &[DVec3], eps: f64) -> usize {
-    fn rec(
-        k: usize,
-        perm: &mut Vec<usize>,
-        used: &mut Vec<bool>,
-        pts: &[DVec3],
-        eps: f64,
-    ) -> usize {
-        if k == pts.len() {
-            return 1;
-        }
-        let mut total = 0;
-        for j in 0..pts.len() {
-            if used[j] {
-                continue;
-            }
-            let ok = (0..k)
-                .all(|i| (pts[i].distance(pts[k]) - pts[perm[i]].distance(pts[j])).abs() <= eps);
-            if ok {
-                used[j] = true;
-                perm.push(j);
-                total += rec(k + 1, perm, used, pts, eps);
-                perm.pop();
-                used[j] = false;
-            }
-        }
-        total
-    }
-    rec(0, &mut Vec::new(), &mut vec![false; pts.len()], pts, eps)
-}
-
 #[test]
 fn brute_force_oracle_on_small_sets() {
     let mut rng = SmallRng::seed_from_u64(3);
@@ -490,33 +311,16 @@ fn brute_force_oracle_on_small_sets() {
     let mut sets = shapes;
     for _ in 0..12 {
         let n = rng.random_range(3..=8);
-        sets.push(
-            (0..n)
-                .map(|_| {
-                    DVec3::new(
-                        rng.random_range(-1.0..1.0),
-                        rng.random_range(-1.0..1.0),
-                        rng.random_range(-1.0..1.0),
-                    )
-                })
-                .collect(),
-        );
+        sets.push((0..n).map(|_| cube_point(&mut rng)).collect());
     }
     for (k, base) in sets.into_iter().enumerate() {
         let q = random_rotation(&mut rng);
         let pts: Vec<DVec3> = base
             .iter()
-            .map(|p| {
-                q * *p
-                    + DVec3::new(
-                        rng.random_range(-1.0..1.0),
-                        rng.random_range(-1.0..1.0),
-                        rng.random_range(-1.0..1.0),
-                    ) * 1e-4
-            })
+            .map(|p| q * *p + cube_point(&mut rng) * 1e-4)
             .collect();
         let eps = 1e-3;
-        let want = brute_count(&pts, eps);
+        let want = distance_preserving_permutations(&pts, eps);
         let r = detect(
             &PointCloud::spatial(pts),
             &ApproxOptions::default().eps(eps).max_groupings(1),
@@ -535,17 +339,15 @@ fn brute_force_oracle_on_small_sets() {
 /// the same on one thread and on two, with the file's `eps` and automatic.
 #[test]
 fn results_are_the_same_on_any_thread_count() {
-    let run = |threads: usize, s: &Set, opts: &ApproxOptions| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("a thread pool");
-        let r = pool.install(|| detect(&s.cloud, opts).unwrap_or_else(|e| panic!("{e}")));
+    let run = |threads: usize, s: &PointSet, opts: &ApproxOptions| {
+        let r = on_threads(threads, || {
+            detect(&s.cloud, opts).unwrap_or_else(|e| panic!("{e}"))
+        });
         let mut v = serde_json::to_value(&r).expect("serialisable");
         v.as_object_mut().expect("an object").remove("time_ms");
         v
     };
-    for s in load_sets() {
+    for s in point_sets() {
         for opts in [
             ApproxOptions::default().eps(s.eps),
             ApproxOptions::default(),

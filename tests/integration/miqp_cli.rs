@@ -1,10 +1,17 @@
 //! `sym miqp`: JSON in, JSON out, exit codes, limits.
 
+use crate::support::cli::{scratch_file, sym as sym_text, sym_exit as sym};
+use crate::support::data::read_text;
 use serde_json::Value;
-use symmetry::fixtures::{scratch_file, sym as sym_text, sym_exit as sym};
 
 fn tmp(name: &str, text: &str) -> String {
-    scratch_file("sym-miqp-cli", name, text)
+    scratch_file("miqp_cli", name, text)
+}
+
+/// The numbers of a JSON array.
+fn numbers(v: &Value) -> Vec<f64> {
+    let a = v.as_array().unwrap_or_else(|| panic!("not an array: {v}"));
+    a.iter().map(|x| x.as_f64().unwrap()).collect()
 }
 
 #[test]
@@ -13,24 +20,14 @@ fn portfolio_example_is_solved_to_optimality() {
     assert_eq!(code, 0, "{out}");
     let v: Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["status"], "optimal");
-    let x: Vec<f64> = v["x"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|a| a.as_f64().unwrap())
-        .collect();
-    let z: Vec<u64> = v["z"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|a| a.as_u64().unwrap())
-        .collect();
+    let (x, z) = (numbers(&v["x"]), numbers(&v["z"]));
     assert_eq!(x.len(), 6);
-    assert!(z.iter().sum::<u64>() >= 3, "at most 3 assets held: {z:?}");
+    assert!(z.iter().all(|&zi| zi == 0.0 || zi == 1.0), "{z:?}");
+    assert!(z.iter().sum::<f64>() >= 3.0, "at most 3 assets held: {z:?}");
     assert!((x.iter().sum::<f64>() - 1.0).abs() < 1e-9);
     for (xi, zi) in x.iter().zip(&z) {
         assert!(*xi >= -1e-12);
-        if *zi == 1 {
+        if *zi == 1.0 {
             assert!(xi.abs() < 1e-9);
         }
     }
@@ -42,10 +39,7 @@ fn portfolio_example_is_solved_to_optimality() {
     assert!(v["nodes"].as_u64().unwrap() >= 1);
     assert!(v["time_ms"].as_f64().is_some());
     // The same problem through the library gives the same objective.
-    let p = symcore::miqp::json::parse_problem(
-        &std::fs::read_to_string("assets/miqp/portfolio.json").unwrap(),
-    )
-    .unwrap();
+    let p = symcore::miqp::json::parse_problem(&read_text("assets/miqp/portfolio.json")).unwrap();
     let r = p.solve(&symcore::miqp::MiqpOptions::default()).unwrap();
     assert_eq!(r.objective, obj);
     // Text mode.

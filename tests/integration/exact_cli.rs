@@ -1,10 +1,11 @@
 //! `sym detect --exact` end to end: polygons, point sets (JSON, OBJ), 3D axial, the JSON
 //! report, the PNG, and the errors.
 
+use crate::support::cli::{scratch_file, scratch_path, sym};
+use crate::support::data::{PAPER, POINTSETS, point_set};
 use serde_json::Value;
 use std::f64::consts::TAU;
 use symcli::CliError;
-use symmetry::fixtures::{scratch_file, sym};
 
 fn run(args: &[&str]) -> Result<String, CliError> {
     let mut argv = vec!["-q", "detect"];
@@ -20,7 +21,7 @@ fn json(args: &[&str]) -> Value {
 
 /// A file in the temp directory, unique per test.
 fn temp(name: &str, text: &str) -> String {
-    scratch_file("sym-exact", name, text)
+    scratch_file("exact_cli", name, text)
 }
 
 fn obj_polygon(pts: &[(f64, f64)]) -> String {
@@ -68,8 +69,8 @@ fn pentagon_json_report_and_png() {
     assert!(text.contains("group: D5 (order 10)"), "{text}");
     assert!(text.contains("reflection"), "{text}");
     // the picture
-    let png = std::env::temp_dir().join(format!("sym-exact-{}-penta.png", std::process::id()));
-    run(&[&file, "--exact", "--png", png.to_str().unwrap()]).unwrap();
+    let png = scratch_path("exact_cli", "penta.png");
+    run(&[&file, "--exact", "--png", &png]).unwrap();
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[1..4], b"PNG");
     // a 1 % bend breaks it; a 5 % tolerance accepts it again
@@ -85,16 +86,15 @@ fn pentagon_json_report_and_png() {
 
 #[test]
 fn shared_point_sets_and_paper_shapes() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/");
     // ngon5_2d: 1 % noise; its README tolerance is 0.1 (absolute), the radius ≈ 1.
-    let f = format!("{dir}pointsets/ngon5_2d.json");
+    let f = format!("{POINTSETS}/ngon5_2d.json");
     let v = json(&[&f, "--exact", "--eps", "0.1"]);
     assert_eq!(
         (v["group"]["name"].as_str(), v["algorithm"].as_str()),
         (Some("D5"), Some("points2d"))
     );
     assert_eq!(json(&[&f, "--exact"])["group"]["name"], "C1");
-    let v = json(&[&format!("{dir}paper/building.obj"), "--exact"]);
+    let v = json(&[&format!("{PAPER}/building.obj"), "--exact"]);
     assert_eq!(v["group"]["name"], "C1");
     assert_eq!(v["algorithm"], "multi_ring");
     assert_eq!(v["input"]["rings"], 5);
@@ -204,31 +204,16 @@ fn principal_axis(points: &[glam::DVec3]) -> (glam::DVec3, glam::DVec3) {
 /// (C60v, C5v) at the set's own tolerance, and nothing about a tilted axis.
 #[test]
 fn shared_3d_point_sets_about_their_principal_axis() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/data/pointsets");
     for (name, expect, k) in [("prism60", "C60v", 60), ("penta", "C5v", 5)] {
-        let file = format!("{dir}/{name}.json");
-        let meta: Value = serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
-        let points: Vec<glam::DVec3> = meta["points"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|p| {
-                let c: Vec<f64> = p
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .map(|x| x.as_f64().unwrap())
-                    .collect();
-                glam::DVec3::new(c[0], c[1], c[2])
-            })
-            .collect();
-        let (c, d) = principal_axis(&points);
+        let set = point_set(name);
+        let (file, points) = (&set.path, &set.cloud.points);
+        let (c, d) = principal_axis(points);
         // The set's absolute tolerance, relative to the largest distance from the centroid.
         let radius = points.iter().map(|p| p.distance(c)).fold(0.0, f64::max);
-        let eps = (meta["eps"].as_f64().unwrap() / radius).to_string();
+        let eps = (set.eps / radius).to_string();
         let axis =
             |d: glam::DVec3| format!("--axis={},{},{},{},{},{}", c.x, c.y, c.z, d.x, d.y, d.z);
-        let v = json(&[&file, &axis(d), "--eps", &eps]);
+        let v = json(&[file, &axis(d), "--eps", &eps]);
         assert_eq!(v["algorithm"], "axial3d", "{name}");
         assert_eq!(v["group"]["name"], expect, "{name}");
         assert_eq!(v["rotation_order"], k, "{name}");
@@ -237,7 +222,7 @@ fn shared_3d_point_sets_about_their_principal_axis() {
         assert!(v["residual_bound"].as_f64().unwrap() <= v["tolerance"]["abs"].as_f64().unwrap());
         // Tilted by 10°: no rotation or mirror plane contains that axis.
         let tilted = (d + d.any_orthonormal_vector() * 10f64.to_radians().tan()).normalize();
-        let v = json(&[&file, &axis(tilted), "--eps", &eps]);
+        let v = json(&[file, &axis(tilted), "--eps", &eps]);
         assert_eq!(v["group"]["name"], "C1", "{name} about a tilted axis");
     }
 }
