@@ -24,6 +24,7 @@ mod cli;
 // Exact and approximate detection, and where they agree.
 mod approx;
 mod approx_cli;
+mod detectors_agree;
 mod exact_cli;
 
 // Symmetrization and the MIQP solver under it.

@@ -5,7 +5,7 @@
 //! detectors' code, so a test that plants a group and asks a detector for it checks the
 //! detector against geometry alone.
 
-use glam::{DMat3, DVec3};
+use glam::{DMat3, DVec2, DVec3};
 use rand::Rng;
 use rand::rngs::SmallRng;
 
@@ -67,6 +67,26 @@ pub fn planted(
     rng: &mut SmallRng,
     planar: bool,
 ) -> Vec<DVec3> {
+    planted_moved(group, seeds, noise, rng, planar).points
+}
+
+/// A planted set and the rotation of the rigid motion that placed it (the group acts on
+/// the set as `rotation · g · rotationᵀ` about its centre).
+pub struct Moved {
+    /// The points.
+    pub points: Vec<DVec3>,
+    /// The rotation applied to the group's frame.
+    pub rotation: DMat3,
+}
+
+/// [`planted`], with the motion.
+pub fn planted_moved(
+    group: &[DMat3],
+    seeds: &[DVec3],
+    noise: f64,
+    rng: &mut SmallRng,
+    planar: bool,
+) -> Moved {
     let motion = if planar {
         DMat3::from_rotation_z(rng.random_range(0.0..6.3))
     } else {
@@ -81,7 +101,7 @@ pub fn planted(
             rng.random_range(-5.0..5.0)
         },
     );
-    seeds
+    let points = seeds
         .iter()
         .flat_map(|s| group.iter().map(move |q| (*q, *s)))
         .map(|(q, seed_pt)| {
@@ -91,6 +111,19 @@ pub fn planted(
             }
             motion * (q * seed_pt) + shift + n
         })
+        .collect();
+    Moved {
+        points,
+        rotation: motion,
+    }
+}
+
+/// [`planted`] in the plane: the orbits of planar seeds as 2D points.
+pub fn planted_2d(group: &[DMat3], seeds: &[DVec2], noise: f64, rng: &mut SmallRng) -> Vec<DVec2> {
+    let seeds: Vec<DVec3> = seeds.iter().map(|s| s.extend(0.0)).collect();
+    planted(group, &seeds, noise, rng, true)
+        .into_iter()
+        .map(|p| p.truncate())
         .collect()
 }
 
