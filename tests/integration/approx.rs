@@ -11,7 +11,7 @@ use crate::support::threads::on_threads;
 use glam::DVec3;
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
-use symcore::{ApproxOptions, ApproxResult, PointCloud, detect_approx as detect};
+use symcore::{ApproxOptions, ApproxResult, GroupingResult, PointCloud, detect_approx as detect};
 
 /// The (points, symmetries, 3D group) of the listed groupings (merge distance below the
 /// set's `grouping_max_tol`).
@@ -174,6 +174,21 @@ fn rectified_sets_are_exactly_symmetric() {
 
 // ---------- planted symmetries ----------
 
+/// The first grouping at the automatic tolerance, whose count-versus-tolerance curve must
+/// pass through the planted group's order `order`.
+fn automatic_with_count_on_curve(cloud: &PointCloud, order: usize, what: &str) -> GroupingResult {
+    let r = detect(cloud, &ApproxOptions::default().max_groupings(1))
+        .unwrap_or_else(|e| panic!("{what}: {e}"));
+    let first = r.groupings.into_iter().next();
+    let g = first.unwrap_or_else(|| panic!("{what}: no grouping"));
+    assert!(
+        g.sweep.iter().any(|p| p.permutations == order),
+        "{what}: {order} not on the curve {:?}",
+        g.sweep
+    );
+    g
+}
+
 #[test]
 fn planted_3d_groups_are_found_under_motion_and_noise() {
     let mut rng = SmallRng::seed_from_u64(7);
@@ -185,21 +200,8 @@ fn planted_3d_groups_are_found_under_motion_and_noise() {
         let pts = planted(&g, &seeds, 0.002, &mut rng, false);
         let cloud = PointCloud::spatial(pts.clone());
         // The automatic curve has the planted count on it ...
-        let auto = detect(&cloud, &ApproxOptions::default().max_groupings(1))
-            .unwrap_or_else(|e| panic!("{e}"));
-        assert!(
-            auto.groupings[0]
-                .sweep
-                .iter()
-                .any(|p| p.permutations == g.len()),
-            "{name}"
-        );
-        assert_eq!(
-            auto.groupings[0].symmetries,
-            g.len(),
-            "{name}, auto: {:?}",
-            auto.groupings[0].sweep
-        );
+        let auto = automatic_with_count_on_curve(&cloud, g.len(), name);
+        assert_eq!(auto.symmetries, g.len(), "{name}, auto: {:?}", auto.sweep);
         // ... and a tolerance of ten times the noise finds exactly the group.
         let r = detect(&cloud, &ApproxOptions::default().eps(0.02).max_groupings(1))
             .unwrap_or_else(|e| panic!("{e}"));
@@ -236,23 +238,15 @@ fn planted_2d_groups_are_found_under_motion_and_noise() {
             let seeds = [DVec3::new(1.0, 0.3, 0.0), DVec3::new(0.2, -0.5, 0.0)];
             let pts = planted(&g, &seeds, 0.002, &mut rng, true);
             let cloud = PointCloud::planar(pts.iter().map(|p| p.truncate()));
-            let auto = detect(&cloud, &ApproxOptions::default().max_groupings(1))
-                .unwrap_or_else(|e| panic!("{e}"));
-            assert!(
-                auto.groupings[0]
-                    .sweep
-                    .iter()
-                    .any(|p| p.permutations == g.len()),
-                "n={n}"
-            );
+            let auto = automatic_with_count_on_curve(&cloud, g.len(), &format!("n={n}"));
             // The automatic tolerance is never below the noise: the planted group is a
             // subgroup of what it finds. (It can be more: for n = 2 the two orbits form a
             // parallelogram 7% off a rhombus, whose D2 is the most stable plateau.)
-            let found = auto.groupings[0].symmetries;
+            let found = auto.symmetries;
             assert!(
                 found >= g.len() && found.is_multiple_of(g.len()),
                 "n={n}, auto: {found} {:?}",
-                auto.groupings[0].sweep
+                auto.sweep
             );
             let r = detect(&cloud, &ApproxOptions::default().eps(0.02).max_groupings(1))
                 .unwrap_or_else(|e| panic!("{e}"));

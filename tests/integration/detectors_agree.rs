@@ -46,7 +46,9 @@
 //! that shares neither detector's code: the brute-force count of distance-preserving
 //! permutations at ε (`support::oracles`).
 
-use crate::support::data::{ASSETS, asset, point_sets, read_points_file, valid};
+use crate::support::data::{
+    ASSETS, PAPER, asset, paper_names, point_sets, read_points_file, valid,
+};
 use crate::support::oracles::distance_preserving_permutations;
 use crate::support::planted::{
     group_closure, planar_group, planted_2d, planted_moved, point_group_generators,
@@ -206,21 +208,10 @@ fn planar_cases() -> Vec<PlanarCase> {
         case("assets/hex_points.geojson", Planar::Points(asset_points("hex_points.geojson")), Abs(0.05), "D6"),
     ];
     // The paper's shapes are drawn by hand: no exact symmetry of their vertices.
-    for name in [
-        "Great_bell",
-        "bird",
-        "building",
-        "building_2_windows",
-        "butterfly",
-        "church",
-        "design1",
-        "leaves",
-        "self_intersection",
-        "sofa",
-        "tower",
-        "tree",
-    ] {
-        let shape = paper_shape(name);
+    let paper = paper_names();
+    assert_eq!(paper.len(), 12, "the paper's shapes in {PAPER}");
+    for name in paper {
+        let shape = paper_shape(&name);
         cases.push(case(
             format!("paper/{name}.obj"),
             Planar::Shape(shape),

@@ -40,6 +40,18 @@ pub fn read_points_file(path: &str) -> PointCloud {
         .unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
+/// The names of the paper's shapes (`PAPER/{name}.obj`), sorted.
+pub fn paper_names() -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(PAPER)
+        .unwrap_or_else(|e| panic!("{PAPER}: {e}"))
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "obj"))
+        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
+        .collect();
+    names.sort();
+    names
+}
+
 /// `assets/{name}` as a shape (as read).
 pub fn asset(name: &str) -> Shape {
     read_shape_file(&format!("{ASSETS}/{name}"))
