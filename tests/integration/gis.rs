@@ -4,29 +4,24 @@
 //! and GeoPackage round trips keep geometry, attributes and CRS; geographic layers move in
 //! metres.
 
-use clap::Parser;
+use crate::support::cli::{scratch_path, sym_exit};
 use serde_json::{Value, json};
 use std::path::Path;
 use symcore::{Feature, FeatureGeometry, GpkgReader};
 use symmetry::footprints;
 
-/// Runs `sym` in-process: (exit code, stdout).
+/// Runs `sym -q` in-process: (exit code, stdout).
 fn sym(args: &[&str]) -> (u8, String) {
-    let mut all = vec!["sym", "-q"];
+    let mut all = vec!["-q"];
     all.extend_from_slice(args);
-    let cli = symcli::Cli::try_parse_from(&all).unwrap_or_else(|e| panic!("{args:?}: {e}"));
-    let mut out = Vec::new();
-    let code = match symcli::run(cli, &mut out) {
-        Ok(()) => 0,
-        Err(e) => e.exit_code(),
-    };
-    (code, String::from_utf8(out).unwrap())
+    sym_exit(&all)
 }
 
+/// A scratch folder of its own for one test (`tag`).
 fn dir(tag: &str) -> String {
-    let d = std::env::temp_dir().join(format!("sym-gis-{tag}-{}", std::process::id()));
+    let d = scratch_path("gis", tag);
     std::fs::create_dir_all(&d).unwrap();
-    d.to_string_lossy().into_owned()
+    d
 }
 
 /// The bad features appended to a layer, with the status each must get.
