@@ -12,7 +12,8 @@ pub struct ConvertArgs {
     pub input: String,
     /// Output file (`-` = stdout, needs --to).
     pub output: String,
-    /// Input format (obj, txt, geojson, wkt, svg, json); default: from the extension.
+    /// Input format (obj, txt, geojson, geojsonseq, gpkg, wkt, svg, json); default: from
+    /// the extension.
     #[arg(long)]
     pub from: Option<String>,
     /// Output format; default: from the extension.
@@ -30,11 +31,8 @@ pub struct ConvertArgs {
 
 /// Runs `sym convert`.
 pub fn run(args: ConvertArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
-    // An output name we cannot write is a usage problem, not unreadable input.
-    let to = io::pick_format(&args.output, args.to.as_deref()).map_err(|e| match e {
-        CliError::Input(m) => CliError::Usage(m),
-        e => e,
-    })?;
+    // Feature layers (GeoPackage, GeoJSONSeq, FeatureCollections) first: a `.gpkg` output
+    // is no text format.
     if !args.points
         && crate::batch::convert(
             &args.input,
@@ -49,6 +47,11 @@ pub fn run(args: ConvertArgs, diag: Diag, out: &mut dyn Write) -> Result<(), Cli
     {
         return Ok(());
     }
+    // An output name we cannot write is a usage problem, not unreadable input.
+    let to = io::pick_format(&args.output, args.to.as_deref()).map_err(|e| match e {
+        CliError::Input(m) => CliError::Usage(m),
+        e => e,
+    })?;
     let (text, from) = io::read_source(&args.input, args.from.as_deref())?;
     let path = &args.input;
     let converted =
