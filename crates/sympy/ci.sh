@@ -19,7 +19,7 @@ fi
 "$py" -m pip install -q --force-reinstall --no-deps ./crates/sympy
 cargo fmt --manifest-path crates/sympy/Cargo.toml -- --check
 cargo clippy --manifest-path crates/sympy/Cargo.toml -- -D warnings
-# The CLI the layer tests run: the release binary (the GeoJSONSeq test symmetrizes 30,000
+# The CLI the layer tests run: the release binary (the GeoJSONSeq test symmetrizes 17,000
 # features).
 cargo build --release -p symcli
 export SYM_BIN=$root/target/release/sym

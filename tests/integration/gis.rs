@@ -102,17 +102,25 @@ fn a_collection_of_footprints_is_a_batch_that_survives_bad_features() {
         assert_eq!(a.id, b.id, "feature {i}: id kept");
         assert_eq!(lines[i]["feature"], i);
         assert_eq!(lines[i]["id"], b.id.clone().unwrap_or(Value::Null));
-        let (bp, ap) = (b.properties.as_ref().unwrap(), a.properties.as_ref().unwrap());
+        let (bp, ap) = (
+            b.properties.as_ref().unwrap(),
+            a.properties.as_ref().unwrap(),
+        );
         for (k, v) in bp {
             assert_eq!(&ap[k], v, "feature {i}: property {k} kept");
         }
         let status = ap["sym_status"].as_str().unwrap();
         assert_eq!(lines[i]["outcome"], status);
-        let bad = want.iter().find(|(id, _)| Some(&json!(id)) == b.id.as_ref());
+        let bad = want
+            .iter()
+            .find(|(id, _)| Some(&json!(id)) == b.id.as_ref());
         match bad {
             Some((id, expected)) => {
                 assert_eq!(status, *expected, "{id}: {}", ap["sym_error"]);
-                assert!(ap["sym_error"].as_str().is_some_and(|m| !m.is_empty()), "{id}");
+                assert!(
+                    ap["sym_error"].as_str().is_some_and(|m| !m.is_empty()),
+                    "{id}"
+                );
                 assert!(lines[i]["error"].is_string(), "{id}");
                 // The input geometry is written back (NaN as null: JSON has no NaN).
                 if *expected != "invalid_geometry" || id != "nan" {
@@ -151,8 +159,14 @@ fn a_collection_of_footprints_is_a_batch_that_survives_bad_features() {
     }
     // (Debug text: NaN != NaN.)
     assert_eq!(
-        format!("{:?}", plain.iter().map(|f| &f.geometry).collect::<Vec<_>>()),
-        format!("{:?}", after.iter().map(|f| &f.geometry).collect::<Vec<_>>())
+        format!(
+            "{:?}",
+            plain.iter().map(|f| &f.geometry).collect::<Vec<_>>()
+        ),
+        format!(
+            "{:?}",
+            after.iter().map(|f| &f.geometry).collect::<Vec<_>>()
+        )
     );
     std::fs::remove_dir_all(&d).unwrap();
 }
@@ -254,7 +268,8 @@ fn geopackage_round_trips_keep_geometry_attributes_and_crs() {
     // Back to GeoJSON: the CRS is written as a legacy crs member.
     let back = format!("{d}/back.geojson");
     assert_eq!(sym(&["convert", &gpkg, &back]).0, 0);
-    let back_fc = symcore::read_feature_collection(&std::fs::read_to_string(&back).unwrap()).unwrap();
+    let back_fc =
+        symcore::read_feature_collection(&std::fs::read_to_string(&back).unwrap()).unwrap();
     assert_eq!(back_fc.info.crs.unwrap().srs_id, 25832);
     // Symmetrize GeoPackage to GeoPackage: sym_* columns, CRS kept, bad rows kept.
     let out = format!("{d}/out.gpkg");
@@ -262,14 +277,26 @@ fn geopackage_round_trips_keep_geometry_attributes_and_crs() {
     let r = GpkgReader::open(Path::new(&out), None).unwrap();
     assert_eq!(r.info().crs.as_ref().unwrap().srs_id, 25832);
     let cols: Vec<&str> = r.info().columns.iter().map(|c| c.name.as_str()).collect();
-    for c in ["name", "kind", "height", "sym_status", "sym_axis_deg", "sym_max_move", "sym_valid"] {
+    for c in [
+        "name",
+        "kind",
+        "height",
+        "sym_status",
+        "sym_axis_deg",
+        "sym_max_move",
+        "sym_valid",
+    ] {
         assert!(cols.contains(&c), "{c} in {cols:?}");
     }
     let out_features: Vec<Feature> = r.map(Result::unwrap).collect();
     assert_eq!(out_features.len(), original.len());
     let statuses: Vec<&str> = out_features
         .iter()
-        .map(|f| f.properties.as_ref().unwrap()["sym_status"].as_str().unwrap())
+        .map(|f| {
+            f.properties.as_ref().unwrap()["sym_status"]
+                .as_str()
+                .unwrap()
+        })
         .collect();
     assert!(statuses.contains(&"unsupported") && statuses.contains(&"optimal"));
     std::fs::remove_dir_all(&d).unwrap();
@@ -314,17 +341,26 @@ fn info_and_detect_give_one_result_per_feature_and_as_one_the_whole_layer() {
     let n = features(&text).len();
     let (code, out) = sym(&["info", &input, "--json"]);
     assert_eq!(code, 7, "bad features are failures");
-    let lines: Vec<Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let lines: Vec<Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
     assert_eq!(lines.len(), n);
     assert!(lines.iter().all(|l| l["feature"].is_u64()));
     // Five bad features cannot be read as shapes; the bowtie can, and info shows its
     // crossing.
     assert_eq!(lines.iter().filter(|l| l["error"].is_string()).count(), 5);
     let bowtie = lines.iter().find(|l| l["id"] == "bowtie").unwrap();
-    assert_eq!(bowtie["self_intersections"].as_array().map(Vec::len), Some(1));
+    assert_eq!(
+        bowtie["self_intersections"].as_array().map(Vec::len),
+        Some(1)
+    );
     let (code, out) = sym(&["detect", &input, "--json"]);
     assert_eq!(code, 7);
-    let lines: Vec<Value> = out.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let lines: Vec<Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
     assert_eq!(lines.len(), n);
     assert!(lines.iter().any(|l| l["group"]["name"].is_string()));
     // A clean layer: exit 0; --as-one reads it as one shape with every ring.
