@@ -161,7 +161,7 @@ impl Source {
 /// An input: a feature layer (a batch), or a text for the single-shape path.
 pub enum Opened {
     /// A layer, one shape per feature.
-    Layer(Source),
+    Layer(Box<Source>),
     /// One shape (or point set): the text and its format.
     Text(String, Format),
 }
@@ -235,7 +235,7 @@ pub fn open(path: &str, from: Option<&str>, layer: &LayerArgs) -> Result<Opened,
             Format::GeoJson,
         ));
     }
-    Ok(Opened::Layer(source))
+    Ok(Opened::Layer(Box::new(source)))
 }
 
 /// A GeoJSONSeq text that was sniffed on stdin.
@@ -244,13 +244,13 @@ fn open_seq_text(path: &str, text: String, layer: &LayerArgs) -> Result<Opened, 
         return Ok(Opened::Text(text, Format::GeoJsonSeq));
     }
     let input: Box<dyn BufRead> = Box::new(std::io::Cursor::new(text.into_bytes()));
-    Ok(Opened::Layer(Source {
+    Ok(Opened::Layer(Box::new(Source {
         kind: LayerKind::GeoJsonSeq,
         info: LayerInfo::default(),
         len: None,
         path: path.into(),
         features: Features::Seq(SeqReader::new(input)),
-    }))
+    })))
 }
 
 /// A feature layer being written.
@@ -497,16 +497,17 @@ pub fn symmetrize(
     Ok(())
 }
 
+/// What `sym info`/`sym detect` compute for one feature's shape: its JSON and its text.
+pub type PerFeature<'a> = dyn Fn(&symcore::Input, &symcore::InputSummary) -> Result<(serde_json::Value, String), CliError>
+    + 'a;
+
 /// One line of `sym info`/`sym detect` per feature: the feature's shape, or why it has none.
 pub fn per_feature(
     mut source: Source,
     command: &str,
     json: bool,
     out: &mut dyn Write,
-    one: &dyn Fn(
-        &symcore::Input,
-        &symcore::InputSummary,
-    ) -> Result<(serde_json::Value, String), CliError>,
+    one: &PerFeature<'_>,
 ) -> Result<(), CliError> {
     let w = |r: std::io::Result<()>| r.map_err(|e| CliError::Io(format!("stdout: {e}")));
     let mut index = 0usize;
@@ -615,7 +616,7 @@ pub fn convert(
         layer: layer.map(str::to_string),
     };
     let mut source = match open(input, from, &args)? {
-        Opened::Layer(s) => s,
+        Opened::Layer(s) => *s,
         Opened::Text(text, format) => {
             // A shape file (or a single GeoJSON Feature) becomes a one-layer collection.
             let read = symcore::read_input(&text, format, symcore::ReadAs::Shape)

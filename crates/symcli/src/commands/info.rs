@@ -26,22 +26,28 @@ pub fn run(args: InfoArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliErr
     let (text, format) = match crate::batch::open(&args.input, args.from.as_deref(), &args.layer)? {
         crate::batch::Opened::Text(text, format) => (text, format),
         crate::batch::Opened::Layer(source) => {
-            return crate::batch::per_feature(source, "info", args.json, out, &|input, summary| {
-                let shape = input
-                    .shape()
-                    .ok_or_else(|| CliError::Input("no shape".into()))?;
-                let info = ShapeInfo::of(shape, input.warnings());
-                let text = format!(
-                    "{} rings, {} vertices, area {}, {} crossing edge pairs\n",
-                    summary.rings,
-                    summary.vertices,
-                    info.area,
-                    info.self_intersections.len()
-                );
-                let v = serde_json::to_value(Report::new("info", summary.clone(), info))
-                    .map_err(|e| CliError::Io(format!("json: {e}")))?;
-                Ok((v, text))
-            });
+            return crate::batch::per_feature(
+                *source,
+                "info",
+                args.json,
+                out,
+                &|input, summary| {
+                    let shape = input
+                        .shape()
+                        .ok_or_else(|| CliError::Input("no shape".into()))?;
+                    let info = ShapeInfo::of(shape, input.warnings());
+                    let text = format!(
+                        "{} rings, {} vertices, area {}, {} crossing edge pairs\n",
+                        summary.rings,
+                        summary.vertices,
+                        info.area,
+                        info.self_intersections.len()
+                    );
+                    let v = serde_json::to_value(Report::new("info", summary.clone(), info))
+                        .map_err(|e| CliError::Io(format!("json: {e}")))?;
+                    Ok((v, text))
+                },
+            );
         }
     };
     let loaded = io::shape_from_text(&args.input, &text, format)?;

@@ -336,7 +336,7 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
                     ));
                 }
                 return crate::batch::symmetrize(
-                    source,
+                    *source,
                     settings,
                     &args.batch,
                     args.output.as_deref(),

@@ -87,7 +87,7 @@ impl Geometry {
     /// Calls `f` on every position, in file order.
     pub fn for_each_position(&self, f: &mut impl FnMut(&Coord)) {
         match self {
-            Geometry::Point(p) => p.iter().for_each(|p| f(p)),
+            Geometry::Point(p) => p.iter().for_each(f),
             Geometry::LineString(l) | Geometry::MultiPoint(l) => l.iter().for_each(f),
             Geometry::Polygon(rs) | Geometry::MultiLineString(rs) => {
                 rs.iter().flatten().for_each(f)

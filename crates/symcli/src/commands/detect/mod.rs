@@ -72,7 +72,7 @@ fn per_feature(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
         ));
     }
     let source = match open(&args.input, args.from.as_deref(), &args.layer)? {
-        Opened::Layer(s) => s,
+        Opened::Layer(s) => *s,
         Opened::Text(..) => {
             let mut args = args;
             args.layer.as_one = true;
