@@ -55,10 +55,12 @@ fn replace_non_finite(text: &str) -> Option<String> {
             i += 1;
             continue;
         }
-        let rest = &text[i..];
+        // Bytes, not `&text[i..]`: `i` may sit inside a multi-byte character of invalid
+        // JSON; a token found starts with an ASCII byte, so slicing at it is safe.
+        let rest = &b[i..];
         let token = ["-Infinity", "Infinity", "NaN"]
             .into_iter()
-            .find(|t| rest.starts_with(t));
+            .find(|t| rest.starts_with(t.as_bytes()));
         if let Some(t) = token {
             out.push_str(&text[last..i]);
             out.push_str("null");
