@@ -32,6 +32,7 @@ pub mod exact;
 pub mod formats;
 pub mod geometry;
 pub mod miqp;
+pub mod polyhedron;
 pub mod render;
 pub mod report;
 pub mod shape;
