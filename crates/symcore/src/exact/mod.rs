@@ -68,6 +68,7 @@
 
 pub mod axial3d;
 pub mod group;
+mod group3d;
 pub mod kmp;
 pub mod labels;
 pub mod multiring;
