@@ -543,6 +543,11 @@ impl<'a> Lookup<'a> {
         best.map(|(_, j)| j)
     }
 
+    /// Calls `f` with (at least) every point within `r` of `y`.
+    pub fn visit(&self, y: DVec3, r: f64, f: impl FnMut(u32)) {
+        self.grid.near(y, r, f);
+    }
+
     /// The permutation `i ↦ nearest(M p_i)`, or `None` if some image has no point within
     /// the tolerance or two points map to one.
     pub fn permutation(&self, m: DMat3) -> Option<Vec<u32>> {

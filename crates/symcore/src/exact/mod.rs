@@ -66,6 +66,7 @@
 //! assert!((r.center[0] - 3.0).abs() < 1e-12);
 //! ```
 
+mod axes3d;
 pub mod axial3d;
 pub mod group;
 mod group3d;
