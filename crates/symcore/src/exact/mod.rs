@@ -76,6 +76,7 @@ pub mod multiring;
 mod par;
 pub mod points2d;
 pub mod polygon;
+mod surface;
 
 mod certify;
 pub use certify::{MirrorCertificate, certify_mirror};
