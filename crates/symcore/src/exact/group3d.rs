@@ -279,6 +279,17 @@ impl Group3 {
         })
     }
 
+    /// The trivial group {I}.
+    pub fn trivial() -> Self {
+        Group3 {
+            axis: DVec3::Z,
+            k: 1,
+            cosets: vec![DMat3::IDENTITY],
+            eps: vec![1],
+            prod: vec![(0, 0)],
+        }
+    }
+
     /// Number of elements.
     pub fn order(&self) -> usize {
         self.k * self.cosets.len()

@@ -79,7 +79,12 @@ pub mod polygon;
 mod surface;
 
 mod certify;
+mod detect3d;
 pub use certify::{MirrorCertificate, certify_mirror};
+pub use detect3d::{
+    Element3d, Exact3dResult, Group3dName, Input3d, MirrorPlane, RotationAxis, RotoreflectionAxis,
+    Search3d, detect_points_3d, detect_polyhedron,
+};
 
 use crate::error::{Error, GeometryError, OptionError};
 use crate::geometry::min_enclosing_circle;
