@@ -1,6 +1,8 @@
 //! Root package of the workspace: it owns the integration tests in `tests/` and the
 //! criterion benches in `benches/`. The library itself is `symcore`; the CLI is `symcli`.
 //!
-//! [`fixtures`] holds the shapes those tests, benches and examples share.
+//! [`fixtures`] holds the shapes those tests, benches and examples share; [`fixtures3d`] the
+//! polyhedra and 3D point sets of the exact 3D detector's tests and benches.
 
 pub mod fixtures;
+pub mod fixtures3d;

@@ -32,7 +32,7 @@
 //! each point's nearest-neighbour distance (a grid, O(n) expected), and if a class is still
 //! large, the axis comes from the inertia tensor instead ([`inertia_line`]).
 
-use super::group3d::{Lookup, OpKind, classify};
+use super::group3d::{Lookup, OpKind, classify, rectify, table};
 use super::labels::linear_labels;
 use crate::approx::linalg::{best_orthogonal, outer, sym_eigen};
 use glam::{DMat3, DVec3};
@@ -210,6 +210,12 @@ pub fn class_symmetries(a: &[DVec3], tol: f64) -> ClassSym {
         found[0] = DMat3::IDENTITY;
     } else {
         found.insert(0, DMat3::IDENTITY);
+    }
+    // The fitted maps are a group up to their noise: made exact, their axes and kinds are
+    // exact too (a fitted inversion is not a rotoreflection by π − 10⁻⁷ about a random
+    // axis). Not a group (a spurious near-symmetry): kept as fitted.
+    if let Some(t) = table(&found, 1e-3) {
+        found = rectify(&found, &t);
     }
     ClassSym::Finite(found)
 }

@@ -192,7 +192,7 @@ impl Exact3dResult {
             .elements()
             .map(|e| {
                 let m = a.group.matrix(e);
-                let perm = group3d::element_permutation(&a.group, &a.gens, e);
+                let perm = group3d::element_permutation(&a.group, &a.gens, e, a.local.len());
                 let op = classify(m);
                 let kind = match op.kind {
                     OpKind::Identity => "identity",
@@ -1118,6 +1118,36 @@ mod tests {
         assert_eq!(points("antiprism"), "D4d");
         assert_eq!(points("line"), "C∞v");
         assert_eq!(points("pair"), "D∞h");
+    }
+
+    #[test]
+    fn c2h_from_a_planar_class() {
+        // Each orbit of C2h is a rectangle through the centre: the class group (D2h) is
+        // fitted, so its inversion and mirrors must be made exact before their lines are
+        // used (a fitted inversion has no axis).
+        let sh = DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0));
+        let c2 = rotation(DVec3::Z, PI);
+        let els = [DMat3::IDENTITY, c2, sh, sh * c2];
+        let seeds = [
+            DVec3::new(0.3, 0.5, 0.7),
+            DVec3::new(-0.6, 0.2, 0.35),
+            DVec3::new(0.1, -0.8, 0.4),
+        ];
+        let pts: Vec<DVec3> = seeds
+            .iter()
+            .flat_map(|s| els.iter().map(move |e| *e * *s))
+            .collect();
+        for (i, q) in [
+            DMat3::IDENTITY,
+            rotation(DVec3::new(0.2, 0.9, -0.4).normalize(), 0.77),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let p: Vec<DVec3> = pts.iter().map(|x| *q * *x).collect();
+            let r = detect_points_3d(&p, &ExactOptions::default()).unwrap();
+            assert_eq!(r.group.name, "C2h", "{i} {:?}", r.search);
+        }
     }
 
     #[test]

@@ -683,10 +683,9 @@ pub fn residual(pts: &[DVec3], m: DMat3, perm: &[u32]) -> f64 {
 }
 
 /// The permutation of any element, composed from the generators' along a walk of the
-/// Cayley graph (valid after [`verify`]). O(n·|word|).
-pub fn element_permutation(group: &Group3, gens: &[Generator], target: Elem) -> Vec<u32> {
+/// Cayley graph (valid after [`verify`]); `n` points. O(n·|word|).
+pub fn element_permutation(group: &Group3, gens: &[Generator], target: Elem, n: usize) -> Vec<u32> {
     let order = group.order();
-    let n = gens.first().map_or(0, |g| g.perm.len());
     // Breadth-first from the identity until the target: parent links.
     let mut parent: Vec<(u32, u32)> = vec![(u32::MAX, u32::MAX); order];
     let id = group.index(group.identity());
@@ -881,7 +880,7 @@ mod tests {
         let b = verify(&pts, &g, &gens, 1e-3).unwrap();
         assert!(b > 0.0 && b < 1e-5, "{b}");
         for e in g.elements() {
-            let perm = element_permutation(&g, &gens, e);
+            let perm = element_permutation(&g, &gens, e, pts.len());
             assert!(residual(&pts, g.matrix(e), &perm) <= b + 1e-15);
         }
         // A wrong permutation (a transposition) is not an action.
