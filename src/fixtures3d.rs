@@ -211,7 +211,7 @@ pub fn named_solids() -> Vec<(&'static str, &'static str, Vec<DVec3>)> {
     let r2 = 2f64.sqrt();
     // Tribonacci constant, for the snub cube.
     let t = (1.0 + (19.0 - 3.0 * 33f64.sqrt()).cbrt() + (19.0 + 3.0 * 33f64.sqrt()).cbrt()) / 3.0;
-    let even_minus = |s: u32| s.count_ones() % 2 == 0;
+    let even_minus = |s: u32| s.count_ones().is_multiple_of(2);
     let mut snub = expand(&[[1.0, 1.0 / t, t]], true, |s| {
         (3 - s.count_ones()) % 2 == 0
     });
@@ -532,12 +532,9 @@ pub fn geodesic_sphere(nu: usize) -> Solid {
         let at = |i: usize, j: usize| {
             a + (b - a) * (i as f64 / nu as f64) + (c - a) * (j as f64 / nu as f64)
         };
-        let mut grid = vec![vec![0usize; nu + 1]; nu + 1];
-        for i in 0..=nu {
-            for j in 0..=nu - i {
-                grid[i][j] = id(at(i, j), &mut verts);
-            }
-        }
+        let grid: Vec<Vec<usize>> = (0..=nu)
+            .map(|i| (0..=nu - i).map(|j| id(at(i, j), &mut verts)).collect())
+            .collect();
         for i in 0..nu {
             for j in 0..nu - i {
                 faces.push(vec![grid[i][j], grid[i + 1][j], grid[i][j + 1]]);

@@ -116,6 +116,11 @@ impl Grid {
         (z * self.n[1] + y) * self.n[0] + x
     }
 
+    /// The point indices cell by cell (neighbours in space are mostly neighbours here).
+    pub fn order(&self) -> &[u32] {
+        &self.items
+    }
+
     /// Calls `f` with every point within `r` of `y` (and possibly a few more), cell by
     /// cell (every point when the query covers at least as many cells as there are
     /// points).

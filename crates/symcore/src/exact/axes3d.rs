@@ -273,7 +273,7 @@ pub fn common_line(elems: &[DMat3]) -> Option<DVec3> {
             Some((ord, op.axis))
         })
         .collect();
-    lines.sort_by(|a, b| b.0.cmp(&a.0));
+    lines.sort_by_key(|l| std::cmp::Reverse(l.0));
     let fixed = |l: DVec3| elems.iter().all(|&m| (m * l).dot(l).abs() > 1.0 - 1e-4);
     if lines.is_empty() {
         return Some(DVec3::Z);

@@ -288,19 +288,28 @@ impl Axial {
         self.e1 * angle.cos() + self.e2 * angle.sin()
     }
 
+    /// The mirror plane containing the axis, if any.
+    fn mirror(&self) -> Option<DMat3> {
+        self.psi
+            .map(|psi| reflection(self.u.cross(self.in_plane(psi)).normalize()))
+    }
+
+    /// The matrix of a flip of this axis.
+    fn flip_matrix(&self, f: Flip) -> DMat3 {
+        match f {
+            Flip::Turned(t) => reflection(self.u) * rotation(self.u, t),
+            Flip::HalfTurn(b) => rotation(self.in_plane(b), PI),
+        }
+    }
+
     /// The group: `r`, and the representatives I, mirror, flip, flip·mirror.
     fn group(&self) -> Option<Group3> {
         let mut reps = vec![DMat3::IDENTITY];
-        let mirror = self
-            .psi
-            .map(|psi| reflection(self.u.cross(self.in_plane(psi)).normalize()));
+        let mirror = self.mirror();
         if let Some(s) = mirror {
             reps.push(s);
         }
-        let flip = self.flip.map(|f| match f {
-            Flip::Turned(t) => reflection(self.u) * rotation(self.u, t),
-            Flip::HalfTurn(b) => rotation(self.in_plane(b), PI),
-        });
+        let flip = self.flip.map(|f| self.flip_matrix(f));
         if let Some(f) = flip {
             reps.push(f);
             if let Some(s) = mirror {
@@ -377,7 +386,7 @@ fn check_points(points: &[DVec3], min: usize, what: &'static str) -> Result<(), 
 pub fn detect_polyhedron(poly: &Polyhedron, opts: &ExactOptions) -> Result<Exact3dResult, Error> {
     opts.validate()?;
     let (center, local, radius) = centred(poly.vertices());
-    if !(radius > 0.0) {
+    if radius.is_nan() || radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
     let ctx = Ctx {
@@ -413,7 +422,7 @@ pub fn detect_points_3d(points: &[DVec3], opts: &ExactOptions) -> Result<Exact3d
     opts.validate()?;
     check_points(points, 2, "3D point set")?;
     let (center, local, radius) = centred(points);
-    if !(radius > 0.0) {
+    if radius.is_nan() || radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
     let ctx = Ctx {
@@ -451,25 +460,36 @@ fn run(
         return r;
     }
     let look = Lookup::new(&ctx.local, ctx.tol);
-    let mut search = Search3d {
-        class_size: 0,
-        candidate_axes: 0,
-        axes_tested: 0,
-        surface_fallbacks: 0,
+    let mut s = Search {
+        ctx,
+        look: &look,
+        known: Vec::new(),
+        tested: Vec::new(),
+        stats: Search3d {
+            class_size: 0,
+            candidate_axes: 0,
+            axes_tested: 0,
+            surface_fallbacks: 0,
+        },
     };
-    let candidates = find_group(ctx, &look, &mut search);
-    // Verify the largest candidate first; a failing one gives way to the next.
+    let mut candidates: Vec<Group3> = s.find_group().into_iter().collect();
+    // The tested axes' own groups, largest first, in case the combination fails.
+    let mut singles: Vec<Group3> = s.tested.iter().filter_map(Axial::group).collect();
+    singles.sort_by_key(|g| std::cmp::Reverse(g.order()));
+    candidates.extend(singles);
+    candidates.push(Group3::trivial());
     for g in candidates {
-        if let Some((gens, bound)) = verified(ctx, &look, &g) {
-            return build(ctx, center, tolerance, input, search, g, gens, bound, opts);
+        if let Some((gens, bound)) = s.verified(&g) {
+            return build(ctx, center, tolerance, input, s.stats, g, gens, bound, opts);
         }
     }
+    // Unreachable (the trivial group always verifies); a safe answer anyway.
     build(
         ctx,
         center,
         tolerance,
         input,
-        search,
+        s.stats,
         Group3::trivial(),
         Vec::new(),
         0.0,
@@ -477,22 +497,380 @@ fn run(
     )
 }
 
-/// Generators with their permutations, and the residual bound, if the group verifies
-/// (points, and faces for a polyhedron).
-fn verified(ctx: &Ctx, look: &Lookup, g: &Group3) -> Option<(Vec<Generator>, f64)> {
-    let mut gens = Vec::new();
-    for e in g.generators() {
-        let m = g.matrix(e);
-        let perm = look.permutation(m)?;
-        if let Some(poly) = ctx.poly
+/// The state of one search: what has been tested and the permutations already known.
+struct Search<'a> {
+    ctx: &'a Ctx<'a>,
+    look: &'a Lookup<'a>,
+    /// Maps found to be symmetries, with their permutations (reused by the verification).
+    known: Vec<(DMat3, Vec<u32>)>,
+    tested: Vec<Axial>,
+    stats: Search3d,
+}
+
+impl Search<'_> {
+    /// The permutation of `m` if it maps every point (and face) onto one, remembered.
+    fn direct(&mut self, m: DMat3) -> Option<Vec<u32>> {
+        if let Some((_, p)) = self.known.iter().find(|(k, _)| axes3d::close(*k, m, 1e-9)) {
+            return Some(p.clone());
+        }
+        let perm = self.look.permutation(m)?;
+        if let Some(poly) = self.ctx.poly
             && !surface::preserves_faces(poly, &perm, m.determinant() > 0.0)
         {
             return None;
         }
-        gens.push(Generator { elem: e, perm });
+        self.known.push((m, perm.clone()));
+        Some(perm)
     }
-    let bound = group3d::verify(&ctx.local, g, &gens, ctx.tol)?;
-    Some((gens, bound))
+
+    /// Generators with their permutations, and the residual bound, if the group verifies
+    /// (points, and faces for a polyhedron). Generators whose permutation is known are
+    /// preferred; a known permutation is only reused for the same map (within 10⁻³, the
+    /// noise of a fitted class map), and the walk checks it again anyway.
+    fn verified(&mut self, g: &Group3) -> Option<(Vec<Generator>, f64)> {
+        // (Known maps are generators r, s, f of tested axes or single elements: among the
+        // representatives and r itself, not the other powers.)
+        let preferred: Vec<Elem> = g
+            .elements()
+            .filter(|e| e.m <= 1)
+            .filter(|&e| {
+                let m = g.matrix(e);
+                self.known.iter().any(|(k, _)| axes3d::close(*k, m, 1e-3))
+            })
+            .collect();
+        let mut gens = Vec::new();
+        for e in g.generators_preferring(&preferred) {
+            let m = g.matrix(e);
+            let perm = match self.known.iter().find(|(k, _)| axes3d::close(*k, m, 1e-3)) {
+                Some((_, p)) => p.clone(),
+                None => self.direct(m)?,
+            };
+            gens.push(Generator { elem: e, perm });
+        }
+        let bound = group3d::verify(&self.ctx.local, g, &gens, self.ctx.tol)?;
+        Some((gens, bound))
+    }
+
+    /// `Stab_G(ℓ)` of one line, remembered.
+    fn test(&mut self, u: DVec3, flips: bool) -> Axial {
+        self.stats.axes_tested += 1;
+        let ax = axial(self, u, flips);
+        self.stats.surface_fallbacks += usize::from(ax.used_fallback);
+        self.tested.push(ax.clone());
+        ax
+    }
+
+    /// The candidate group (module docs, steps 3–5).
+    fn find_group(&mut self) -> Option<Group3> {
+        let ctx = self.ctx;
+        let (pts, classes) = feature_classes(ctx);
+        let ci = axes3d::reference_class(&pts, &classes)?;
+        let class = &classes[ci];
+        self.stats.class_size = class.len();
+        let a: Vec<DVec3> = class.iter().map(|&i| pts[i as usize]).collect();
+        let sym = if a.len() > axes3d::MAX_CLASS {
+            match axes3d::inertia_line(&ctx.local, ctx.tol, ctx.eps) {
+                Some(u) => ClassSym::Line {
+                    dir: u,
+                    fixed: false,
+                },
+                None => axes3d::class_symmetries(&a, ctx.tol),
+            }
+        } else {
+            axes3d::class_symmetries(&a, ctx.tol)
+        };
+        match sym {
+            ClassSym::Line { dir, fixed } => {
+                self.stats.candidate_axes = 1;
+                self.test(dir, !fixed).group()
+            }
+            ClassSym::Finite(els) if els.len() == 1 => None,
+            ClassSym::Finite(els) => match axes3d::common_line(&els) {
+                Some(l) => {
+                    // An axial class group: its line is the only axis to test (the
+                    // inversion alone fixes every line; any one will do).
+                    self.stats.candidate_axes = 1;
+                    let only_inversion =
+                        els.len() == 2 && classify(els[1]).kind == OpKind::Inversion;
+                    let l = if only_inversion { a[0].normalize() } else { l };
+                    self.test(l, true).group()
+                }
+                None => self.polyhedral(&els),
+            },
+        }
+    }
+
+    /// The polyhedral case (module docs, step 5).
+    fn polyhedral(&mut self, els: &[DMat3]) -> Option<Group3> {
+        // Candidate lines with the class-group elements that fix them.
+        let mut lines: Vec<(DVec3, usize, usize)> = Vec::new();
+        for &m in els.iter().skip(1) {
+            let Some(l) = axes3d::element_line(m) else {
+                continue;
+            };
+            let op = classify(m);
+            let ord = match op.kind {
+                OpKind::Mirror => 2,
+                _ => group3d::angle_order(op.angle, els.len()),
+            };
+            match lines
+                .iter_mut()
+                .find(|(d, _, _)| d.dot(l).abs() > 1.0 - 1e-4)
+            {
+                Some(entry) => entry.2 = entry.2.max(ord),
+                None => lines.push((l, 0, ord)),
+            }
+        }
+        for (l, stab, _) in &mut lines {
+            *stab = els
+                .iter()
+                .filter(|m| (**m * *l).dot(*l).abs() > 1.0 - 1e-4)
+                .count();
+        }
+        lines.sort_by(|a, b| b.1.cmp(&a.1).then(b.2.cmp(&a.2)));
+        self.stats.candidate_axes = lines.len();
+        let (l0, _, _) = *lines.first()?;
+        // The most symmetric line's stabiliser, by Algorithm 3a / 2b.
+        let ax = self.test(l0, true);
+        let mut have = ax.matrices();
+        let index = group3d::MatIndex::new(els);
+        let mut decided = vec![false; els.len()];
+        let mark = |have: &[DMat3], decided: &mut [bool]| {
+            for h in have {
+                if let Some(j) = index.find(els, *h, 1e-2) {
+                    decided[j as usize] = true;
+                }
+            }
+        };
+        mark(&have, &mut decided);
+        // The rest coset by coset: g ∈ G iff g·h ∈ G for every h already in G, so one
+        // direct test (every point's image a point, faces onto faces) decides a coset.
+        for j in 0..els.len() {
+            if decided[j] {
+                continue;
+            }
+            let coset: Vec<DMat3> = have.iter().map(|h| els[j] * *h).collect();
+            if self.direct(els[j]).is_some() {
+                have.push(els[j]);
+                have = close_products(have, 4 * els.len().max(30));
+                mark(&have, &mut decided);
+            } else {
+                mark(&coset, &mut decided);
+            }
+        }
+        let t = group3d::table(&have, 1e-3)?;
+        let exact = group3d::rectify(&have, &t);
+        Group3::new(DVec3::Z, 1, exact, 1e-9)
+    }
+}
+
+/// The closure of matrices under products (matched within 10⁻³), at most `cap` elements.
+fn close_products(mut have: Vec<DMat3>, cap: usize) -> Vec<DMat3> {
+    let probe = DVec3::new(
+        0.267_261_241_912_424_4,
+        0.534_522_483_824_848_8,
+        0.801_783_725_737_273_2,
+    );
+    let mut keys: Vec<DVec3> = have.iter().map(|m| *m * probe).collect();
+    let gens = have.clone();
+    let mut i = 0;
+    while i < have.len() && have.len() <= cap {
+        for g in &gens {
+            let p = *g * have[i];
+            let key = p * probe;
+            // The key moves by at most 3·10⁻³ when the matrix moves by 10⁻³ per entry.
+            let known = keys
+                .iter()
+                .zip(&have)
+                .any(|(k, h)| k.distance_squared(key) <= 1e-5 && axes3d::close(*h, p, 1e-3));
+            if !known {
+                have.push(p);
+                keys.push(key);
+            }
+        }
+        i += 1;
+    }
+    have
+}
+
+/// `Stab_G(ℓ)` for the line through the centre along `u` (module docs, step 4).
+fn axial(s: &mut Search, u: DVec3, flips: bool) -> Axial {
+    let ctx = s.ctx;
+    let (e1, e2, u) = axial3d::frame(u).unwrap_or((DVec3::X, DVec3::Y, DVec3::Z));
+    let in_frame: Vec<DVec3> = ctx
+        .local
+        .iter()
+        .map(|&p| DVec3::new(p.dot(e1), p.dot(e2), p.dot(u)))
+        .collect();
+    let (found, used_fallback) = match ctx.poly {
+        Some(poly) => match surface::detect(poly, &in_frame, ctx.tol) {
+            Some(f) => (f, false),
+            None => {
+                let rings = points2d::split_rings(&in_frame, ctx.tol, true);
+                let f = points2d::search(&in_frame, &rings, ctx.tol, ctx.angle_tol, &|perm| {
+                    surface::preserves_faces_either(poly, perm)
+                });
+                (f, true)
+            }
+        },
+        None => (axial3d::detect(&in_frame, ctx.tol, ctx.angle_tol), false),
+    };
+    let mut ax = Axial {
+        u,
+        e1,
+        e2,
+        k: found.cand.k.max(1),
+        psi: found.cand.mirror.as_ref().map(|m| m.angle),
+        flip: None,
+        used_fallback,
+    };
+    // Remember the verified generators' permutations.
+    let n = in_frame.len();
+    let table = |p: &group::Perm| (0..n).map(|i| p.get(i) as u32).collect::<Vec<u32>>();
+    if ax.k > 1 {
+        s.known
+            .push((rotation(u, TAU / ax.k as f64), table(&found.cand.perm_r)));
+    }
+    if let (Some(m), Some(s_m)) = (&found.cand.mirror, ax.mirror()) {
+        s.known.push((s_m, table(&m.perm)));
+    }
+    if flips {
+        ax.flip = find_flip(s, &in_frame, &ax, &found);
+    }
+    ax
+}
+
+/// An element reversing the axis, if there is one (module docs, step 4).
+fn find_flip(s: &mut Search, f: &[DVec3], ax: &Axial, found: &Found) -> Option<Flip> {
+    let (ctx, look) = (s.ctx, s.look);
+    let tol = ctx.tol;
+    let n = f.len();
+    let r: Vec<f64> = f.iter().map(|p| p.x.hypot(p.y)).collect();
+    let az: Vec<f64> = f.iter().map(|p| p.z.abs()).collect();
+    let zl = linear_labels(&az, 2.0 * tol);
+    let rl = linear_labels(&r, 2.0 * tol);
+    // The height class of z ≈ 0 maps to itself.
+    let zero = (0..n)
+        .min_by(|&i, &j| az[i].total_cmp(&az[j]))
+        .filter(|&i| az[i] <= 0.5 * tol)
+        .map(|i| zl[i]);
+    let side = |i: usize| -> i8 {
+        if Some(zl[i]) == zero {
+            0
+        } else if f[i].z > 0.0 {
+            1
+        } else {
+            -1
+        }
+    };
+    let mut rings: Vec<(u32, u32, i8, u32)> = (0..n)
+        .filter(|&i| r[i] > 0.5 * tol)
+        .map(|i| (zl[i], rl[i], side(i), i as u32))
+        .collect();
+    rings.sort_unstable();
+    let groups: Vec<&[(u32, u32, i8, u32)]> = rings
+        .chunk_by(|a, b| (a.0, a.1, a.2) == (b.0, b.1, b.2))
+        .collect();
+    let r_max = r.iter().copied().fold(0.0, f64::max);
+    let ring_r = |g: &[(u32, u32, i8, u32)]| r[g[0].3 as usize];
+    let pick = |far: bool| {
+        groups
+            .iter()
+            .filter(|g| !far || ring_r(g) >= 0.25 * r_max)
+            .min_by(|a, b| a.len().cmp(&b.len()).then(ring_r(b).total_cmp(&ring_r(a))))
+            .copied()
+    };
+    // (No ring at all: every point on the axis, which a polyhedron cannot be and a point
+    // set past `linear` is not.)
+    let ring = pick(true).or_else(|| pick(false))?;
+    let key = (ring[0].0, ring[0].1, -ring[0].2);
+    let partner = groups.iter().find(|g| (g[0].0, g[0].1, g[0].2) == key)?;
+    if partner.len() != ring.len() {
+        return None;
+    }
+    let p0 = ring
+        .iter()
+        .map(|t| t.3 as usize)
+        .max_by(|&a, &b| r[a].total_cmp(&r[b]).then(b.cmp(&a)))?;
+    // One image per orbit of the rotations (and mirrors) already found.
+    let mut reps: Vec<usize> = Vec::new();
+    let mut seen = vec![false; n];
+    for t in partner.iter() {
+        let q = t.3 as usize;
+        if seen[q] {
+            continue;
+        }
+        reps.push(q);
+        let mut stack = vec![q];
+        seen[q] = true;
+        while let Some(x) = stack.pop() {
+            let mut next = vec![found.cand.perm_r.get(x)];
+            if let Some(m) = &found.cand.mirror {
+                next.push(m.perm.get(x));
+            }
+            for y in next {
+                if y < n && !seen[y] {
+                    seen[y] = true;
+                    stack.push(y);
+                }
+            }
+        }
+    }
+    let k = ax.k as f64;
+    let angle = |p: DVec3| p.y.atan2(p.x);
+    // The angle a flip may have: a turned mirror's turn is a multiple of π/k (its square
+    // is a power of r); with mirrors, half-turn axes lie at multiples of π/2k from them.
+    let snap = |fl: Flip| match fl {
+        Flip::Turned(t) => Flip::Turned((t / (PI / k)).round() * (PI / k)),
+        Flip::HalfTurn(b) => Flip::HalfTurn(match ax.psi {
+            Some(psi) => psi + ((b - psi) / (PI / (2.0 * k))).round() * (PI / (2.0 * k)),
+            None => b,
+        }),
+    };
+    for q in reps {
+        let (a0, a1) = (angle(f[p0]), angle(f[q]));
+        for guess in [Flip::Turned(a1 - a0), Flip::HalfTurn(0.5 * (a0 + a1))] {
+            // Quick rejection: a spread sample under the guess.
+            let mw = ax.flip_matrix(guess);
+            let sample_ok = (0..n)
+                .step_by((n / 64).max(1))
+                .all(|i| look.nearest_within(mw * ctx.local[i], 8.0 * tol).is_some());
+            if !sample_ok {
+                continue;
+            }
+            // The guess from one point pair is usually exact to round-off: try it as it is
+            // first, then refitted to every pair (within a loose 8·tol).
+            let snapped = snap(guess);
+            if s.direct(ax.flip_matrix(snapped)).is_some() {
+                return Some(snapped);
+            }
+            let mut ps = Vec::with_capacity(n);
+            for (i, p) in ctx.local.iter().enumerate() {
+                match look.nearest_within(mw * *p, 8.0 * tol) {
+                    Some(j) => ps.push((f[i], f[j as usize])),
+                    None => break,
+                }
+            }
+            if ps.len() < n {
+                continue;
+            }
+            let fitted = snap(match guess {
+                Flip::Turned(_) => {
+                    let (mut sd, mut sc) = (0.0, 0.0);
+                    for (p, q) in &ps {
+                        sd += p.x * q.x + p.y * q.y;
+                        sc += p.x * q.y - p.y * q.x;
+                    }
+                    Flip::Turned(sc.atan2(sd))
+                }
+                Flip::HalfTurn(_) => Flip::HalfTurn(group::fit_mirror_angle(ps.iter().copied())),
+            });
+            if s.direct(ax.flip_matrix(fitted)).is_some() {
+                return Some(fitted);
+            }
+        }
+    }
+    None
 }
 
 /// A linear set: every point within `tol/2` of the principal line.
@@ -607,342 +985,6 @@ fn feature_classes(ctx: &Ctx) -> (Vec<DVec3>, Vec<Vec<u32>>) {
             (pts, classes)
         }
     }
-}
-
-/// Candidate groups, largest first (module docs, steps 3–5).
-fn find_group(ctx: &Ctx, look: &Lookup, search: &mut Search3d) -> Vec<Group3> {
-    let (pts, classes) = feature_classes(ctx);
-    let Some(ci) = axes3d::reference_class(&pts, &classes) else {
-        return Vec::new(); // every feature at the centre: not reachable past `linear`
-    };
-    let class = &classes[ci];
-    search.class_size = class.len();
-    let a: Vec<DVec3> = class.iter().map(|&i| pts[i as usize]).collect();
-    let sym = if a.len() > axes3d::MAX_CLASS {
-        match axes3d::inertia_line(&ctx.local, ctx.tol, ctx.eps) {
-            Some(u) => ClassSym::Line {
-                dir: u,
-                fixed: false,
-            },
-            None => axes3d::class_symmetries(&a, ctx.tol),
-        }
-    } else {
-        axes3d::class_symmetries(&a, ctx.tol)
-    };
-    let mut tested: Vec<Axial> = Vec::new();
-    let mut test = |u: DVec3, flips: bool, search: &mut Search3d| -> Axial {
-        search.axes_tested += 1;
-        let ax = axial(ctx, look, u, flips);
-        search.surface_fallbacks += usize::from(ax.used_fallback);
-        tested.push(ax.clone());
-        ax
-    };
-    let mut out: Vec<Group3> = Vec::new();
-    match sym {
-        ClassSym::Line { dir, fixed } => {
-            search.candidate_axes = 1;
-            let ax = test(dir, !fixed, search);
-            out.extend(ax.group());
-        }
-        ClassSym::Finite(els) => {
-            if els.len() == 1 {
-                search.candidate_axes = 0;
-                return Vec::new();
-            }
-            if let Some(l) = axes3d::common_line(&els) {
-                // An axial class group: the line is the only axis to test (a group with
-                // the inversion alone has no line; any line reverses under it).
-                search.candidate_axes = 1;
-                let l = if els.len() == 2 && classify(els[1]).kind == OpKind::Inversion {
-                    a[0].normalize()
-                } else {
-                    l
-                };
-                let ax = test(l, true, search);
-                out.extend(ax.group());
-            } else {
-                out.extend(polyhedral(&els, search, &mut test));
-            }
-        }
-    }
-    // The tested axes' own groups, largest first, as fallbacks.
-    let mut singles: Vec<Group3> = tested.iter().filter_map(Axial::group).collect();
-    singles.sort_by_key(|g| std::cmp::Reverse(g.order()));
-    out.extend(singles);
-    out
-}
-
-/// The polyhedral case (module docs, step 5): lines tested until every element of the
-/// class group is decided; the verified elements closed under products.
-fn polyhedral(
-    els: &[DMat3],
-    search: &mut Search3d,
-    test: &mut impl FnMut(DVec3, bool, &mut Search3d) -> Axial,
-) -> Option<Group3> {
-    // Candidate lines with the class-group elements that fix them.
-    let mut lines: Vec<(DVec3, Vec<usize>, usize)> = Vec::new();
-    for &m in els.iter().skip(1) {
-        let Some(l) = axes3d::element_line(m) else {
-            continue;
-        };
-        let op = classify(m);
-        let ord = match op.kind {
-            OpKind::Mirror => 2,
-            _ => group3d::angle_order(op.angle, els.len()),
-        };
-        match lines
-            .iter_mut()
-            .find(|(d, _, _)| d.dot(l).abs() > 1.0 - 1e-4)
-        {
-            Some(entry) => entry.2 = entry.2.max(ord),
-            None => lines.push((l, Vec::new(), ord)),
-        }
-    }
-    for (l, stab, _) in &mut lines {
-        *stab = (0..els.len())
-            .filter(|&j| (els[j] * *l).dot(*l).abs() > 1.0 - 1e-4)
-            .collect();
-    }
-    lines.sort_by(|a, b| b.1.len().cmp(&a.1.len()).then(b.2.cmp(&a.2)));
-    search.candidate_axes = lines.len();
-    let mut decided = vec![false; els.len()];
-    decided[0] = true;
-    let mut have: Vec<DMat3> = vec![DMat3::IDENTITY];
-    for (l, stab, _) in &lines {
-        if stab.iter().all(|&j| decided[j]) {
-            continue;
-        }
-        let ax = test(*l, true, search);
-        for &j in stab {
-            decided[j] = true;
-        }
-        for m in ax.matrices() {
-            if !have.iter().any(|h| axes3d::close(*h, m, 1e-3)) {
-                have.push(m);
-            }
-        }
-        have = close_products(have, 4 * els.len().max(30));
-        for (j, e) in els.iter().enumerate() {
-            if have.iter().any(|h| axes3d::close(*h, *e, 1e-2)) {
-                decided[j] = true;
-            }
-        }
-        if decided.iter().all(|&d| d) {
-            break;
-        }
-    }
-    let t = group3d::table(&have, 1e-3)?;
-    let exact = group3d::rectify(&have, &t);
-    Group3::new(DVec3::Z, 1, exact, 1e-9)
-}
-
-/// The closure of matrices under products (matched within 10⁻³), at most `cap` elements.
-fn close_products(mut have: Vec<DMat3>, cap: usize) -> Vec<DMat3> {
-    let mut i = 0;
-    while i < have.len() && have.len() <= cap {
-        let mut j = 0;
-        while j <= i && have.len() <= cap {
-            for p in [have[i] * have[j], have[j] * have[i]] {
-                if !have.iter().any(|h| axes3d::close(*h, p, 1e-3)) {
-                    have.push(p);
-                }
-            }
-            j += 1;
-        }
-        i += 1;
-    }
-    have
-}
-
-/// `Stab_G(ℓ)` for the line through the centre along `u` (module docs, step 4).
-fn axial(ctx: &Ctx, look: &Lookup, u: DVec3, flips: bool) -> Axial {
-    let (e1, e2, u) = axial3d::frame(u).unwrap_or((DVec3::X, DVec3::Y, DVec3::Z));
-    let in_frame: Vec<DVec3> = ctx
-        .local
-        .iter()
-        .map(|&p| DVec3::new(p.dot(e1), p.dot(e2), p.dot(u)))
-        .collect();
-    let (found, used_fallback) = match ctx.poly {
-        Some(poly) => match surface::detect(poly, &in_frame, ctx.tol) {
-            Some(f) => (f, false),
-            None => {
-                let rings = points2d::split_rings(&in_frame, ctx.tol, true);
-                let f = points2d::search(&in_frame, &rings, ctx.tol, ctx.angle_tol, &|perm| {
-                    surface::preserves_faces_either(poly, perm)
-                });
-                (f, true)
-            }
-        },
-        None => (axial3d::detect(&in_frame, ctx.tol, ctx.angle_tol), false),
-    };
-    let mut ax = Axial {
-        u,
-        e1,
-        e2,
-        k: found.cand.k.max(1),
-        psi: found.cand.mirror.as_ref().map(|m| m.angle),
-        flip: None,
-        used_fallback,
-    };
-    if flips {
-        ax.flip = find_flip(ctx, look, &in_frame, &ax, &found);
-    }
-    ax
-}
-
-/// An element reversing the axis, if there is one (module docs, step 4).
-fn find_flip(ctx: &Ctx, look: &Lookup, f: &[DVec3], ax: &Axial, found: &Found) -> Option<Flip> {
-    let tol = ctx.tol;
-    let n = f.len();
-    let r: Vec<f64> = f.iter().map(|p| p.x.hypot(p.y)).collect();
-    let az: Vec<f64> = f.iter().map(|p| p.z.abs()).collect();
-    let zl = linear_labels(&az, 2.0 * tol);
-    let rl = linear_labels(&r, 2.0 * tol);
-    // The height class of z ≈ 0 maps to itself.
-    let zero = (0..n)
-        .min_by(|&i, &j| az[i].total_cmp(&az[j]))
-        .filter(|&i| az[i] <= 0.5 * tol)
-        .map(|i| zl[i]);
-    let side = |i: usize| -> i8 {
-        if Some(zl[i]) == zero {
-            0
-        } else if f[i].z > 0.0 {
-            1
-        } else {
-            -1
-        }
-    };
-    let mut rings: Vec<(u32, u32, i8, u32)> = (0..n)
-        .filter(|&i| r[i] > 0.5 * tol)
-        .map(|i| (zl[i], rl[i], side(i), i as u32))
-        .collect();
-    if rings.is_empty() {
-        // Every point on the axis (a polyhedron cannot be; points are linear).
-        return None;
-    }
-    rings.sort_unstable();
-    let groups: Vec<&[(u32, u32, i8, u32)]> = rings
-        .chunk_by(|a, b| (a.0, a.1, a.2) == (b.0, b.1, b.2))
-        .collect();
-    let r_max = r.iter().copied().fold(0.0, f64::max);
-    let ring_r = |g: &[(u32, u32, i8, u32)]| r[g[0].3 as usize];
-    let pick = |far: bool| {
-        groups
-            .iter()
-            .filter(|g| !far || ring_r(g) >= 0.25 * r_max)
-            .min_by(|a, b| a.len().cmp(&b.len()).then(ring_r(b).total_cmp(&ring_r(a))))
-            .copied()
-    };
-    let ring = pick(true).or_else(|| pick(false))?;
-    let key = (ring[0].0, ring[0].1, -ring[0].2);
-    let partner = groups.iter().find(|g| (g[0].0, g[0].1, g[0].2) == key)?;
-    if partner.len() != ring.len() {
-        return None;
-    }
-    let p0 = ring
-        .iter()
-        .map(|t| t.3 as usize)
-        .max_by(|&a, &b| r[a].total_cmp(&r[b]).then(b.cmp(&a)))?;
-    // One image per orbit of the rotations (and mirrors) already found.
-    let mut reps: Vec<usize> = Vec::new();
-    let mut seen = vec![false; n];
-    for t in partner.iter() {
-        let q = t.3 as usize;
-        if seen[q] {
-            continue;
-        }
-        reps.push(q);
-        let mut stack = vec![q];
-        seen[q] = true;
-        while let Some(x) = stack.pop() {
-            let mut next = vec![found.cand.perm_r.get(x)];
-            if let Some(m) = &found.cand.mirror {
-                next.push(m.perm.get(x));
-            }
-            for y in next {
-                if y < n && !seen[y] {
-                    seen[y] = true;
-                    stack.push(y);
-                }
-            }
-        }
-    }
-    let k = ax.k as f64;
-    let angle = |p: DVec3| p.y.atan2(p.x);
-    let to_world = |m: DMat3| {
-        let b = DMat3::from_cols(ax.e1, ax.e2, ax.u);
-        b * m * b.transpose()
-    };
-    let flip_matrix = |fl: Flip| -> DMat3 {
-        match fl {
-            Flip::Turned(t) => {
-                DMat3::from_diagonal(DVec3::new(1.0, 1.0, -1.0)) * rotation(DVec3::Z, t)
-            }
-            Flip::HalfTurn(b) => rotation(DVec3::new(b.cos(), b.sin(), 0.0), PI),
-        }
-    };
-    // Pairs under a rough map (loose tolerance), in the frame.
-    let pairs = |m: DMat3| -> Option<Vec<(DVec3, DVec3)>> {
-        let mw = to_world(m);
-        let mut out = Vec::with_capacity(n);
-        for (i, p) in ctx.local.iter().enumerate() {
-            let j = look.nearest_within(mw * *p, 8.0 * tol)? as usize;
-            out.push((f[i], f[j]));
-        }
-        Some(out)
-    };
-    for q in reps {
-        let (a0, a1) = (angle(f[p0]), angle(f[q]));
-        for guess in [Flip::Turned(a1 - a0), Flip::HalfTurn(0.5 * (a0 + a1))] {
-            // Quick rejection: a spread sample under the guess.
-            let mw = to_world(flip_matrix(guess));
-            let sample_ok = (0..n)
-                .step_by((n / 64).max(1))
-                .all(|i| look.nearest_within(mw * ctx.local[i], 8.0 * tol).is_some());
-            if !sample_ok {
-                continue;
-            }
-            let Some(ps) = pairs(flip_matrix(guess)) else {
-                continue;
-            };
-            // Refit the one free angle to every pair, snapped where the group needs it.
-            let fitted = match guess {
-                Flip::Turned(_) => {
-                    let (mut sd, mut sc) = (0.0, 0.0);
-                    for (p, q) in &ps {
-                        sd += p.x * q.x + p.y * q.y;
-                        sc += p.x * q.y - p.y * q.x;
-                    }
-                    let t = sc.atan2(sd);
-                    // F² = R(2t) must be a power of r: t a multiple of π/k.
-                    Flip::Turned((t / (PI / k)).round() * (PI / k))
-                }
-                Flip::HalfTurn(_) => {
-                    let b = group::fit_mirror_angle(ps.iter().copied());
-                    let b = match ax.psi {
-                        // With mirrors, the half-turn axes lie at multiples of π/2k from them.
-                        Some(psi) => {
-                            psi + ((b - psi) / (PI / (2.0 * k))).round() * (PI / (2.0 * k))
-                        }
-                        None => b,
-                    };
-                    Flip::HalfTurn(b)
-                }
-            };
-            let mw = to_world(flip_matrix(fitted));
-            let Some(perm) = look.permutation(mw) else {
-                continue;
-            };
-            let proper = matches!(fitted, Flip::HalfTurn(_));
-            if let Some(poly) = ctx.poly
-                && !surface::preserves_faces(poly, &perm, proper)
-            {
-                continue;
-            }
-            return Some(fitted);
-        }
-    }
-    None
 }
 
 /// The result of a verified group.

@@ -245,31 +245,14 @@ impl Group3 {
             let s = c.determinant().signum() * d.signum();
             eps.push(if s > 0.0 { 1 } else { -1 });
         }
-        let (e1, e2) = axis.any_orthonormal_pair();
-        let mut prod = Vec::with_capacity(n * n);
-        for i in 0..n {
-            for j in 0..n {
-                let m = cosets[i] * cosets[j];
-                let mut best: Option<(f64, u32, u32)> = None;
-                for (l, cl) in cosets.iter().enumerate() {
-                    let x = m * cl.transpose();
-                    // x must be a rotation about the axis by a multiple of 2π/k.
-                    let v = x * e1;
-                    let ang = v.dot(e2).atan2(v.dot(e1));
-                    let a = ((ang / TAU * k as f64).round() as i64).rem_euclid(k as i64) as u32;
-                    let r = rotation(axis, TAU * a as f64 / k as f64);
-                    let err = (x - r).abs().to_cols_array().iter().sum::<f64>();
-                    if best.is_none_or(|(b, _, _)| err < b) {
-                        best = Some((err, a, l as u32));
-                    }
-                }
-                let (err, a, l) = best?;
-                if err > closure_tol {
-                    return None;
-                }
-                prod.push((a, l));
-            }
-        }
+        let prod = if k == 1 {
+            table(&cosets, closure_tol)?
+                .into_iter()
+                .map(|l| (0, l))
+                .collect()
+        } else {
+            axial_products(axis, k, &cosets, closure_tol)?
+        };
         Some(Group3 {
             axis,
             k,
@@ -341,14 +324,22 @@ impl Group3 {
         (0..self.order()).map(|i| self.elem(i))
     }
 
-    /// A small generating set: `r` (if `k > 1`), then representatives added greedily while
-    /// they enlarge the generated subgroup. At most a few elements for any finite group.
-    pub fn generators(&self) -> Vec<Elem> {
+    /// A small generating set: the `preferred` elements (in order) that enlarge the
+    /// subgroup generated so far, then `r` (if `k > 1`), then representatives greedily
+    /// while they enlarge it. At most a few elements for any finite group.
+    pub fn generators_preferring(&self, preferred: &[Elem]) -> Vec<Elem> {
         let mut gens = Vec::new();
-        if self.k > 1 {
-            gens.push(Elem { m: 1, c: 0 });
-        }
         let mut have = self.closure(&gens);
+        for &e in preferred {
+            if !have[self.index(e)] {
+                gens.push(e);
+                have = self.closure(&gens);
+            }
+        }
+        if self.k > 1 && !have[self.index(Elem { m: 1, c: 0 })] {
+            gens.push(Elem { m: 1, c: 0 });
+            have = self.closure(&gens);
+        }
         // Prefer representatives of high order (fewer generators), in index order on ties.
         let mut reps: Vec<usize> = (1..self.cosets.len()).collect();
         let ord = |c: usize| -> usize {
@@ -388,6 +379,43 @@ impl Group3 {
         }
         have
     }
+}
+
+/// `C_i C_j = r^a C_l` for a few representatives of an axial group (`r` = the turn by
+/// 2π/k about `axis`), matched within `closure_tol`.
+fn axial_products(
+    axis: DVec3,
+    k: usize,
+    cosets: &[DMat3],
+    closure_tol: f64,
+) -> Option<Vec<(u32, u32)>> {
+    let n = cosets.len();
+    let (e1, e2) = axis.any_orthonormal_pair();
+    let mut prod = Vec::with_capacity(n * n);
+    for ci in cosets {
+        for cj in cosets {
+            let m = *ci * *cj;
+            let mut best: Option<(f64, u32, u32)> = None;
+            for (l, cl) in cosets.iter().enumerate() {
+                let x = m * cl.transpose();
+                // x must be a rotation about the axis by a multiple of 2π/k.
+                let v = x * e1;
+                let ang = v.dot(e2).atan2(v.dot(e1));
+                let a = ((ang / TAU * k as f64).round() as i64).rem_euclid(k as i64) as u32;
+                let r = rotation(axis, TAU * a as f64 / k as f64);
+                let err = (x - r).abs().to_cols_array().iter().sum::<f64>();
+                if best.is_none_or(|(b, _, _)| err < b) {
+                    best = Some((err, a, l as u32));
+                }
+            }
+            let (err, a, l) = best?;
+            if err > closure_tol {
+                return None;
+            }
+            prod.push((a, l));
+        }
+    }
+    Some(prod)
 }
 
 /// An exact representation near approximately orthogonal matrices `mats` with the
@@ -431,21 +459,61 @@ pub fn rectify(mats: &[DMat3], table: &[u32]) -> Vec<DMat3> {
 /// `mats[i]·mats[j] ≈ mats[l]` (Frobenius within `tol`); `None` if some product is not in
 /// the list (not a group).
 pub fn table(mats: &[DMat3], tol: f64) -> Option<Vec<u32>> {
-    let n = mats.len();
-    let mut t = Vec::with_capacity(n * n);
+    let index = MatIndex::new(mats);
+    let mut t = Vec::with_capacity(mats.len() * mats.len());
     for a in mats {
         for b in mats {
-            let p = *a * *b;
-            let l = mats.iter().position(|m| {
-                // Column by column, so that most candidates fail on the first.
-                (p.x_axis - m.x_axis).length_squared() <= tol * tol
-                    && (p.y_axis - m.y_axis).length_squared() <= tol * tol
-                    && (p.z_axis - m.z_axis).length_squared() <= tol * tol
-            })?;
-            t.push(l as u32);
+            t.push(index.find(mats, *a * *b, tol)?);
         }
     }
     Some(t)
+}
+
+/// Matrices sorted by the image of a fixed generic vector, so that finding one is a
+/// binary search (distinct elements of a finite group move a generic vector apart).
+pub struct MatIndex {
+    /// (x of the key, index), sorted.
+    keys: Vec<(f64, u32)>,
+}
+
+/// A vector no element of a finite group fixes unless it is the identity on it.
+const PROBE: DVec3 = DVec3::new(
+    0.267_261_241_912_424_4,
+    0.534_522_483_824_848_8,
+    0.801_783_725_737_273_2,
+);
+
+impl MatIndex {
+    /// Indexes `mats`.
+    pub fn new(mats: &[DMat3]) -> Self {
+        let mut keys: Vec<(f64, u32)> = mats
+            .iter()
+            .enumerate()
+            .map(|(i, m)| ((*m * PROBE).x, i as u32))
+            .collect();
+        keys.sort_by(|a, b| a.0.total_cmp(&b.0));
+        MatIndex { keys }
+    }
+
+    /// The index of a matrix within `tol` of `p` (entry by entry, column by column),
+    /// the smallest on ties.
+    pub fn find(&self, mats: &[DMat3], p: DMat3, tol: f64) -> Option<u32> {
+        // |(M − P)·PROBE|ₓ ≤ ‖M − P‖ columns' sum: a safe window.
+        let x = (p * PROBE).x;
+        let w = 3.0 * tol;
+        let lo = self.keys.partition_point(|k| k.0 < x - w);
+        self.keys[lo..]
+            .iter()
+            .take_while(|k| k.0 <= x + w)
+            .map(|k| k.1)
+            .filter(|&l| {
+                let m = mats[l as usize];
+                (p.x_axis - m.x_axis).length_squared() <= tol * tol
+                    && (p.y_axis - m.y_axis).length_squared() <= tol * tol
+                    && (p.z_axis - m.z_axis).length_squared() <= tol * tol
+            })
+            .min()
+    }
 }
 
 /// Schoenflies name of a finite group from its elements' classifications.
@@ -560,31 +628,20 @@ impl<'a> Lookup<'a> {
     }
 
     /// The permutation `i ↦ nearest(M p_i)`, or `None` if some image has no point within
-    /// the tolerance or two points map to one.
+    /// the tolerance or two points map to one. The points are taken cell by cell: an
+    /// isometry maps neighbours to neighbours, so successive queries touch nearby memory.
     pub fn permutation(&self, m: DMat3) -> Option<Vec<u32>> {
         let n = self.pts.len();
-        let mut perm = Vec::with_capacity(n);
+        let mut perm = vec![u32::MAX; n];
         let mut hit = vec![false; n];
-        for &p in self.pts {
-            let j = self.nearest(m * p)?;
+        for &i in self.grid.order() {
+            let j = self.nearest(m * self.pts[i as usize])?;
             if std::mem::replace(&mut hit[j as usize], true) {
                 return None;
             }
-            perm.push(j);
+            perm[i as usize] = j;
         }
         Some(perm)
-    }
-
-    /// Whether `M` maps every point within the tolerance of some point, trying the points
-    /// in a spread order (every 97th first), so that a map that fails usually fails fast.
-    pub fn maps_all(&self, m: DMat3) -> bool {
-        let n = self.pts.len();
-        let stride = 97usize;
-        (0..stride.min(n)).all(|s| {
-            (s..n)
-                .step_by(stride)
-                .all(|i| self.nearest(m * self.pts[i]).is_some())
-        })
     }
 }
 
@@ -666,7 +723,7 @@ pub fn verify(pts: &[DVec3], group: &Group3, gens: &[Generator], tol: f64) -> Op
             phi[e] = u32::MAX;
         }
         let d = (hi - lo).length();
-        if !(d <= tol) {
+        if d.is_nan() || d > tol {
             return None;
         }
         bound = bound.max(d);
@@ -858,7 +915,7 @@ mod tests {
         }
         let ops: Vec<Op> = g.elements().map(|e| classify(g.matrix(e))).collect();
         assert_eq!(schoenflies(&ops), "D4h");
-        let gens = g.generators();
+        let gens = g.generators_preferring(&[]);
         assert_eq!(g.closure(&gens).iter().filter(|&&b| b).count(), 16);
         // A square prism's 8 corners (slightly noisy) with their generator permutations.
         let mut pts = Vec::new();

@@ -105,11 +105,42 @@ struct Ordering {
     codes: Vec<Vec<u64>>,
 }
 
-/// The outgoing half-edges of `v` in the given sense (counter-clockwise or clockwise).
-fn fan(poly: &Polyhedron, v: u32, ccw: bool) -> impl Iterator<Item = u32> + Clone + '_ {
-    let out = poly.outgoing(v);
-    let n = out.len();
-    (0..n).map(move |j| if ccw { out[j] } else { out[n - 1 - j] })
+/// The outgoing half-edges of a vertex in one sense (counter-clockwise or clockwise),
+/// indexed cyclically.
+#[derive(Clone, Copy)]
+struct Fan<'a> {
+    out: &'a [u32],
+    ccw: bool,
+}
+
+impl<'a> Fan<'a> {
+    fn new(poly: &'a Polyhedron, v: u32, ccw: bool) -> Self {
+        Fan {
+            out: poly.outgoing(v),
+            ccw,
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.out.len()
+    }
+
+    /// The `j`-th half-edge (any `j`, taken modulo the degree).
+    fn at(&self, j: usize) -> u32 {
+        let n = self.out.len();
+        let j = j % n;
+        if self.ccw {
+            self.out[j]
+        } else {
+            self.out[n - 1 - j]
+        }
+    }
+
+    /// The position of half-edge `h` (`None` if it is not here).
+    fn position(&self, h: u32) -> Option<usize> {
+        let p = self.out.iter().position(|&x| x == h)?;
+        Some(if self.ccw { p } else { self.out.len() - 1 - p })
+    }
 }
 
 /// 64-bit mixing (a fixed function: the same symbols on every platform and run).
@@ -140,11 +171,18 @@ impl Graph<'_> {
             if d == 0 || self.on_axis[w as usize] {
                 continue;
             }
-            let nb: Vec<u32> = fan(poly, w, ccw).map(|h| poly.to(h)).collect();
-            let low = |j: usize| self.dist[nb[j % nb.len()] as usize] + 1 == d;
-            let ends: Vec<usize> = (0..nb.len()).filter(|&j| low(j) && !low(j + 1)).collect();
-            let [end] = ends[..] else { return None };
-            let p = nb[end];
+            let fan = Fan::new(poly, w, ccw);
+            let low = |j: usize| self.dist[poly.to(fan.at(j)) as usize] + 1 == d;
+            let mut end = None;
+            for j in 0..fan.len() {
+                if low(j) && !low(j + 1) {
+                    if end.is_some() {
+                        return None; // two runs
+                    }
+                    end = Some(j);
+                }
+            }
+            let p = poly.to(fan.at(end?));
             if self.on_axis[p as usize] && !matches!(self.pierce, Pierce::Vertex(v) if v == p) {
                 return None;
             }
@@ -176,14 +214,13 @@ impl Graph<'_> {
             }
         }
         let children = |x: u32, back: &mut [u32], out: &mut Vec<u32>| {
-            let hs: Vec<u32> = fan(poly, x, ccw).collect();
-            let n = hs.len();
-            let (s, skip) = match hs.iter().position(|&h| h == back[x as usize]) {
+            let fan = Fan::new(poly, x, ccw);
+            let (s, skip) = match fan.position(back[x as usize]) {
                 Some(s) => (s, 1),
                 None => (0, 0), // the start vertex: all around, from its first edge
             };
-            for t in skip..n {
-                let h = hs[(s + t) % n];
+            for t in skip..fan.len() {
+                let h = fan.at(s + t);
                 let w = poly.to(h);
                 if parent[w as usize] == x && self.dist[w as usize] == self.dist[x as usize] + 1 {
                     back[w as usize] = poly.twin(h);
@@ -261,13 +298,13 @@ impl Graph<'_> {
     fn code(&self, x: u32, parent: &[u32], back: &[u32], ccw: bool) -> u64 {
         let (xu, poly) = (x as usize, self.poly);
         let d = self.dist[xu];
-        let hs: Vec<u32> = fan(poly, x, ccw).collect();
-        let s = hs.iter().position(|&h| h == back[xu]).unwrap_or(0);
+        let fan = Fan::new(poly, x, ccw);
+        let s = fan.position(back[xu]).unwrap_or(0);
         let mut h = mix(0x5EED, d as u64);
         h = mix(h, ((self.rl[xu] as u64) << 32) | self.zl[xu] as u64);
         let mut kids = 0u64;
-        for t in 0..hs.len() {
-            let y = poly.to(hs[(s + t) % hs.len()]) as usize;
+        for t in 0..fan.len() {
+            let y = poly.to(fan.at(s + t)) as usize;
             let child = parent[y] == x;
             kids += child as u64;
             let step = (self.dist[y] as i64 - d as i64 + 1).clamp(0, 3) as u64;
@@ -459,7 +496,7 @@ fn rotation_perm(
     n: usize,
 ) -> Option<Vec<u32>> {
     let len = ord.levels[ref_level].len();
-    if len % k != 0 {
+    if !len.is_multiple_of(k) {
         return None;
     }
     let step = len / k;
