@@ -140,8 +140,9 @@ fn axial_3d_and_points_flag() {
     assert_eq!(v["axis_direction"][2].as_f64(), Some(1.0));
     let v = json(&[&t, "--exact", "--axis", "1", "2", "-3", "0", "0", "-2"]);
     assert_eq!(v["group"]["name"], "C3");
-    // without an axis, 3D points are a usage error (exit 2)
-    assert_eq!(run(&[&t, "--exact"]).unwrap_err().exit_code(), 2);
+    // without an axis, every axis is found (tests/exact3d_cli.rs): the half-turns that
+    // swap the two twisted triangles make it D3
+    assert_eq!(json(&[&t, "--exact"])["group"]["name"], "D3");
     assert_eq!(run(&[&t, "--axis", "1,2,3"]).unwrap_err().exit_code(), 2);
     assert_eq!(
         run(&[&t, "--axis", "0,0,0,0,0,0"]).unwrap_err().exit_code(),

@@ -85,6 +85,12 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
         } else {
             match formats::read_shape(&text, format) {
                 Ok(s) => Some(s),
+                // 3D faces: a polyhedron.
+                Err(e) if e.kind == FormatErrorKind::Unsupported && format == Format::Obj => {
+                    return super::detect_exact3d::polyhedron(
+                        &args, &text, format, &opts, diag, out,
+                    );
+                }
                 Err(e)
                     if matches!(
                         e.kind,
@@ -112,10 +118,15 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
             None => {
                 let cloud = read_cloud()?;
                 if cloud.dim == Dim::Three && cloud.points.iter().any(|p| p.z != 0.0) {
-                    return Err(CliError::Usage(
-                        "3D points: exact detection needs an axis (--axis px,py,pz,dx,dy,dz)"
-                            .into(),
-                    ));
+                    let input = points_summary(path, format, &cloud);
+                    return super::detect_exact3d::points(
+                        &args,
+                        input,
+                        &cloud.points,
+                        &opts,
+                        diag,
+                        out,
+                    );
                 }
                 let pts = cloud.points_2d();
                 let r = exact::detect_points_2d(&pts, &opts)?;

@@ -4,6 +4,7 @@ pub mod convert;
 pub mod detect;
 pub mod detect_approx;
 pub mod detect_exact;
+pub mod detect_exact3d;
 pub mod info;
 pub mod miqp;
 pub mod rectify;

@@ -48,14 +48,14 @@ use glam::{DMat3, DVec3};
 use serde::Serialize;
 use std::f64::consts::{PI, TAU};
 
-/// What was analysed.
+/// What was analysed, and so which algorithm ran.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Input3d {
-    /// A polyhedron (vertices and faces).
+pub enum Algorithm3d {
+    /// Algorithm 3b on a polyhedron (vertices and faces).
     Polyhedron,
-    /// A 3D point set.
-    Points,
+    /// The axis proposal and Algorithm 2b on a 3D point set.
+    Points3d,
 }
 
 /// The group's Schoenflies name and order.
@@ -138,7 +138,7 @@ pub struct Element3d {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Exact3dResult {
     /// What was analysed.
-    pub input: Input3d,
+    pub algorithm: Algorithm3d,
     /// Name and order.
     pub group: Group3dName,
     /// The centroid, fixed by every symmetry.
@@ -396,7 +396,7 @@ pub fn detect_polyhedron(poly: &Polyhedron, opts: &ExactOptions) -> Result<Exact
         local,
         poly: Some(poly),
     };
-    Ok(run(&ctx, center, radius, opts, Input3d::Polyhedron))
+    Ok(run(&ctx, center, radius, opts, Algorithm3d::Polyhedron))
 }
 
 /// The exact symmetry group of a 3D point set, without a given axis: the candidate axes
@@ -432,7 +432,7 @@ pub fn detect_points_3d(points: &[DVec3], opts: &ExactOptions) -> Result<Exact3d
         local,
         poly: None,
     };
-    Ok(run(&ctx, center, radius, opts, Input3d::Points))
+    Ok(run(&ctx, center, radius, opts, Algorithm3d::Points3d))
 }
 
 /// The centroid, the centred points, and the largest distance from the centroid.
@@ -448,7 +448,7 @@ fn run(
     center: DVec3,
     radius: f64,
     opts: &ExactOptions,
-    input: Input3d,
+    algorithm: Algorithm3d,
 ) -> Exact3dResult {
     let tolerance = ToleranceUsed {
         eps: opts.eps,
@@ -456,7 +456,7 @@ fn run(
         abs: ctx.tol,
         angle_deg: opts.angle_tol_deg,
     };
-    if let Some(r) = linear(ctx, center, &tolerance, input) {
+    if let Some(r) = linear(ctx, center, &tolerance, algorithm) {
         return r;
     }
     let look = Lookup::new(&ctx.local, ctx.tol);
@@ -480,7 +480,9 @@ fn run(
     candidates.push(Group3::trivial());
     for g in candidates {
         if let Some((gens, bound)) = s.verified(&g) {
-            return build(ctx, center, tolerance, input, s.stats, g, gens, bound, opts);
+            return build(
+                ctx, center, tolerance, algorithm, s.stats, g, gens, bound, opts,
+            );
         }
     }
     // Unreachable (the trivial group always verifies); a safe answer anyway.
@@ -488,7 +490,7 @@ fn run(
         ctx,
         center,
         tolerance,
-        input,
+        algorithm,
         s.stats,
         Group3::trivial(),
         Vec::new(),
@@ -878,7 +880,7 @@ fn linear(
     ctx: &Ctx,
     center: DVec3,
     tolerance: &ToleranceUsed,
-    input: Input3d,
+    algorithm: Algorithm3d,
 ) -> Option<Exact3dResult> {
     if ctx.poly.is_some() {
         return None;
@@ -907,7 +909,7 @@ fn linear(
     let dir = canonical(u);
     let point = center.to_array();
     Some(Exact3dResult {
-        input,
+        algorithm,
         group: Group3dName {
             name: if flip { "D∞h" } else { "C∞v" }.into(),
             order: None,
@@ -993,7 +995,7 @@ fn build(
     ctx: &Ctx,
     center: DVec3,
     tolerance: ToleranceUsed,
-    input: Input3d,
+    algorithm: Algorithm3d,
     search: Search3d,
     g: Group3,
     gens: Vec<Generator>,
@@ -1042,7 +1044,7 @@ fn build(
     let cap = opts.max_listed_operations;
     let arr = |v: DVec3| canonical(v).to_array();
     Exact3dResult {
-        input,
+        algorithm,
         group: Group3dName {
             name,
             order: Some(order),

@@ -82,8 +82,8 @@ mod certify;
 mod detect3d;
 pub use certify::{MirrorCertificate, certify_mirror};
 pub use detect3d::{
-    Element3d, Exact3dResult, Group3dName, Input3d, MirrorPlane, RotationAxis, RotoreflectionAxis,
-    Search3d, detect_points_3d, detect_polyhedron,
+    Algorithm3d, Element3d, Exact3dResult, Group3dName, MirrorPlane, RotationAxis,
+    RotoreflectionAxis, Search3d, detect_points_3d, detect_polyhedron,
 };
 
 use crate::error::{Error, GeometryError, OptionError};
