@@ -565,3 +565,90 @@ pub fn icosahedral_points(n: usize, seed: u64) -> Vec<DVec3> {
     }
     out
 }
+
+/// The prism over a simple (possibly non-convex) polygon given counter-clockwise in the
+/// xy-plane, from `z = −h` to `z = h`; its ends are single faces.
+pub fn extrude(polygon: &[(f64, f64)], h: f64) -> Solid {
+    let n = polygon.len();
+    let mut v: Vec<DVec3> = Vec::with_capacity(2 * n);
+    for z in [-h, h] {
+        v.extend(polygon.iter().map(|&(x, y)| DVec3::new(x, y, z)));
+    }
+    let mut f: Vec<Vec<usize>> = vec![(0..n).rev().collect(), (n..2 * n).collect()];
+    for i in 0..n {
+        let j = (i + 1) % n;
+        f.push(vec![i, j, n + j, n + i]);
+    }
+    Solid {
+        vertices: v,
+        faces: f,
+    }
+}
+
+/// A pentagram-shaped star (10 corners, tips at radius 1, notches at radius `inner`).
+pub fn star(points: usize, inner: f64) -> Vec<(f64, f64)> {
+    (0..2 * points)
+        .map(|i| {
+            let a = PI * i as f64 / points as f64;
+            let r = if i % 2 == 0 { 1.0 } else { inner };
+            (r * a.cos(), r * a.sin())
+        })
+        .collect()
+}
+
+/// A rectangular picture frame (a genus-1 surface): outer half-sizes `a × b`, inner
+/// `a·t × b·t`, height `2h`. An axis through its hole meets no face.
+pub fn picture_frame(a: f64, b: f64, t: f64, h: f64) -> Solid {
+    let corner = |s: f64, k: usize| {
+        let (x, y) = [(1.0, 1.0), (-1.0, 1.0), (-1.0, -1.0), (1.0, -1.0)][k];
+        (a * s * x, b * s * y)
+    };
+    let mut v = Vec::new();
+    // 0..4 outer bottom, 4..8 outer top, 8..12 inner bottom, 12..16 inner top.
+    for (s, z) in [(1.0, -h), (1.0, h), (t, -h), (t, h)] {
+        for k in 0..4 {
+            let (x, y) = corner(s, k);
+            v.push(DVec3::new(x, y, z));
+        }
+    }
+    let mut f = Vec::new();
+    for k in 0..4 {
+        let m = (k + 1) % 4;
+        f.push(vec![k, m, 4 + m, 4 + k]); // outer wall
+        f.push(vec![8 + m, 8 + k, 12 + k, 12 + m]); // inner wall, facing the hole
+        f.push(vec![4 + k, 4 + m, 12 + m, 12 + k]); // top
+        f.push(vec![m, k, 8 + k, 8 + m]); // bottom
+    }
+    Solid {
+        vertices: v,
+        faces: f,
+    }
+}
+
+/// Several solids as one polyhedron with disconnected surfaces.
+pub fn union(parts: &[Solid]) -> Solid {
+    let mut out = Solid {
+        vertices: Vec::new(),
+        faces: Vec::new(),
+    };
+    for p in parts {
+        let base = out.vertices.len();
+        out.vertices.extend(&p.vertices);
+        out.faces.extend(
+            p.faces
+                .iter()
+                .map(|f| f.iter().map(|&i| i + base).collect::<Vec<_>>()),
+        );
+    }
+    out
+}
+
+/// The stella octangula: two interpenetrating regular tetrahedra (disconnected,
+/// self-intersecting), O_h; both oriented outward (`p ↦ −p` turns faces inside out, so
+/// the second one's faces are reversed).
+pub fn stella_octangula() -> Solid {
+    let t = hull(&named_solids()[0].2);
+    let mut u = t.mapped(|p| -p);
+    u.faces.iter_mut().for_each(|f| f.reverse());
+    union(&[t, u])
+}

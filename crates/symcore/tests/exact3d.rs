@@ -38,9 +38,10 @@ fn describe(r: &Exact3dResult) -> String {
 
 /// The solid under `trials` random motions with 6-digit OBJ text: the polyhedron and its
 /// bare vertices have the group `expected`; moving one vertex by 1 % of the radius lowers
-/// the polyhedron's group.
-fn check_solid(label: &str, expected: &str, solid: &Solid, trials: usize, seed: u64) {
+/// the polyhedron's group. Returns how many tested axes Algorithm 3a could not order.
+fn check_solid(label: &str, expected: &str, solid: &Solid, trials: usize, seed: u64) -> usize {
     let order = order_of(expected);
+    let mut fallbacks = 0;
     let mut rng = rng(seed);
     for t in 0..trials {
         let moved = solid.mapped(random_motion(&mut rng));
@@ -53,10 +54,7 @@ fn check_solid(label: &str, expected: &str, solid: &Solid, trials: usize, seed: 
             describe(&r)
         );
         assert!(r.residual_bound <= r.tolerance.abs);
-        // Algorithm 3a orders these surfaces itself (no fallback to 2b with faces).
-        if !label.contains("hull") {
-            assert_eq!(r.search.surface_fallbacks, 0, "{label}: {:?}", r.search);
-        }
+        fallbacks += r.search.surface_fallbacks;
         let p = detect_points_3d(poly.vertices(), &opts()).unwrap();
         assert_eq!(
             p.group.name,
@@ -92,6 +90,17 @@ fn check_solid(label: &str, expected: &str, solid: &Solid, trials: usize, seed: 
             );
         }
     }
+    fallbacks
+}
+
+/// [`check_solid`] where Algorithm 3a must order every tested axis itself (connected
+/// convex surfaces: no fallback to Algorithm 2b with the faces checked).
+fn check_convex(label: &str, expected: &str, solid: &Solid, trials: usize, seed: u64) {
+    assert_eq!(
+        check_solid(label, expected, solid, trials, seed),
+        0,
+        "{label}: 3a fell back"
+    );
 }
 
 #[test]
@@ -103,7 +112,7 @@ fn platonic_and_archimedean_solids() {
             verts.len(),
             "{name}: every vertex on the hull"
         );
-        check_solid(&format!("the {name}"), group, &solid, 3, 100 + i as u64);
+        check_convex(name, group, &solid, 3, 100 + i as u64);
     }
 }
 
@@ -131,21 +140,21 @@ fn archimedean_face_counts() {
 #[test]
 fn prisms_antiprisms_pyramids_and_boxes() {
     for n in (3..=12).chain([15, 16, 24, 25, 36]) {
-        check_solid(
+        check_convex(
             &format!("{n}-prism"),
             &format!("D{n}h"),
             &prism(n, 0.37),
             2,
             n as u64,
         );
-        check_solid(
+        check_convex(
             &format!("{n}-antiprism"),
             &format!("D{n}d"),
             &antiprism(n, 0.37),
             2,
             50 + n as u64,
         );
-        check_solid(
+        check_convex(
             &format!("{n}-pyramid"),
             &format!("C{n}v"),
             &pyramid(n, 1.3),
@@ -153,9 +162,9 @@ fn prisms_antiprisms_pyramids_and_boxes() {
             99 + n as u64,
         );
     }
-    check_solid("box", "D2h", &cuboid(1.0, 1.7, 2.3), 3, 7);
-    check_solid("square box", "D4h", &cuboid(1.0, 1.0, 2.3), 3, 8);
-    check_solid("cube box", "Oh", &cuboid(1.3, 1.3, 1.3), 3, 9);
+    check_convex("box", "D2h", &cuboid(1.0, 1.7, 2.3), 3, 7);
+    check_convex("square box", "D4h", &cuboid(1.0, 1.0, 2.3), 3, 8);
+    check_convex("cube box", "Oh", &cuboid(1.3, 1.3, 1.3), 3, 9);
 }
 
 #[test]
@@ -171,8 +180,63 @@ fn hulls_of_orbits_under_every_point_group() {
         let polyhedral = matches!(g.chars().next(), Some('T' | 'O' | 'I'));
         let seeds = random_seeds(&mut rng, if polyhedral { 1 } else { 3 });
         let solid = hull(&orbits(&gens, &seeds));
-        check_solid(&format!("{g} orbit hull"), g, &solid, 2, 500 + i as u64);
+        let _ = check_solid(&format!("{g} orbit hull"), g, &solid, 2, 500 + i as u64);
     }
+}
+
+#[test]
+fn non_convex_disconnected_and_self_intersecting_polyhedra() {
+    let cube = hull(&named_solids()[1].2);
+    // Two interpenetrating tetrahedra.
+    let _ = check_solid("stella octangula", "Oh", &stella_octangula(), 2, 1);
+    // A box in a box (the inner one seen from inside: reversed faces), then turned 45°.
+    let inner = |turn: f64| {
+        let q = glam::DQuat::from_rotation_z(turn);
+        let mut s = cube.mapped(|p| q * p * 0.5);
+        s.faces.iter_mut().for_each(|f| f.reverse());
+        s
+    };
+    let _ = check_solid(
+        "nested cubes",
+        "Oh",
+        &union(&[cube.clone(), inner(0.0)]),
+        2,
+        2,
+    );
+    // Turned by 45° the mirrors still agree; by 0.6 rad only the turns and σ_h do.
+    let quarter = std::f64::consts::FRAC_PI_4;
+    let _ = check_solid(
+        "nested cubes at 45°",
+        "D4h",
+        &union(&[cube.clone(), inner(quarter)]),
+        2,
+        3,
+    );
+    let _ = check_solid(
+        "nested cubes at 0.6",
+        "C4h",
+        &union(&[cube.clone(), inner(0.6)]),
+        2,
+        3,
+    );
+    // Genus 1: axes through the hole meet no face.
+    let _ = check_solid(
+        "square frame",
+        "D4h",
+        &picture_frame(1.0, 1.0, 0.5, 0.2),
+        2,
+        4,
+    );
+    let _ = check_solid(
+        "rectangular frame",
+        "D2h",
+        &picture_frame(1.0, 1.6, 0.5, 0.2),
+        2,
+        5,
+    );
+    // Non-convex prisms over stars.
+    let _ = check_solid("pentagram prism", "D5h", &extrude(&star(5, 0.4), 0.3), 2, 6);
+    let _ = check_solid("hexagram prism", "D6h", &extrude(&star(6, 0.55), 0.3), 2, 7);
 }
 
 #[test]
@@ -180,7 +244,7 @@ fn irregular_hulls_are_c1() {
     let mut rng = rng(77);
     for t in 0..6 {
         let pts = random_seeds(&mut rng, 9 + 3 * t);
-        check_solid("random hull", "C1", &hull(&pts), 1, t as u64);
+        let _ = check_solid("random hull", "C1", &hull(&pts), 1, t as u64);
     }
 }
 

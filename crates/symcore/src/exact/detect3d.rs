@@ -20,9 +20,14 @@
 //!    found), each fitted to all its point pairs and checked.
 //! 5. **Combining.** When the class's group maps one line to itself (an axial group: C_k,
 //!    C_kv, C_kh, S_2k, D_k, D_kh, D_kd), that line's stabiliser is the answer. Otherwise
-//!    (T, T_d, T_h, O, O_h, I, I_h, ≤ 120 elements) lines are tested, most symmetric first,
-//!    skipping a line once every element of the class group that fixes it is decided, and
-//!    the verified elements are closed under products, until nothing is left undecided.
+//!    (T, T_d, T_h, O, O_h, I, I_h, ≤ 120 elements) the line with the largest stabiliser in
+//!    the class group is tested as above, and the class group's other elements are decided
+//!    coset by coset: `g ∈ G` iff `g·h ∈ G` for the `h` already found, so one direct test of
+//!    `g` (every point's image within `tol` of a point, bijectively, faces onto faces)
+//!    decides the coset `g·H`; found elements are closed under products. (The paper tests
+//!    every candidate axis with Algorithm 3a; after the first axis, one O(n) test per coset
+//!    — one for every polyhedral group once the first axis is known — decides the same
+//!    elements for less.)
 //! 6. **Verification.** The group is made exactly closed, its generators' permutations are
 //!    found by nearest points, and every element is checked on every point in one pass per
 //!    orbit ([`super::group3d::verify`]); for a polyhedron every generator must also map
