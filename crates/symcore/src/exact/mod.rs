@@ -76,6 +76,7 @@ pub mod multiring;
 mod par;
 pub mod points2d;
 pub mod polygon;
+mod ring_twist;
 mod surface;
 
 mod certify;
@@ -836,10 +837,12 @@ pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, E
     let angle_tol = opts.angle_tol_deg.to_radians();
     let single = shape.rings.len() == 1 && shape.rings[0].closed;
     let (algorithm, found) = if single {
-        (
-            Algorithm::Polygon,
-            polygon::detect_ring(&local, tolerance.abs, angle_tol),
-        )
+        let found = polygon::detect_ring(&local, tolerance.abs, angle_tol);
+        // A ring of turning number 0 may have symmetries against its order (the bow-tie).
+        match ring_twist::or_against_traversal(shape, &local, tolerance.abs, angle_tol, found) {
+            (found, false) => (Algorithm::Polygon, found),
+            (found, true) => (Algorithm::MultiRing, found),
+        }
     } else {
         (
             Algorithm::MultiRing,
