@@ -520,6 +520,9 @@ impl Search<'_> {
         if let Some((_, p)) = self.known.iter().find(|(k, _)| axes3d::close(*k, m, 1e-9)) {
             return Some(p.clone());
         }
+        if !self.look.sample_maps(m) {
+            return None;
+        }
         let perm = self.look.permutation(m)?;
         if let Some(poly) = self.ctx.poly
             && !surface::preserves_faces(poly, &perm, m.determinant() > 0.0)

@@ -578,9 +578,15 @@ pub fn schoenflies(ops: &[Op]) -> String {
     }
 }
 
-/// Nearest-point lookup within a tolerance, over a uniform grid.
+/// Nearest-point lookup within a tolerance, over a uniform grid. The points are copied in
+/// cell order, so that a query reads the few candidates of its cells from one place (the
+/// input order is often spatially random: one cache miss per candidate otherwise).
 pub struct Lookup<'a> {
     pts: &'a [DVec3],
+    /// The points in cell order, and each one's input index.
+    sorted: Vec<DVec3>,
+    order: Vec<u32>,
+    /// Over `sorted`.
     grid: Grid,
     tol: f64,
 }
@@ -596,11 +602,32 @@ impl<'a> Lookup<'a> {
         let ext = (hi - lo).max(DVec3::splat(tol));
         let spacing = (ext.x * ext.y * ext.z / pts.len().max(1) as f64).cbrt();
         let cell = spacing.max(4.0 * tol);
+        let order = Grid::new(pts, cell).order().to_vec();
+        let sorted: Vec<DVec3> = order.iter().map(|&i| pts[i as usize]).collect();
         Lookup {
             pts,
-            grid: Grid::new(pts, cell),
+            grid: Grid::new(&sorted, cell),
+            sorted,
+            order,
             tol,
         }
+    }
+
+    /// The position (in cell order) of the point nearest to `y` within `r`, ties to the
+    /// smallest input index.
+    fn nearest_sorted(&self, y: DVec3, r: f64) -> Option<u32> {
+        let mut best: Option<(f64, u32)> = None;
+        let r2 = r * r;
+        self.grid.near(y, r, |t| {
+            let d = self.sorted[t as usize].distance_squared(y);
+            let better = |(b, u): (f64, u32)| {
+                d < b || (d == b && self.order[t as usize] < self.order[u as usize])
+            };
+            if d <= r2 && best.is_none_or(better) {
+                best = Some((d, t));
+            }
+        });
+        best.map(|(_, t)| t)
     }
 
     /// The index of the point nearest to `y` within the tolerance (the smallest index on
@@ -611,37 +638,48 @@ impl<'a> Lookup<'a> {
 
     /// [`Lookup::nearest`] within another radius (at most a few cells).
     pub fn nearest_within(&self, y: DVec3, r: f64) -> Option<u32> {
-        let mut best: Option<(f64, u32)> = None;
-        let r2 = r * r;
-        self.grid.near(y, r, |j| {
-            let d = self.pts[j as usize].distance_squared(y);
-            if d <= r2 && best.is_none_or(|(b, i)| d < b || (d == b && j < i)) {
-                best = Some((d, j));
-            }
-        });
-        best.map(|(_, j)| j)
+        self.nearest_sorted(y, r).map(|t| self.order[t as usize])
     }
 
     /// Calls `f` with (at least) every point within `r` of `y`.
-    pub fn visit(&self, y: DVec3, r: f64, f: impl FnMut(u32)) {
-        self.grid.near(y, r, f);
+    pub fn visit(&self, y: DVec3, r: f64, mut f: impl FnMut(u32)) {
+        self.grid.near(y, r, |t| f(self.order[t as usize]));
     }
 
     /// The permutation `i ↦ nearest(M p_i)`, or `None` if some image has no point within
-    /// the tolerance or two points map to one. The points are taken cell by cell: an
-    /// isometry maps neighbours to neighbours, so successive queries touch nearby memory.
+    /// the tolerance or two points map to one. The points are taken in cell order (an
+    /// isometry maps neighbours to neighbours, so successive queries touch nearby memory),
+    /// in fixed chunks on rayon's pool with the `parallel` feature (each image on its own:
+    /// the same result on any thread count).
     pub fn permutation(&self, m: DMat3) -> Option<Vec<u32>> {
         let n = self.pts.len();
+        let mut images = vec![u32::MAX; n];
+        super::par::for_chunks_mut(&mut images, |start, part| {
+            for (slot, p) in part.iter_mut().zip(&self.sorted[start..]) {
+                match self.nearest_sorted(m * *p, self.tol) {
+                    Some(t) => *slot = t,
+                    None => break,
+                }
+            }
+        });
         let mut perm = vec![u32::MAX; n];
         let mut hit = vec![false; n];
-        for &i in self.grid.order() {
-            let j = self.nearest(m * self.pts[i as usize])?;
-            if std::mem::replace(&mut hit[j as usize], true) {
+        for (&i, &t) in self.order.iter().zip(&images) {
+            if t == u32::MAX || std::mem::replace(&mut hit[t as usize], true) {
                 return None;
             }
-            perm[i as usize] = j;
+            perm[i as usize] = self.order[t as usize];
         }
         Some(perm)
+    }
+
+    /// Whether a spread sample of about 64 points maps within the tolerance of points: a
+    /// cheap first test of a map that is usually not a symmetry.
+    pub fn sample_maps(&self, m: DMat3) -> bool {
+        let n = self.pts.len();
+        (0..n)
+            .step_by((n / 64).max(1))
+            .all(|i| self.nearest(m * self.pts[i]).is_some())
     }
 }
 
