@@ -1203,6 +1203,58 @@ mod tests {
     }
 
     #[test]
+    fn large_inputs_give_the_same_result_on_any_thread_count() {
+        // I_h: 600 generic orbits (72 000 points, beyond the parallel threshold).
+        let p = (1.0 + 5f64.sqrt()) / 2.0;
+        let gens = [
+            rotation(DVec3::new(0.0, 1.0, p).normalize(), TAU / 5.0),
+            rotation(DVec3::Z, PI),
+            -DMat3::IDENTITY,
+        ];
+        let mut els = vec![DMat3::IDENTITY];
+        let mut i = 0;
+        while i < els.len() {
+            for g in gens {
+                let m = g * els[i];
+                if !els.iter().any(|e| axes3d::close(*e, m, 1e-9)) {
+                    els.push(m);
+                }
+            }
+            i += 1;
+        }
+        assert_eq!(els.len(), 120);
+        let mut rng = crate::splitmix::SplitMix64(8);
+        let mut pts = Vec::new();
+        for _ in 0..600 {
+            let s = DVec3::new(
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+                rng.range(-1.0, 1.0),
+            );
+            pts.extend(els.iter().map(|e| *e * s));
+        }
+        let run = |threads: usize| {
+            let f = || detect_points_3d(&pts, &ExactOptions::default()).unwrap();
+            #[cfg(feature = "parallel")]
+            {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap()
+                    .install(f)
+            }
+            #[cfg(not(feature = "parallel"))]
+            {
+                let _ = threads;
+                f()
+            }
+        };
+        let (one, two) = (run(1), run(2));
+        assert_eq!(one, two);
+        assert_eq!(one.group.name, "Ih");
+    }
+
+    #[test]
     fn bad_points_are_typed_errors() {
         let o = ExactOptions::default();
         assert!(matches!(
