@@ -388,6 +388,23 @@ fn brute_force_equals_the_detector_on_small_polyhedra() {
             hull(&random_seeds(&mut rng, 5 + t)),
         ));
     }
+    // Hulls of a few points of the lattice {−1, 0, 1}³: accidental symmetries, coplanar faces.
+    let mut lattice = 0;
+    while lattice < 24 {
+        let mut pts: Vec<DVec3> = Vec::new();
+        while pts.len() < 4 + lattice % 5 {
+            let mut c = || rng.random_range(-1..=1) as f64;
+            let p = DVec3::new(c(), c(), c());
+            if !pts.contains(&p) {
+                pts.push(p);
+            }
+        }
+        let h = hull(&pts);
+        if h.vertices.len() <= 8 && Polyhedron::new(h.vertices.clone(), h.faces.clone()).is_ok() {
+            cases.push((format!("lattice hull {lattice}"), h));
+            lattice += 1;
+        }
+    }
     // A triangular prism with one square face split: faces break its D3h to C2v... or less.
     let mut split = prism(3, 0.5);
     let q = split.faces.remove(2);

@@ -1255,6 +1255,50 @@ mod tests {
     }
 
     #[test]
+    fn odd_point_sets_do_not_panic() {
+        // Duplicates, collinear and coplanar subsets, tiny sets, a point at the centre: any
+        // answer is verified (residual within the tolerance), none panics.
+        let mut rng = crate::splitmix::SplitMix64(99);
+        for case in 0..400 {
+            let n = 2 + rng.below(9);
+            let mut pts: Vec<DVec3> = (0..n)
+                .map(|_| {
+                    let q = |r: &mut crate::splitmix::SplitMix64| {
+                        (r.range(-2.0, 2.0) * 2.0).round() / 2.0
+                    };
+                    DVec3::new(
+                        q(&mut rng),
+                        q(&mut rng),
+                        if case % 4 == 0 { 0.0 } else { q(&mut rng) },
+                    )
+                })
+                .collect();
+            if case % 5 == 0 {
+                pts.push(pts[0]);
+            }
+            if case % 7 == 0 {
+                let c = pts.iter().copied().sum::<DVec3>() / pts.len() as f64;
+                pts.push(c);
+            }
+            match detect_points_3d(&pts, &ExactOptions::default()) {
+                Ok(r) => {
+                    assert!(r.residual_bound <= r.tolerance.abs, "case {case}");
+                    for e in r.elements() {
+                        assert!(
+                            e.max_residual <= r.tolerance.abs * (1.0 + 1e-9),
+                            "case {case}: {e:?}"
+                        );
+                    }
+                }
+                Err(e) => assert!(
+                    matches!(e, Error::Geometry(GeometryError::ZeroExtent)),
+                    "{e}"
+                ),
+            }
+        }
+    }
+
+    #[test]
     fn bad_points_are_typed_errors() {
         let o = ExactOptions::default();
         assert!(matches!(
