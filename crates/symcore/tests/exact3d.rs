@@ -362,6 +362,7 @@ fn brute_force_equals_the_detector_on_small_polyhedra() {
         ("square pyramid".into(), pyramid(4, 1.3)),
         ("pentagonal pyramid".into(), pyramid(5, 1.3)),
         ("heptagonal pyramid".into(), pyramid(7, 0.8)),
+        ("stella octangula".into(), stella_octangula()),
         (
             "bipyramid".into(),
             hull(&[
