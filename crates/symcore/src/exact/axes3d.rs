@@ -24,7 +24,7 @@
 //! one of the seven polyhedral groups with at most 120 elements; [`common_line`] tells which.
 //!
 //! # Complexity
-//! Classes: O(n) (radius labels, see [`super::labels`]). `Sym(A)` for `|A| = m`: O(m²)
+//! Classes: O(n) expected (radius labels, see [`super::labels`], grouped by a hash). `Sym(A)` for `|A| = m`: O(m²)
 //! pairs to find the `b₁` at the right distance, then O(m) per candidate: O(m²·d) for `d`
 //! points of `A` at a given distance from a point (a handful). A symmetric input has a
 //! class of at most |G| ≤ 120 points unless it is axial; large classes (more than
@@ -46,23 +46,29 @@ pub const MAX_CLASS: usize = 1024;
 pub fn classes(pts: &[DVec3], keys: &[u64], tol: f64) -> Vec<Vec<u32>> {
     let radii: Vec<f64> = pts.iter().map(|p| p.length()).collect();
     let labels = linear_labels(&radii, 2.0 * tol);
-    let mut tagged: Vec<(u64, u32, u32)> = (0..pts.len())
-        .filter(|&i| radii[i] > 0.5 * tol)
-        .map(|i| (keys[i], labels[i], i as u32))
-        .collect();
-    tagged.sort_unstable();
-    let mut out: Vec<Vec<u32>> = Vec::new();
-    let mut last = None;
-    for (key, label, i) in tagged {
-        if last != Some((key, label)) {
-            out.push(Vec::new());
-            last = Some((key, label));
-        }
-        if let Some(c) = out.last_mut() {
-            c.push(i);
-        }
+    group_by_key(
+        (0..pts.len())
+            .filter(|&i| radii[i] > 0.5 * tol)
+            .map(|i| ((keys[i], labels[i]), i as u32)),
+    )
+}
+
+/// Indices grouped by key: groups in key order, indices in input order within. O(n)
+/// expected (a hash of the keys) plus a sort of the distinct keys only.
+pub fn group_by_key<K: std::hash::Hash + Ord + Copy>(
+    items: impl Iterator<Item = (K, u32)>,
+) -> Vec<Vec<u32>> {
+    let mut slot: std::collections::HashMap<K, usize> = std::collections::HashMap::new();
+    let mut groups: Vec<(K, Vec<u32>)> = Vec::new();
+    for (k, i) in items {
+        let g = *slot.entry(k).or_insert_with(|| {
+            groups.push((k, Vec::new()));
+            groups.len() - 1
+        });
+        groups[g].1.push(i);
     }
-    out
+    groups.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+    groups.into_iter().map(|(_, g)| g).collect()
 }
 
 /// The class to propose axes from: the smallest among those at least `R/4` from the

@@ -773,40 +773,40 @@ fn find_flip(s: &mut Search, f: &[DVec3], ax: &Axial, found: &Found) -> Option<F
             -1
         }
     };
-    let mut rings: Vec<(u32, u32, i8, u32)> = (0..n)
-        .filter(|&i| r[i] > 0.5 * tol)
-        .map(|i| (zl[i], rl[i], side(i), i as u32))
-        .collect();
-    rings.sort_unstable();
-    let groups: Vec<&[(u32, u32, i8, u32)]> = rings
-        .chunk_by(|a, b| (a.0, a.1, a.2) == (b.0, b.1, b.2))
-        .collect();
+    let rings = axes3d::group_by_key(
+        (0..n)
+            .filter(|&i| r[i] > 0.5 * tol)
+            .map(|i| ((zl[i], rl[i], side(i)), i as u32)),
+    );
+    let key_of = |g: &[u32]| {
+        let i = g[0] as usize;
+        (zl[i], rl[i], side(i))
+    };
     let r_max = r.iter().copied().fold(0.0, f64::max);
-    let ring_r = |g: &[(u32, u32, i8, u32)]| r[g[0].3 as usize];
+    let ring_r = |g: &[u32]| r[g[0] as usize];
     let pick = |far: bool| {
-        groups
+        rings
             .iter()
             .filter(|g| !far || ring_r(g) >= 0.25 * r_max)
             .min_by(|a, b| a.len().cmp(&b.len()).then(ring_r(b).total_cmp(&ring_r(a))))
-            .copied()
     };
     // (No ring at all: every point on the axis, which a polyhedron cannot be and a point
     // set past `linear` is not.)
     let ring = pick(true).or_else(|| pick(false))?;
-    let key = (ring[0].0, ring[0].1, -ring[0].2);
-    let partner = groups.iter().find(|g| (g[0].0, g[0].1, g[0].2) == key)?;
+    let (zk, rk, sk) = key_of(ring);
+    let partner = rings.iter().find(|g| key_of(g) == (zk, rk, -sk))?;
     if partner.len() != ring.len() {
         return None;
     }
     let p0 = ring
         .iter()
-        .map(|t| t.3 as usize)
+        .map(|&t| t as usize)
         .max_by(|&a, &b| r[a].total_cmp(&r[b]).then(b.cmp(&a)))?;
     // One image per orbit of the rotations (and mirrors) already found.
     let mut reps: Vec<usize> = Vec::new();
     let mut seen = vec![false; n];
-    for t in partner.iter() {
-        let q = t.3 as usize;
+    for &t in partner.iter() {
+        let q = t as usize;
         if seen[q] {
             continue;
         }
