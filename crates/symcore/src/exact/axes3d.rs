@@ -67,7 +67,7 @@ pub fn group_by_key<K: std::hash::Hash + Ord + Copy>(
         });
         groups[g].1.push(i);
     }
-    groups.sort_unstable_by(|a, b| a.0.cmp(&b.0));
+    groups.sort_unstable_by_key(|g| g.0);
     groups.into_iter().map(|(_, g)| g).collect()
 }
 
