@@ -9,8 +9,11 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
-use symcore::exact::{ExactOptions, detect_points_3d, detect_polyhedron};
 use symcore::polyhedron::Polyhedron;
+use symcore::{
+    ExactOptions, detect_exact_points_3d as detect_points_3d,
+    detect_exact_polyhedron as detect_polyhedron,
+};
 use symmetry::fixtures3d::{geodesic_sphere, icosahedral_points};
 
 /// Frequencies ν: 20·ν² faces.

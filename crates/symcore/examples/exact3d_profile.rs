@@ -4,7 +4,10 @@
 #[path = "../../../src/fixtures3d.rs"]
 mod fixtures3d;
 use std::time::Instant;
-use symcore::exact::{ExactOptions, detect_points_3d, detect_polyhedron};
+use symcore::{
+    ExactOptions, detect_exact_points_3d as detect_points_3d,
+    detect_exact_polyhedron as detect_polyhedron,
+};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

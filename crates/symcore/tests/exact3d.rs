@@ -7,8 +7,11 @@ use glam::{DMat3, DVec3};
 use rand::Rng;
 use std::collections::HashSet;
 // The detector's API in one place (the crate root may re-export these later).
-use symcore::exact::{Exact3dResult, ExactOptions, detect_points_3d, detect_polyhedron};
 use symcore::polyhedron::{Polyhedron, PolyhedronError, PolyhedronReadError, obj};
+use symcore::{
+    Exact3dResult, ExactOptions, detect_exact_points_3d as detect_points_3d,
+    detect_exact_polyhedron as detect_polyhedron,
+};
 // The shared fixtures of the root package (also used by benches/exact3d.rs).
 #[allow(dead_code)]
 #[path = "../../../src/fixtures3d.rs"]
@@ -485,7 +488,7 @@ fn bad_polyhedra_and_point_sets_are_typed_errors() {
         Err(PolyhedronReadError::Format(_))
     ));
     // Points: one point, none, NaN, all equal.
-    use symcore::error::{Error, GeometryError};
+    use symcore::{Error, GeometryError};
     assert!(matches!(
         detect_points_3d(&[DVec3::ONE], &opts()),
         Err(Error::Geometry(GeometryError::TooFewVertices { .. }))

@@ -8,13 +8,13 @@
 use crate::{CliError, Diag, io};
 use clap::{Args, ValueEnum};
 use std::io::Write;
-use symcore::miqp::{BranchRule, MiqpError, MiqpStatus, NodeSelection, Settings, json};
+use symcore::miqp::{BranchRule, MiqpError, MiqpOptions, MiqpStatus, NodeSelection, json};
 
 /// Branching rule names on the command line.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum BranchArg {
-    /// The relaxation's hint (the most valuable binary the rounding could not take).
-    Oracle,
+    /// The relaxation's hint (for the dense QP: the free binary of most negative cost).
+    Hint,
     /// Most negative cost first.
     MostPromising,
     /// The binary whose indicators the relaxed x violates most.
@@ -22,7 +22,7 @@ pub enum BranchArg {
     /// Pseudocosts (average bound gain per branching).
     Pseudocost,
     /// Lowest index first (baseline).
-    FirstFree,
+    FirstOpen,
 }
 
 /// Node selection names on the command line.
@@ -51,11 +51,24 @@ pub struct MiqpArgs {
     #[arg(long, value_name = "N")]
     pub node_limit: Option<u64>,
     /// Branching rule.
-    #[arg(long, value_enum, default_value_t = BranchArg::Oracle)]
+    #[arg(long, value_enum, default_value_t = BranchArg::Hint)]
     pub branching: BranchArg,
     /// Node selection.
     #[arg(long, value_enum, default_value_t = SelectArg::Dive)]
     pub select: SelectArg,
+    /// With `--select dive`: nodes of a dive after its first closed node.
+    #[arg(long, value_name = "N", default_value_t = 64)]
+    pub dive_nodes: u64,
+    /// With `--select dive`: nodes of the root's dive after its first closed node.
+    #[arg(long, value_name = "N", default_value_t = 1000)]
+    pub first_dive_nodes: u64,
+    /// Rounds of reduced-cost fixing per node (0 = off; the dense QP has no reduced costs).
+    #[arg(long, value_name = "N", default_value_t = 3)]
+    pub fixing_rounds: usize,
+    /// Only solutions with an objective below this are wanted: a search that finds none
+    /// ends `pruned` with a proven bound.
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
+    pub cutoff: Option<f64>,
     /// Relative gap tolerance.
     #[arg(long)]
     pub gap_rel: Option<f64>,
@@ -71,20 +84,23 @@ pub struct MiqpArgs {
 }
 
 impl MiqpArgs {
-    /// The solver settings these flags ask for.
-    pub fn settings(&self) -> Settings {
-        let mut s = Settings::default();
+    /// The solver options these flags ask for.
+    pub fn settings(&self) -> MiqpOptions {
+        let mut s = MiqpOptions::default();
         s.time_limit_s = self.time_limit;
         s.node_limit = self.node_limit;
         s.branching = match self.branching {
-            BranchArg::Oracle => BranchRule::Oracle,
+            BranchArg::Hint => BranchRule::Hint,
             BranchArg::MostPromising => BranchRule::MostPromising,
             BranchArg::MostFractional => BranchRule::MostFractional,
             BranchArg::Pseudocost => BranchRule::Pseudocost,
-            BranchArg::FirstFree => BranchRule::FirstFree,
+            BranchArg::FirstOpen => BranchRule::FirstOpen,
         };
         s.node_selection = match self.select {
-            SelectArg::Dive => NodeSelection::BestBoundDive,
+            SelectArg::Dive => NodeSelection::Dives {
+                dive_nodes: self.dive_nodes,
+                first_dive_nodes: self.first_dive_nodes,
+            },
             SelectArg::BestBound => NodeSelection::BestBound,
             SelectArg::DepthFirst => NodeSelection::DepthFirst,
         };
@@ -94,6 +110,8 @@ impl MiqpArgs {
         if let Some(g) = self.gap_abs {
             s.gap_abs = g;
         }
+        s.fixing_rounds = self.fixing_rounds;
+        s.cutoff = self.cutoff;
         s.greedy_start = !self.no_greedy;
         s.record_nodes = self.node_stats;
         s
@@ -102,7 +120,7 @@ impl MiqpArgs {
 
 fn cli_error(path: &str, e: MiqpError) -> CliError {
     match e {
-        MiqpError::Option(o) => CliError::Usage(o.to_string()),
+        MiqpError::Option(o) => CliError::from(o),
         other => CliError::Input(format!("{path}: {other}")),
     }
 }

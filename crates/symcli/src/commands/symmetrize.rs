@@ -1,16 +1,18 @@
 //! `sym symmetrize`: make a polygon exactly mirror symmetric while moving it as little as
 //! possible (Huang, Stoter, Nan), with the axis found by a sweep or given.
 
-use crate::commands::render::{PictureFormat, parse_size, render_error, write_bytes};
+use crate::error::render_error;
+use crate::picture::{PictureFormat, parse_size};
 use crate::{CliError, Diag, io};
 use clap::{Args, ValueEnum};
 use std::io::{IsTerminal, Write};
+use symcore::miqp::MiqpStatus;
 use symcore::render::{self, Layout, Legend, RenderOptions, SymmetrizationScene};
-use symcore::report::{InputSummary, Report};
-use symcore::symmetrize::{
-    AxisMode, QpBackend, Residual, Settings, SolveStatus, SymmetrizeReport, Symmetrized,
+use symcore::{
+    AxisMode, RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized,
     symmetrize_with_progress,
 };
+use symcore::{InputSummary, Report};
 
 /// `--residual`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -21,13 +23,13 @@ pub enum ResidualArg {
     Paper,
 }
 
-/// `--qp`.
+/// `--relaxation`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum QpArg {
-    /// Closed-form component oracle (default, fast).
-    Oracle,
-    /// The general MIQP solver on the dense QP (slow; for checking).
-    Dense,
+pub enum RelaxationArg {
+    /// The closed-form pair relaxation (default, fast).
+    ClosedForm,
+    /// The general dense-QP relaxation (slow; for checking).
+    DenseQp,
 }
 
 /// `--layout`.
@@ -58,7 +60,7 @@ pub struct SymmetrizeArgs {
     pub report: Option<String>,
     /// Tolerance weight λ of Eq. 8 (in squared units of the normalised shape, radius 50;
     /// raw units with --paper).
-    #[arg(long, default_value_t = symcore::symmetrize::DEFAULT_LAMBDA)]
+    #[arg(long, default_value_t = symcore::DEFAULT_LAMBDA)]
     pub lambda: f64,
     /// Axis: `sweep` (default), an angle in degrees (0 = the Y axis, counter-clockwise),
     /// `y` (the paper's fixed vertical axis), or two points `x1,y1,x2,y2`.
@@ -94,9 +96,9 @@ pub struct SymmetrizeArgs {
     /// one, which gives the same axis and answer, faster.
     #[arg(long)]
     pub all_angles: bool,
-    /// Node relaxation.
-    #[arg(long, value_enum, default_value = "oracle")]
-    pub qp: QpArg,
+    /// Node relaxation of the branch-and-bound.
+    #[arg(long, value_enum, default_value = "closed-form")]
+    pub relaxation: RelaxationArg,
     /// If the output self-intersects, return the input unchanged (status in the report).
     #[arg(long)]
     pub strict: bool,
@@ -145,27 +147,24 @@ pub fn parse_axis(s: &str) -> Result<AxisMode, CliError> {
     }
 }
 
-/// The effective settings of a command line.
-pub fn settings_of(args: &SymmetrizeArgs) -> Result<Settings, CliError> {
-    let base = if args.paper {
-        Settings::paper()
+/// The effective options of a command line.
+pub fn settings_of(args: &SymmetrizeArgs) -> Result<SymmetrizeOptions, CliError> {
+    let mut s = if args.paper {
+        SymmetrizeOptions::paper()
     } else {
-        Settings::default()
+        SymmetrizeOptions::default()
     };
-    let mut s = Settings {
-        lambda: args.lambda,
-        axis: parse_axis(&args.axis)?,
-        step_deg: args.step,
-        hv_deg: args.hv,
-        time_limit_s: args.time_limit,
-        threads: args.threads,
-        strict: args.strict,
-        remove_degenerate: args.remove_degenerate,
-        qp: match args.qp {
-            QpArg::Oracle => QpBackend::Oracle,
-            QpArg::Dense => QpBackend::Dense,
-        },
-        ..base
+    s.lambda = args.lambda;
+    s.axis = parse_axis(&args.axis)?;
+    s.step_deg = args.step;
+    s.hv_deg = args.hv;
+    s.time_limit_s = args.time_limit;
+    s.threads = args.threads;
+    s.strict = args.strict;
+    s.remove_degenerate = args.remove_degenerate;
+    s.relaxation = match args.relaxation {
+        RelaxationArg::ClosedForm => RelaxationKind::ClosedForm,
+        RelaxationArg::DenseQp => RelaxationKind::DenseQp,
     };
     if let Some(r) = args.residual {
         s.residual = match r {
@@ -225,7 +224,7 @@ fn write_picture(
             .map_err(render_error)?
             .into_bytes(),
     };
-    write_bytes(path, &bytes, out)
+    io::write_bytes(path, &bytes, out)
 }
 
 /// A few lines for people (stdout, when stdout carries no data).
@@ -292,13 +291,13 @@ fn summary(r: &SymmetrizeReport, out: &mut dyn Write) -> std::io::Result<()> {
         r.mirror_certificate.max_residual
     )?;
     if r.per_angle.len() > 1 {
-        let count = |st: SolveStatus| r.per_angle.iter().filter(|a| a.status == st).count();
+        let count = |st: MiqpStatus| r.per_angle.iter().filter(|a| a.status == st).count();
         writeln!(
             out,
             "sweep: {} angles, {} proven optimal, {} pruned (cannot beat the chosen one); {} nodes",
             r.per_angle.len(),
-            count(SolveStatus::Optimal),
-            count(SolveStatus::Pruned),
+            count(MiqpStatus::Optimal),
+            count(MiqpStatus::Pruned),
             r.nodes
         )?;
     }
@@ -368,7 +367,7 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
         ));
     }
     if let (Some(path), Some(format)) = (&args.output, shape_format) {
-        let text = symcore::formats::write_shape(&result.shape, format);
+        let text = symcore::write_shape(&result.shape, format);
         io::write_text(path, &text, out)?;
         diag.info(format!("wrote {path}"));
     }

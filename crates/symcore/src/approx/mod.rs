@@ -11,52 +11,29 @@
 //! | | [`rectify`] | the exactly symmetric set nearest a grouping (orbit averaging) |
 //! | | [`linalg`] | 3×3 Jacobi eigen solver and best-fit orthogonal maps |
 //!
-//! The entry point is [`detect`]; results ([`ApproxResult`]) are serde-serialisable and
-//! shared by the CLI (`sym detect --approx`, `sym rectify`) and the wasm API.
-//!
-//! # What counts as a symmetry
-//! A permutation π of a grouping's points is a symmetry at tolerance τ when
-//! `|d(pᵢ,pⱼ) − d(p_π(i),p_π(j))| ≤ τ` for all pairs and it comes from an orthogonal map
-//! about the centroid (each point goes to the point nearest its image). `symmetries`
-//! counts distinct approximate isometries: permutations whose fitted maps agree within 2τ
-//! on every point count once. Planar sets count planar maps (a regular pentagon has 10).
-//!
-//! # Example
-//! ```
-//! use symcore::approx::{detect, ApproxOptions};
-//! use symcore::PointCloud;
-//! use glam::DVec2;
-//! // A slightly noisy square: one grouping, the dihedral group D4 of order 8.
-//! let cloud = PointCloud::planar([
-//!     DVec2::new(1.0, 1.01), DVec2::new(-0.99, 1.0),
-//!     DVec2::new(-1.0, -1.0), DVec2::new(1.0, -0.98),
-//! ]);
-//! let r = detect(&cloud, &ApproxOptions::default())?;
-//! assert_eq!(r.groupings[0].points, 4);
-//! assert_eq!(r.groupings[0].symmetries, 8);
-//! assert_eq!(r.groupings[0].group.name, "D4");
-//! assert_eq!(r.groupings[0].group.point_group_3d, "D4h");
-//! # Ok::<(), symcore::approx::ApproxError>(())
-//! ```
+//! The entry points are [`detect`] (at the crate root `detect_approx`) and [`rectify`]; their
+//! results are serde-serialisable and shared by the CLI (`sym detect --approx`, `sym
+//! rectify`) and the wasm API.
 
-pub mod grid;
-pub mod group;
-pub mod grouping;
-pub mod linalg;
-pub mod rectify;
-pub mod search;
-pub mod tolerance;
+mod distances;
+pub(crate) mod grid;
+mod group;
+mod grouping;
+pub(crate) mod linalg;
+mod rectify;
+mod reference;
+mod search;
+mod tolerance;
 
 use crate::clock::Deadline;
-use crate::error::{GeometryError, OptionError};
+use crate::error::{Error, GeometryError, OptionError};
 use crate::shape::{Dim, PointCloud};
-use crate::validate::MAX_COORDINATE;
+use crate::validate::check_points;
+use distances::Distances;
 use glam::{DMat3, DVec3};
-use group::GroupInfo;
-use search::{Frame, SearchStatus};
-use serde::Serialize;
-use thiserror::Error;
-use tolerance::Plateau;
+pub use group::GroupInfo;
+use serde::{Deserialize, Serialize};
+pub use tolerance::Plateau;
 
 /// In automatic mode the search runs up to this fraction of the grouping's median
 /// nearest-neighbour distance; beyond about half the spacing every point is within τ of
@@ -73,8 +50,19 @@ const PARALLEL_MIN_POINTS: usize = 64;
 /// (Round-off in the covariance of an exactly planar set leaves a thickness near 1e-8.)
 pub const PLANAR_REL: f64 = 1e-6;
 
-/// Options of [`detect`]. `Default` gives the documented defaults.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Options of [`detect`]. `Default` gives the documented defaults, and in JSON a missing field
+/// takes its default.
+///
+/// # Examples
+/// ```
+/// use symcore::ApproxOptions;
+/// let opts: ApproxOptions = serde_json::from_str(r#"{"max_groupings": 4}"#).unwrap();
+/// assert_eq!(opts, ApproxOptions::default().max_groupings(4));
+/// assert_eq!(opts.eps, None); // automatic
+/// assert!(serde_json::from_str::<ApproxOptions>(r#"{"groupings": 4}"#).is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 #[non_exhaustive]
 pub struct ApproxOptions {
     /// Fixed stage-2 tolerance (absolute length); `None` = automatic (default).
@@ -144,23 +132,23 @@ impl ApproxOptions {
             return Err(OptionError::new("eps", e, "must be a finite length > 0"));
         }
         if self.max_groupings == 0 {
-            return Err(OptionError::new("max-groupings", 0, "must be at least 1"));
+            return Err(OptionError::new("max_groupings", 0, "must be at least 1"));
         }
         if !(self.max_tolerance_rel.is_finite() && self.max_tolerance_rel > 0.0) {
             return Err(OptionError::new(
-                "max-tolerance-rel",
+                "max_tolerance_rel",
                 self.max_tolerance_rel,
                 "must be a finite number > 0",
             ));
         }
         if self.node_limit == 0 {
-            return Err(OptionError::new("node-limit", 0, "must be at least 1"));
+            return Err(OptionError::new("node_limit", 0, "must be at least 1"));
         }
         if let Some(t) = self.time_limit_s
             && !(t.is_finite() && t > 0.0)
         {
             return Err(OptionError::new(
-                "time-limit",
+                "time_limit_s",
                 t,
                 "must be a finite number of seconds > 0",
             ));
@@ -169,71 +157,12 @@ impl ApproxOptions {
     }
 }
 
-/// Why [`detect`] refused its input.
-#[derive(Clone, Debug, PartialEq, Error)]
-#[non_exhaustive]
-pub enum ApproxError {
-    /// Fewer than two points.
-    #[error("{count} point(s): approximate symmetry needs at least 2")]
-    TooFewPoints {
-        /// Points given.
-        count: usize,
-    },
-    /// A coordinate is NaN or infinite.
-    #[error("point {index}: coordinate is not finite")]
-    NonFinite {
-        /// Index of the point.
-        index: usize,
-    },
-    /// A coordinate is too large for squared distances.
-    #[error("point {index}: |coordinate| = {value:e} exceeds {MAX_COORDINATE:e}")]
-    TooLarge {
-        /// Index of the point.
-        index: usize,
-        /// The magnitude.
-        value: f64,
-    },
-    /// All points coincide.
-    #[error("all points coincide: the set has zero extent")]
-    ZeroExtent,
-    /// An option is absurd.
-    #[error(transparent)]
-    Option(#[from] OptionError),
-}
-
-impl From<ApproxError> for crate::Error {
-    fn from(e: ApproxError) -> Self {
-        match e {
-            ApproxError::TooFewPoints { count } => GeometryError::TooFewVertices {
-                ring: 0,
-                count,
-                min: 2,
-                what: "point set",
-            }
-            .into(),
-            ApproxError::NonFinite { index } => GeometryError::NonFinite {
-                ring: 0,
-                vertex: index,
-            }
-            .into(),
-            ApproxError::TooLarge { index, value } => GeometryError::TooLarge {
-                ring: 0,
-                vertex: index,
-                value,
-                limit: MAX_COORDINATE,
-            }
-            .into(),
-            ApproxError::ZeroExtent => GeometryError::ZeroExtent.into(),
-            ApproxError::Option(o) => o.into(),
-        }
-    }
-}
-
-/// Whether an analysis ran to the end.
+/// Whether an analysis (or one grouping's search, [`GroupingResult::search_status`]) ran to
+/// the end. Hitting a limit is not an error: the results are what was found.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
-pub enum Status {
-    /// Every grouping was fully analysed.
+pub enum ApproxStatus {
+    /// Every grouping was fully analysed (every branch of the search explored).
     Complete,
     /// A node limit cut some search short: results are what was found.
     NodeLimit,
@@ -296,7 +225,7 @@ pub struct GroupingResult {
     /// Search work (nodes).
     pub nodes: u64,
     /// Whether the search finished.
-    pub search_status: SearchStatus,
+    pub search_status: ApproxStatus,
 }
 
 /// Everything [`detect`] found.
@@ -307,7 +236,7 @@ pub struct ApproxResult {
     /// Consistent groupings in increasing merge distance.
     pub groupings: Vec<GroupingResult>,
     /// Complete, or which limit was hit.
-    pub status: Status,
+    pub status: ApproxStatus,
     /// Elapsed time.
     pub time_ms: f64,
 }
@@ -338,37 +267,138 @@ impl ApproxResult {
     }
 }
 
-fn check_points(cloud: &PointCloud) -> Result<f64, ApproxError> {
+/// The set's radius about its centroid, after the point-set checks of
+/// [`crate::validate::validate_points`] and at least two points that do not all coincide.
+/// The exactly symmetric point set nearest one consistent grouping: the analysis, and the
+/// grouping's rectified points if there are any. See [`rectify`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rectified {
+    /// The analysis ([`detect`]).
+    pub result: ApproxResult,
+    /// The grouping rectified: the one asked for, else [`ApproxResult::default_grouping`];
+    /// `None` when the set has no consistent grouping.
+    pub grouping: Option<usize>,
+    /// The exactly symmetric set nearest that grouping (its centroids averaged over their
+    /// orbits, Mills et al. 2001), in the input's dimension; `None` without a grouping or
+    /// when its permutations do not form a group at its tolerance.
+    pub points: Option<PointCloud>,
+    /// The largest distance a grouping point moved (0 without points).
+    pub max_move: f64,
+}
+
+/// Analyses a point set ([`detect`], with at least `grouping + 1` groupings) and rectifies
+/// one grouping: `grouping`, or by default [`ApproxResult::default_grouping`].
+///
+/// # Errors
+/// As [`detect`]; [`Error::Option`] naming `grouping` when the set has no grouping of that
+/// index. No grouping to rectify, or one whose permutations do not form a group, is not an
+/// error: see [`Rectified::grouping`] and [`Rectified::points`].
+///
+/// # Examples
+/// ```
+/// use glam::DVec2;
+/// use symcore::{ApproxOptions, PointCloud, rectify};
+/// let noisy = PointCloud::planar([
+///     DVec2::new(1.0, 1.01), DVec2::new(-0.99, 1.0),
+///     DVec2::new(-1.0, -1.0), DVec2::new(1.0, -0.98),
+/// ]);
+/// let r = rectify(&noisy, &ApproxOptions::default(), None)?;
+/// let square = r.points.unwrap();
+/// let side = |a: usize, b: usize| square.points[a].distance(square.points[b]);
+/// assert!((side(0, 1) - side(1, 2)).abs() < 1e-12);
+/// assert!(r.max_move < 0.02);
+/// assert!(rectify(&noisy, &ApproxOptions::default(), Some(7)).is_err());
+/// # Ok::<(), symcore::Error>(())
+/// ```
+pub fn rectify(
+    cloud: &PointCloud,
+    opts: &ApproxOptions,
+    grouping: Option<usize>,
+) -> Result<Rectified, Error> {
+    let mut opts = *opts;
+    if let Some(k) = grouping {
+        opts.max_groupings = opts.max_groupings.max(k.saturating_add(1));
+    }
+    let result = detect(cloud, &opts)?;
+    let n = result.groupings.len();
+    let k = match grouping {
+        Some(k) if k >= n => {
+            return Err(OptionError::new(
+                "grouping",
+                k,
+                format!("the set has {n} grouping(s) (0..{n})"),
+            )
+            .into());
+        }
+        Some(k) => Some(k),
+        None => result.default_grouping(),
+    };
+    let g = k.map(|k| &result.groupings[k]);
+    let rectified = g.and_then(|g| g.rectified.clone());
+    let max_move = match (g, &rectified) {
+        (Some(g), Some(r)) => r
+            .iter()
+            .zip(&g.centroids)
+            .map(|(a, b)| a.distance(*b))
+            .fold(0.0, f64::max),
+        _ => 0.0,
+    };
+    let points = rectified.map(|points| PointCloud {
+        dim: cloud.dim,
+        points,
+    });
+    Ok(Rectified {
+        result,
+        grouping: k,
+        points,
+        max_move,
+    })
+}
+
+fn set_radius(cloud: &PointCloud) -> Result<f64, GeometryError> {
     let pts = &cloud.points;
-    if pts.len() < 2 {
-        return Err(ApproxError::TooFewPoints { count: pts.len() });
-    }
-    for (index, p) in pts.iter().enumerate() {
-        if !p.is_finite() {
-            return Err(ApproxError::NonFinite { index });
-        }
-        let value = p.abs().max_element();
-        if value > MAX_COORDINATE {
-            return Err(ApproxError::TooLarge { index, value });
-        }
-    }
+    check_points(pts.iter().map(|p| p.as_ref().as_slice()), 2, "point set")?;
     let c = pts.iter().sum::<DVec3>() / pts.len() as f64;
     let radius = pts.iter().map(|p| p.distance(c)).fold(0.0, f64::max);
     if radius == 0.0 {
-        return Err(ApproxError::ZeroExtent);
+        return Err(GeometryError::ZeroExtent);
     }
     Ok(radius)
 }
 
 /// Finds the consistent groupings of a point set and the approximate symmetries of each.
 ///
+/// # What counts as a symmetry
+/// A permutation π of a grouping's points is a symmetry at tolerance τ when
+/// `|d(pᵢ,pⱼ) − d(p_π(i),p_π(j))| ≤ τ` for all pairs and it comes from an orthogonal map
+/// about the centroid (each point goes to the point nearest its image). `symmetries`
+/// counts distinct approximate isometries: permutations whose fitted maps agree within 2τ
+/// on every point count once. Planar sets count planar maps (a regular pentagon has 10).
+///
+/// # Examples
+/// ```
+/// use symcore::{ApproxOptions, PointCloud, detect_approx};
+/// use glam::DVec2;
+/// // A slightly noisy square: one grouping, the dihedral group D4 of order 8.
+/// let cloud = PointCloud::planar([
+///     DVec2::new(1.0, 1.01), DVec2::new(-0.99, 1.0),
+///     DVec2::new(-1.0, -1.0), DVec2::new(1.0, -0.98),
+/// ]);
+/// let r = detect_approx(&cloud, &ApproxOptions::default())?;
+/// assert_eq!(r.groupings[0].points, 4);
+/// assert_eq!(r.groupings[0].symmetries, 8);
+/// assert_eq!(r.groupings[0].group.name, "D4");
+/// assert_eq!(r.groupings[0].group.point_group_3d, "D4h");
+/// # Ok::<(), symcore::Error>(())
+/// ```
+///
 /// # Errors
-/// [`ApproxError`] for fewer than 2 points, non-finite or huge coordinates, coincident
-/// points and absurd options. Hitting a node or time limit is not an error: see
-/// [`ApproxResult::status`].
-pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, ApproxError> {
+/// [`Error::Geometry`] for fewer than 2 points, non-finite or huge coordinates and
+/// coincident points; [`Error::Option`] for absurd options. Hitting a node or time limit is
+/// not an error: see [`ApproxResult::status`].
+pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, Error> {
     opts.validate()?;
-    let radius = check_points(cloud)?;
+    let radius = set_radius(cloud)?;
     let deadline = Deadline::new(opts.time_limit_s);
     let pts: Vec<DVec3> = match cloud.dim {
         Dim::Two => cloud
@@ -399,7 +429,7 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         opts,
         deadline: &deadline,
     };
-    let mut status = Status::Complete;
+    let mut status = ApproxStatus::Complete;
     if opts.eps.is_some() {
         // A fixed tolerance needs no joint choice: each grouping is prepared, searched and
         // finished in one task, so a large grouping's work does not wait at a barrier.
@@ -418,7 +448,7 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         );
         let out: Vec<GroupingResult> = done.into_iter().map_while(|r| r).collect();
         if out.len() < groupings.len() {
-            status = Status::TimeLimit;
+            status = ApproxStatus::TimeLimit;
         }
         for r in &out {
             status = merge_status(status, r.search_status);
@@ -458,7 +488,7 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
         .map_while(|(prep, outcome)| outcome.map(|o| prep.into_scan(o)))
         .collect();
     if scans.len() < groupings.len() {
-        status = Status::TimeLimit;
+        status = ApproxStatus::TimeLimit;
     }
     for s in &scans {
         status = merge_status(status, s.outcome.status);
@@ -578,12 +608,12 @@ impl Context<'_> {
 }
 
 /// The analysis status after one more search: a time limit outranks a node limit.
-fn merge_status(status: Status, search: SearchStatus) -> Status {
+fn merge_status(status: ApproxStatus, search: ApproxStatus) -> ApproxStatus {
     match search {
-        SearchStatus::Complete => status,
-        SearchStatus::NodeLimit if status == Status::Complete => Status::NodeLimit,
-        SearchStatus::NodeLimit => status,
-        SearchStatus::TimeLimit => Status::TimeLimit,
+        ApproxStatus::Complete => status,
+        ApproxStatus::NodeLimit if status == ApproxStatus::Complete => ApproxStatus::NodeLimit,
+        ApproxStatus::NodeLimit => status,
+        ApproxStatus::TimeLimit => ApproxStatus::TimeLimit,
     }
 }
 
@@ -611,7 +641,7 @@ fn working_basis(x: &[DVec3], dim: Dim) -> (DMat3, bool) {
 /// search at (its scan top).
 struct Prepared {
     dim: Dim,
-    frame: Frame,
+    frame: Distances,
     basis: DMat3,
     planar: bool,
     centroid: DVec3,
@@ -684,7 +714,7 @@ fn prepare(centroids: &[DVec3], dim: Dim) -> Prepared {
         .collect();
     Prepared {
         dim,
-        frame: Frame::new(local, planar),
+        frame: Distances::new(local, planar),
         basis,
         planar,
         centroid: c,
@@ -827,7 +857,7 @@ fn rows(q: DMat3) -> [[f64; 3]; 3] {
 
 /// Class index per map: maps agreeing within `2 eps` on every point share a class
 /// (first-come order, so the identity is class 0).
-fn isometry_classes(frame: &Frame, qs: &[DMat3], eps: f64) -> Vec<usize> {
+fn isometry_classes(frame: &Distances, qs: &[DMat3], eps: f64) -> Vec<usize> {
     let far = frame
         .pts
         .iter()

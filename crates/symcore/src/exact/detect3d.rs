@@ -374,7 +374,7 @@ fn check_points(points: &[DVec3], min: usize, what: &'static str) -> Result<(), 
 /// # Examples
 /// ```
 /// use glam::DVec3;
-/// use symcore::exact::{detect_polyhedron, ExactOptions};
+/// use symcore::{ExactOptions, detect_exact_polyhedron as detect_polyhedron};
 /// use symcore::polyhedron::Polyhedron;
 /// let v: Vec<DVec3> = (0..8)
 ///     .map(|i| DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
@@ -415,7 +415,7 @@ pub fn detect_polyhedron(poly: &Polyhedron, opts: &ExactOptions) -> Result<Exact
 /// # Examples
 /// ```
 /// use glam::DVec3;
-/// use symcore::exact::{detect_points_3d, ExactOptions};
+/// use symcore::{ExactOptions, detect_exact_points_3d as detect_points_3d};
 /// // The 6 vertices of an octahedron: Oh; squashed along z: D4h.
 /// let mut pts = vec![DVec3::X, -DVec3::X, DVec3::Y, -DVec3::Y, DVec3::Z, -DVec3::Z];
 /// assert_eq!(detect_points_3d(&pts, &ExactOptions::default()).unwrap().group.name, "Oh");
