@@ -222,6 +222,40 @@ impl std::fmt::Display for OptionError {
 
 impl std::error::Error for OptionError {}
 
+/// A vertex/face list that is not a closed oriented polyhedron, and where it was read.
+///
+/// # Examples
+/// ```
+/// use symcore::{Error, Format, PolyhedronError, read_polyhedron};
+/// // A tetrahedron with its last face missing: the surface is open.
+/// let open = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n";
+/// let Err(Error::Mesh(e)) = read_polyhedron(open, Format::Obj) else { panic!() };
+/// assert_eq!((e.format, e.position.line), ("obj", 5));
+/// assert!(matches!(e.error, PolyhedronError::OpenEdge { face: 0, .. }));
+/// assert!(e.to_string().starts_with("obj input, line 5: open edge"), "{e}");
+/// ```
+#[derive(Clone, Debug, PartialEq, Error)]
+pub struct MeshError {
+    /// Format name (`obj`, `off`); empty for a mesh built in code ([`crate::Polyhedron::new`]).
+    pub format: &'static str,
+    /// The line of the face (or vertex) concerned; line 0 when not read from a file or when
+    /// the error is about no face or vertex.
+    pub position: Position,
+    /// What is wrong.
+    #[source]
+    pub error: crate::polyhedron::PolyhedronError,
+}
+
+impl std::fmt::Display for MeshError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match (self.format, self.position.line) {
+            ("", _) => write!(f, "{}", self.error),
+            (format, 0) => write!(f, "{format} input: {}", self.error),
+            (format, _) => write!(f, "{format} input, {}: {}", self.position, self.error),
+        }
+    }
+}
+
 /// Any symcore error. Every variant keeps the typed error it comes from; limits reached by
 /// long computations are statuses in results, never errors.
 #[derive(Clone, Debug, PartialEq, Error)]
@@ -233,6 +267,10 @@ pub enum Error {
     /// Invalid geometry.
     #[error(transparent)]
     Geometry(#[from] GeometryError),
+    /// A mesh that is not a closed oriented polyhedron (open or non-manifold edge, flipped
+    /// or degenerate face, …), with the file line where it was read from one.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
     /// Invalid or missing option (also the option errors of the solver and the renderer).
     #[error(transparent)]
     Option(#[from] OptionError),
@@ -251,6 +289,17 @@ impl From<crate::render::RenderError> for Error {
             crate::render::RenderError::Option(o) => Error::Option(o),
             other => Error::Render(other),
         }
+    }
+}
+
+/// A mesh built in code ([`crate::Polyhedron::new`]): no file position.
+impl From<crate::polyhedron::PolyhedronError> for Error {
+    fn from(error: crate::polyhedron::PolyhedronError) -> Self {
+        Error::Mesh(MeshError {
+            format: "",
+            position: Position::default(),
+            error,
+        })
     }
 }
 

@@ -1,9 +1,9 @@
-//! One way in: a text in a format becomes a validated shape or a validated point set, decided
-//! here once for every caller (the CLI, the wasm API, Rust code).
+//! One way in: a text in a format becomes a validated shape, a validated polyhedron or a
+//! validated point set, decided here once for every caller (the CLI, the wasm API, Rust code).
 //!
 //! | entry point | gives |
 //! |---|---|
-//! | [`read_input`] | an [`Input`]: the shape (validated, with GeoJSON metadata and what validation changed) or the point set (coordinates checked), as [`ReadAs`] asks |
+//! | [`read_input`] | an [`Input`]: the shape (validated, with GeoJSON metadata and what validation changed), the polyhedron (a closed oriented surface) or the point set (coordinates checked), as [`ReadAs`] asks |
 //! | [`convert`] | the text in another format (shape or point set), through [`read_input`] |
 //!
 //! The format readers ([`crate::read_shape`], [`crate::read_points`]) only check what the
@@ -12,6 +12,7 @@
 
 use crate::error::{Error, FormatError, FormatErrorKind, OptionError};
 use crate::formats::{self, Document, Format};
+use crate::polyhedron::{Polyhedron, read_polyhedron};
 use crate::report::InputSummary;
 use crate::shape::{PointCloud, Shape};
 use crate::validate::{ValidationWarning, validate, validate_points};
@@ -23,11 +24,16 @@ pub enum ReadAs {
     Shape,
     /// A point set: point formats give their points, shape formats their vertices.
     Points,
-    /// A shape, or a point set when the text holds points rather than a shape: the shape
-    /// reader finds point geometry ([`FormatErrorKind::Unsupported`]: a JSON or GeoJSON
-    /// point set, a `MULTIPOINT`, 3D OBJ vertices) or no shape at all
+    /// A shape, a polyhedron, or a point set when the text holds points rather than a
+    /// shape: the shape reader finds point geometry ([`FormatErrorKind::Unsupported`]: a
+    /// JSON or GeoJSON point set, a `MULTIPOINT`, 3D OBJ vertices) or no shape at all
     /// ([`FormatErrorKind::Empty`]: an OBJ of bare vertices, an SVG of circles), and the
     /// point reader succeeds. Otherwise the shape reader's error.
+    ///
+    /// An OBJ or OFF file whose faces have vertices off the plane z = 0 is a polyhedron
+    /// ([`read_polyhedron`]); if its faces do not form a closed oriented surface, that is
+    /// the error ([`Error::Mesh`], with the line) — read it as [`ReadAs::Points`] to use its
+    /// vertices alone. (OBJ `l` polylines in space are no surface: the file's points.)
     ShapeOrPoints,
 }
 
@@ -41,6 +47,11 @@ pub enum Input {
         document: Document,
         /// What validation changed, in order.
         warnings: Vec<ValidationWarning>,
+    },
+    /// A closed oriented polyhedral surface ([`Polyhedron`], valid by construction).
+    Polyhedron {
+        /// The mesh.
+        mesh: Polyhedron,
     },
     /// A point set whose coordinates passed [`crate::validate_points`].
     Points {
@@ -57,7 +68,15 @@ impl Input {
     pub fn shape(&self) -> Option<&Shape> {
         match self {
             Input::Shape { document, .. } => Some(&document.shape),
-            Input::Points { .. } => None,
+            _ => None,
+        }
+    }
+
+    /// The polyhedron, if the input is one.
+    pub fn polyhedron(&self) -> Option<&Polyhedron> {
+        match self {
+            Input::Polyhedron { mesh } => Some(mesh),
+            _ => None,
         }
     }
 
@@ -65,15 +84,15 @@ impl Input {
     pub fn points(&self) -> Option<&PointCloud> {
         match self {
             Input::Points { cloud, .. } => Some(cloud),
-            Input::Shape { .. } => None,
+            _ => None,
         }
     }
 
-    /// What validation changed (nothing for point sets).
+    /// What validation changed (nothing for polyhedra and point sets).
     pub fn warnings(&self) -> &[ValidationWarning] {
         match self {
             Input::Shape { warnings, .. } => warnings,
-            Input::Points { .. } => &[],
+            Input::Polyhedron { .. } | Input::Points { .. } => &[],
         }
     }
 
@@ -84,6 +103,7 @@ impl Input {
             Input::Shape { document, .. } => {
                 InputSummary::of_shape(path, format.name(), &document.shape)
             }
+            Input::Polyhedron { mesh } => InputSummary::of_polyhedron(path, format.name(), mesh),
             Input::Points { cloud, .. } => InputSummary::of_points(path, format.name(), cloud),
         }
     }
@@ -93,7 +113,8 @@ impl Input {
 ///
 /// # Errors
 /// [`Error::Format`] when the text cannot be read as asked; [`Error::Geometry`] when the
-/// shape or the points fail validation.
+/// shape or the points fail validation; [`Error::Mesh`] for faces in space that are not a
+/// closed oriented surface.
 ///
 /// # Examples
 /// ```
@@ -107,6 +128,12 @@ impl Input {
 /// let input = read_input(pts, Format::Json, ReadAs::ShapeOrPoints).unwrap();
 /// assert!(matches!(input, Input::Points { ref cloud, .. } if cloud.points.len() == 2));
 /// assert!(read_input(pts, Format::Json, ReadAs::Shape).is_err());
+/// // Faces in space: a polyhedron (a tetrahedron), or its vertices when points are asked for.
+/// let tetra = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+/// let input = read_input(tetra, Format::Obj, ReadAs::ShapeOrPoints).unwrap();
+/// assert_eq!(input.polyhedron().unwrap().face_count(), 4);
+/// let input = read_input(tetra, Format::Obj, ReadAs::Points).unwrap();
+/// assert_eq!(input.points().unwrap().points.len(), 4);
 /// ```
 pub fn read_input(text: &str, format: Format, read_as: ReadAs) -> Result<Input, Error> {
     read_with(
@@ -114,16 +141,19 @@ pub fn read_input(text: &str, format: Format, read_as: ReadAs) -> Result<Input, 
         format,
         read_as,
         &[FormatErrorKind::Unsupported, FormatErrorKind::Empty],
+        true,
     )
 }
 
-/// [`read_input`], falling back to points (with [`ReadAs::ShapeOrPoints`]) only on the
-/// shape reader's errors of the kinds `fall_back`.
+/// [`read_input`], falling back (with [`ReadAs::ShapeOrPoints`]) only on the shape
+/// reader's errors of the kinds `fall_back`: to a polyhedron if `polyhedra` and the faces
+/// are in space, else to points.
 fn read_with(
     text: &str,
     format: Format,
     read_as: ReadAs,
     fall_back: &[FormatErrorKind],
+    polyhedra: bool,
 ) -> Result<Input, Error> {
     let (cloud, not_a_shape) = match read_as {
         ReadAs::Points => (formats::read_points(text, format)?, None),
@@ -134,6 +164,17 @@ fn read_with(
                 return Ok(Input::Shape { document, warnings });
             }
             Err(e) if read_as == ReadAs::ShapeOrPoints && fall_back.contains(&e.kind) => {
+                // The shape readers of OBJ and OFF stop at a face vertex with z ≠ 0.
+                let in_space = e.kind == FormatErrorKind::Unsupported
+                    && matches!(format, Format::Obj | Format::Off);
+                if polyhedra && in_space {
+                    match read_polyhedron(text, format) {
+                        Ok(mesh) => return Ok(Input::Polyhedron { mesh }),
+                        Err(mesh @ Error::Mesh(_)) => return Err(mesh),
+                        // Not a surface at all (an OBJ `l` polyline in space): its points.
+                        Err(_) => {}
+                    }
+                }
                 match formats::read_points(text, format) {
                     Ok(cloud) => (cloud, Some(e)),
                     Err(_) => return Err(e.into()),
@@ -179,9 +220,25 @@ pub fn convert(text: &str, from: Format, to: Format, points: bool) -> Result<Con
     } else {
         ReadAs::ShapeOrPoints
     };
-    let input = read_with(text, from, read_as, &[FormatErrorKind::Unsupported])?;
+    let input = read_with(text, from, read_as, &[FormatErrorKind::Unsupported], false)?;
     let text = match &input {
-        Input::Shape { document, .. } => formats::write_document(document, to),
+        Input::Shape { document, .. } => {
+            if !to.holds_polylines() && document.shape.rings.iter().any(|r| !r.closed) {
+                return Err(OptionError::new(
+                    "to",
+                    to,
+                    "OFF holds closed faces only: the shape's open polylines cannot be written",
+                )
+                .into());
+            }
+            formats::write_document(document, to)
+        }
+        // Not read here (`polyhedra` is off, so a mesh in space is its point set); written
+        // as that point set all the same.
+        Input::Polyhedron { mesh } => {
+            let cloud = PointCloud::spatial(mesh.vertices().to_vec());
+            formats::write_points(&cloud, to).map_err(|e| OptionError::new("to", to, e.message))?
+        }
         Input::Points { cloud, .. } => {
             formats::write_points(cloud, to).map_err(|e| OptionError::new("to", to, e.message))?
         }

@@ -1,14 +1,16 @@
-//! # symcore — symmetry detection and symmetrization for 2D shapes and 2D/3D point sets
+//! # symcore — symmetry detection and symmetrization for 2D shapes, polyhedra and 2D/3D point sets
 //!
 //! Everything is reached from the crate root; the modules are private, except [`render`]
 //! (the pictures, with their palette and font) and [`miqp`] (the solver, with its problem
 //! format and the [`miqp::Relaxation`] trait a problem-specific relaxation implements).
 //!
 //! ## Reading, checking, writing
-//! - [`read_input`] — a text in a [`Format`] as a validated [`Input`]: a [`Shape`] or a
-//!   [`PointCloud`], decided once ([`ReadAs`]); [`convert`] writes it in another format.
-//! - [`read_shape`], [`read_document`] (with GeoJSON metadata), [`read_points`] — the format
-//!   readers alone; [`Format::from_name`], [`Format::from_path`], [`Format::sniff`].
+//! - [`read_input`] — a text in a [`Format`] as a validated [`Input`]: a [`Shape`], a
+//!   [`Polyhedron`] or a [`PointCloud`], decided once ([`ReadAs`]); [`convert`] writes it in
+//!   another format.
+//! - [`read_shape`], [`read_document`] (with GeoJSON metadata), [`read_points`],
+//!   [`read_polyhedron`] (OBJ, OFF) — the format readers alone; [`Format::from_name`],
+//!   [`Format::from_path`], [`Format::sniff`]. [`Polyhedron::new`] checks a mesh built in code.
 //! - [`write_shape`], [`write_document`], [`write_points`] — the writers (exact round trips).
 //! - [`validate`] (shapes), [`validate_points`] (point sets) — the one input policy.
 //!
@@ -16,7 +18,10 @@
 //! - [`detect_exact`] — the symmetry group of an [`Input`] with [`ExactOptions`], the
 //!   algorithm chosen by the input: [`detect_exact_shape`] (KMP on polygons and multi-ring
 //!   shapes), [`detect_exact_points`] (planar point sets), [`detect_exact_axial`] (3D points
-//!   about an axis). Results: [`ExactResult`], reported as [`ExactReport`].
+//!   about an axis) → [`ExactResult`]; [`detect_exact_polyhedron`] (Algorithm 3b) and
+//!   [`detect_exact_points_3d`] (3D points, every axis) → [`Exact3dResult`] (Schoenflies
+//!   name, [`RotationAxis`], [`MirrorPlane`], [`RotoreflectionAxis`], the inversion). Reported
+//!   as [`ExactReport`] holding an [`ExactOutcome`].
 //! - [`certify_mirror`] — checks one given mirror of a shape.
 //!
 //! ## Approximate symmetry (Mills, Langbein, Marshall, Martin)
@@ -37,9 +42,9 @@
 //!
 //! ## Pictures
 //! - [`shape_png`] / [`shape_svg`], [`symmetrization_png`] / [`symmetrization_svg`],
-//!   [`detection_png`] / [`detection_svg`] — scenes ([`ShapeScene`],
-//!   [`SymmetrizationScene`], [`DetectionScene`]) drawn with [`RenderOptions`]; more in
-//!   [`render`].
+//!   [`detection_png`] / [`detection_svg`], [`detection3d_png`] / [`detection3d_svg`] —
+//!   scenes ([`ShapeScene`], [`SymmetrizationScene`], [`DetectionScene`],
+//!   [`Detection3dScene`]) drawn with [`RenderOptions`]; more in [`render`].
 //!
 //! ## Facts and reports
 //! - [`ShapeInfo::of`] (`sym info`), [`min_enclosing_circle`], [`self_intersections`],
@@ -50,7 +55,7 @@
 //! # Untrusted input
 //! No function in this crate panics on user data: bad input returns an [`Error`] that says
 //! what is wrong and where, and keeps the typed error it comes from ([`FormatError`],
-//! [`GeometryError`], [`OptionError`], [`MiqpError`], [`RenderError`]). Limits (time, nodes)
+//! [`GeometryError`], [`MeshError`], [`OptionError`], [`MiqpError`], [`RenderError`]). Limits (time, nodes)
 //! are statuses in results, not errors.
 //!
 //! # Examples
@@ -59,7 +64,7 @@
 //! let opts = ExactOptions::default();
 //! let square = read_input("POLYGON ((0 0, 2 0, 2 2, 0 2, 0 0))", Format::Wkt, opts.read_as())?;
 //! let report = detect_exact(&square, &opts)?;
-//! assert_eq!((report.result.group.name.as_str(), report.result.group.order), ("D4", 8));
+//! assert_eq!((report.result.group_name(), report.result.order()), ("D4", Some(8)));
 //! # Ok::<(), symcore::Error>(())
 //! ```
 
@@ -72,7 +77,7 @@ mod geometry;
 mod input;
 mod matching;
 pub mod miqp;
-pub mod polyhedron;
+mod polyhedron;
 pub mod render;
 mod report;
 mod shape;
@@ -85,7 +90,7 @@ pub use approx::{
     Rectified, detect as detect_approx, rectify,
 };
 pub use error::{
-    Error, FormatError, FormatErrorKind, GeometryError, OptionError, Position, Result,
+    Error, FormatError, FormatErrorKind, GeometryError, MeshError, OptionError, Position, Result,
 };
 pub use exact::{
     Algorithm as ExactAlgorithm, Algorithm3d as ExactAlgorithm3d, Element as GroupElement,
@@ -102,14 +107,16 @@ pub use formats::{
 pub use geometry::{BBox, Circle, Crossing, min_enclosing_circle, self_intersections};
 pub use input::{Converted, Input, ReadAs, convert, read_input};
 pub use miqp::{MiqpError, MiqpOptions, MiqpStatus, QpOptions};
+pub use polyhedron::{FaceDefect, Polyhedron, PolyhedronError, read_polyhedron};
 pub use render::{
-    DetectionScene, Layout, Legend, RenderError, RenderOptions, Rgba, ShapeScene,
-    SymmetrizationScene, detection_svg, shape_svg, symmetrization_svg,
+    Detection3dScene, DetectionScene, Layout, Legend, RenderError, RenderOptions, Rgba, ShapeScene,
+    SymmetrizationScene, detection_svg, detection3d_svg, shape_svg, symmetrization_svg,
 };
 #[cfg(feature = "render")]
-pub use render::{detection_png, shape_png, symmetrization_png};
+pub use render::{detection_png, detection3d_png, shape_png, symmetrization_png};
 pub use report::{
-    ApproxReport, ExactReport, InputSummary, Report, RingInfo, SCHEMA_VERSION, ShapeInfo,
+    ApproxReport, ExactOutcome, ExactReport, InputSummary, Report, RingInfo, SCHEMA_VERSION,
+    ShapeInfo,
 };
 pub use shape::{Dim, Edge, PointCloud, Ring, Shape};
 pub use splitmix::SplitMix64;

@@ -6,8 +6,9 @@
 //! increases when a key changes meaning or disappears; new keys may appear at any time.
 
 use crate::approx::ApproxResult;
-use crate::exact::ExactResult;
+use crate::exact::{Exact3dResult, ExactResult, ToleranceUsed};
 use crate::geometry::{BBox, Circle};
+use crate::polyhedron::Polyhedron;
 use crate::shape::{PointCloud, Shape};
 use crate::validate::ValidationWarning;
 use serde::Serialize;
@@ -25,12 +26,15 @@ pub struct InputSummary {
     pub path: String,
     /// Format name.
     pub format: String,
-    /// Number of rings (0 for point sets).
+    /// Number of rings (0 for point sets and polyhedra).
     pub rings: usize,
     /// Number of vertices or points.
     pub vertices: usize,
     /// Number of edges.
     pub edges: usize,
+    /// Number of faces of a polyhedron (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub faces: Option<usize>,
 }
 
 impl InputSummary {
@@ -42,6 +46,19 @@ impl InputSummary {
             rings: shape.rings.len(),
             vertices: shape.vertex_count(),
             edges: shape.edge_count(),
+            faces: None,
+        }
+    }
+
+    /// Summary of a polyhedron (no rings).
+    pub fn of_polyhedron(path: &str, format: &str, mesh: &Polyhedron) -> Self {
+        Self {
+            path: path.to_string(),
+            format: format.to_string(),
+            rings: 0,
+            vertices: mesh.vertex_count(),
+            edges: mesh.edge_count(),
+            faces: Some(mesh.face_count()),
         }
     }
 
@@ -53,6 +70,7 @@ impl InputSummary {
             rings: 0,
             vertices: cloud.points.len(),
             edges: 0,
+            faces: None,
         }
     }
 }
@@ -172,19 +190,94 @@ pub struct ExactReport {
     mode: &'static str,
     /// The engine's result.
     #[serde(flatten)]
-    pub result: ExactResult,
+    pub result: ExactOutcome,
     /// Validation warnings (merged repeats etc.).
     pub warnings: Vec<String>,
 }
 
 impl ExactReport {
     /// The report of a result, with the input's validation warnings.
-    pub fn new(result: ExactResult, warnings: &[ValidationWarning]) -> Self {
+    pub fn new(result: impl Into<ExactOutcome>, warnings: &[ValidationWarning]) -> Self {
         Self {
             mode: "exact",
-            result,
+            result: result.into(),
             warnings: warnings.iter().map(ToString::to_string).collect(),
         }
+    }
+}
+
+/// What exact detection found: the group about one axis, or a whole point group in space.
+/// The JSON form is the result's own (its `algorithm` tells which).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum ExactOutcome {
+    /// A group with one rotation axis: `Ck`/`Dk` of a polygon, a multi-ring shape or a planar
+    /// point set (the axis perpendicular to the plane), `Ck`/`Ckv` of 3D points about a given
+    /// axis.
+    Axial(ExactResult),
+    /// The whole symmetry group of a polyhedron or of a 3D point set (`Oh`, `D5d`, `C∞v`, …).
+    PointGroup(Exact3dResult),
+}
+
+impl ExactOutcome {
+    /// The group's name (`D5`, `C3v`, `Ih`, …).
+    pub fn group_name(&self) -> &str {
+        match self {
+            Self::Axial(r) => &r.group.name,
+            Self::PointGroup(r) => &r.group.name,
+        }
+    }
+
+    /// The group's order, identity included (`None` for the infinite groups `C∞v`, `D∞h`).
+    pub fn order(&self) -> Option<usize> {
+        match self {
+            Self::Axial(r) => Some(r.group.order),
+            Self::PointGroup(r) => r.group.order,
+        }
+    }
+
+    /// The tolerance used.
+    pub fn tolerance(&self) -> &ToleranceUsed {
+        match self {
+            Self::Axial(r) => &r.tolerance,
+            Self::PointGroup(r) => &r.tolerance,
+        }
+    }
+
+    /// Bound on the residual of every element of the group, in input units.
+    pub fn residual_bound(&self) -> f64 {
+        match self {
+            Self::Axial(r) => r.residual_bound,
+            Self::PointGroup(r) => r.residual_bound,
+        }
+    }
+
+    /// The axial result, if that is what was found.
+    pub fn axial(&self) -> Option<&ExactResult> {
+        match self {
+            Self::Axial(r) => Some(r),
+            Self::PointGroup(_) => None,
+        }
+    }
+
+    /// The point group, if that is what was found.
+    pub fn point_group(&self) -> Option<&Exact3dResult> {
+        match self {
+            Self::PointGroup(r) => Some(r),
+            Self::Axial(_) => None,
+        }
+    }
+}
+
+impl From<ExactResult> for ExactOutcome {
+    fn from(r: ExactResult) -> Self {
+        Self::Axial(r)
+    }
+}
+
+impl From<Exact3dResult> for ExactOutcome {
+    fn from(r: Exact3dResult) -> Self {
+        Self::PointGroup(r)
     }
 }
 

@@ -213,9 +213,10 @@ proptest! {
                 let out = symcore::write_shape(&shape, f);
                 let back = symcore::read_shape(&out, f).unwrap_or_else(|e| panic!("{f}: {e}\n{out}"));
                 prop_assert_eq!(bits(&back), bits(&shape), "{}\n{}", f, out);
+                // OFF has faces only: its polylines come back closed.
                 prop_assert_eq!(
                     back.rings.iter().map(|r| r.closed).collect::<Vec<_>>(),
-                    shape.rings.iter().map(|r| r.closed).collect::<Vec<_>>()
+                    shape.rings.iter().map(|r| r.closed || !f.holds_polylines()).collect::<Vec<_>>()
                 );
             }
         }

@@ -46,7 +46,7 @@ pub use result::{Algorithm, ExactResult, GroupName, Operation, OperationKind, To
 
 use crate::error::{Error, GeometryError, OptionError};
 use crate::input::Input;
-use crate::report::ExactReport;
+use crate::report::{ExactOutcome, ExactReport};
 use crate::shape::{Dim, Shape};
 use glam::{DVec2, DVec3};
 use input::{Extremes, check_shape, planar_setup};
@@ -238,9 +238,12 @@ pub fn detect_axial_3d(
 }
 
 /// The exact symmetry of a validated input ([`crate::read_input`]), the algorithm chosen by
-/// what it is: a shape → [`detect_shape`]; a point set with [`ExactOptions::axis`] →
-/// [`detect_axial_3d`] about it; a planar point set (or a 3D one whose z are all 0) →
-/// [`detect_points_2d`]. Read the input as [`ExactOptions::read_as`] says.
+/// what it is: a shape → [`detect_shape`]; a polyhedron → [`detect_polyhedron`]; a point set
+/// with [`ExactOptions::axis`] → [`detect_axial_3d`] about it; a planar point set (or a 3D one
+/// whose z are all 0) → [`detect_points_2d`]; any other 3D point set → [`detect_points_3d`]
+/// (the whole group). Read the input as [`ExactOptions::read_as`] says. The report holds an
+/// [`ExactOutcome::Axial`] result for the first and the last two, an
+/// [`ExactOutcome::PointGroup`] for the others.
 ///
 /// # Tolerance
 /// Real coordinates never match exactly, so symbols are compared with a tolerance:
@@ -283,8 +286,8 @@ pub fn detect_axial_3d(
 ///
 ///
 /// # Errors
-/// As the algorithm chosen; a 3D point set that is not planar without an axis is an
-/// [`Error::Option`] saying the option `axis` is missing.
+/// As the algorithm chosen; a polyhedron with an axis is an [`Error::Option`] naming
+/// `axis` (an axis restricts a point set; read the mesh as points for that).
 ///
 /// # Examples
 /// ```
@@ -292,35 +295,45 @@ pub fn detect_axial_3d(
 /// let opts = ExactOptions::default();
 /// let rect = read_input("0 0\n2 0\n2 1\n0 1\n", Format::Text, opts.read_as()).unwrap();
 /// let report = detect_exact(&rect, &opts).unwrap();
-/// assert_eq!(report.result.group.name, "D2");
-/// // The eight corners of a cube: 3D points need an axis.
+/// assert_eq!(report.result.group_name(), "D2");
+/// // The eight corners of a cube: the whole group in space, or the group about one axis.
 /// let cube = "0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n";
 /// let points = read_input(cube, Format::Text, opts.read_as()).unwrap();
-/// assert!(detect_exact(&points, &opts).is_err());
+/// let whole = detect_exact(&points, &opts).unwrap().result;
+/// assert_eq!((whole.group_name(), whole.order()), ("Oh", Some(48)));
+/// assert_eq!(whole.point_group().unwrap().axes_total, 13);
 /// let mut about_z = ExactOptions::default();
 /// about_z.axis = Some([0.5, 0.5, 0.0, 0.0, 0.0, 1.0]);
 /// let points = read_input(cube, Format::Text, about_z.read_as()).unwrap();
-/// assert_eq!(detect_exact(&points, &about_z).unwrap().result.group.name, "C4v");
+/// assert_eq!(detect_exact(&points, &about_z).unwrap().result.group_name(), "C4v");
 /// ```
 pub fn detect_exact(input: &Input, opts: &ExactOptions) -> Result<ExactReport, Error> {
     opts.validate()?;
-    let result = match (input, opts.axis) {
-        (Input::Shape { document, .. }, _) => detect_shape(&document.shape, opts)?,
+    let result: ExactOutcome = match (input, opts.axis) {
+        (Input::Shape { document, .. }, _) => detect_shape(&document.shape, opts)?.into(),
+        (Input::Polyhedron { .. }, Some(a)) => {
+            return Err(OptionError::new(
+                "axis",
+                format!("{a:?}"),
+                "restricts a point set to one axis; a polyhedron's whole group is found \
+                 without it (read the mesh as points to use an axis)",
+            )
+            .into());
+        }
+        (Input::Polyhedron { mesh }, None) => detect_polyhedron(mesh, opts)?.into(),
         (Input::Points { cloud, .. }, Some(a)) => detect_axial_3d(
             &cloud.points,
             DVec3::new(a[0], a[1], a[2]),
             DVec3::new(a[3], a[4], a[5]),
             opts,
-        )?,
+        )?
+        .into(),
         (Input::Points { cloud, .. }, None) => {
             if cloud.dim == Dim::Three && cloud.points.iter().any(|p| p.z != 0.0) {
-                return Err(OptionError::missing(
-                    "axis",
-                    "3D points: exact detection needs an axis",
-                )
-                .into());
+                detect_points_3d(&cloud.points, opts)?.into()
+            } else {
+                detect_points_2d(&cloud.points_2d(), opts)?.into()
             }
-            detect_points_2d(&cloud.points_2d(), opts)?
         }
     };
     Ok(ExactReport::new(result, input.warnings()))

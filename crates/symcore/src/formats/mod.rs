@@ -4,6 +4,7 @@
 mod geojson;
 mod json;
 mod obj;
+pub(crate) mod off;
 mod svg;
 mod text;
 mod wkt;
@@ -26,6 +27,7 @@ pub const MAX_NESTING: usize = 64;
 /// | WKT | `wkt` | `.wkt` | shapes, point sets (`MULTIPOINT`) | shapes, point sets |
 /// | SVG | `svg` | `.svg` | shapes (`polygon`, `polyline`, `path`), point sets (`circle`) | shapes, 2D point sets |
 /// | JSON (`{"points": …}` / `{"rings": …}`) | `json` | `.json` | point sets, shapes | point sets, shapes |
+/// | OFF (`OFF`, counts, vertices, faces) | `off` | `.off` | polyhedra ([`crate::read_polyhedron`]), shapes (planar faces), point sets | shapes (rings as faces), point sets |
 ///
 /// # Untrusted input
 /// Readers return a typed [`FormatError`] with the line (and column where it is known) and
@@ -38,7 +40,8 @@ pub const MAX_NESTING: usize = 64;
 /// Writers print `f64` in shortest round-trip form (Rust's `{:?}`, or serde_json's ryu), and
 /// the readers parse with correctly rounded `f64` parsing, so write → read gives back
 /// bit-identical coordinates in the same ring and vertex order (SVG's y flip is a negation,
-/// which is exact).
+/// which is exact). OFF has no polylines: an open ring is written as a face and reads back
+/// closed ([`Format::holds_polylines`]).
 ///
 /// # Examples
 /// ```
@@ -63,17 +66,20 @@ pub enum Format {
     Svg,
     /// JSON `{"points": [[x, y], …]}` point sets (or `{"rings": …}` shapes).
     Json,
+    /// Object File Format: a polyhedron's vertices and faces.
+    Off,
 }
 
 impl Format {
     /// Every format, in a fixed order.
-    pub const ALL: [Format; 6] = [
+    pub const ALL: [Format; 7] = [
         Format::Obj,
         Format::Text,
         Format::GeoJson,
         Format::Wkt,
         Format::Svg,
         Format::Json,
+        Format::Off,
     ];
 
     /// Short name, as `--from/--to` spell it.
@@ -85,7 +91,20 @@ impl Format {
             Format::Wkt => "wkt",
             Format::Svg => "svg",
             Format::Json => "json",
+            Format::Off => "off",
         }
+    }
+
+    /// Whether the format can hold open polylines (all but OFF, whose faces are closed).
+    ///
+    /// # Examples
+    /// ```
+    /// use symcore::Format;
+    /// assert!(Format::Obj.holds_polylines());
+    /// assert!(!Format::Off.holds_polylines());
+    /// ```
+    pub fn holds_polylines(self) -> bool {
+        self != Format::Off
     }
 
     /// Parses a `--from/--to` name (case-insensitive; `text`, `xy`, `xyz` mean [`Format::Text`]).
@@ -105,17 +124,18 @@ impl Format {
             "wkt" => Ok(Format::Wkt),
             "svg" => Ok(Format::Svg),
             "json" => Ok(Format::Json),
+            "off" => Ok(Format::Off),
             other => Err(FormatError::new(
                 "unknown",
                 0,
                 FormatErrorKind::UnknownFormat,
-                format!("unknown format `{other}` (known: obj, txt, geojson, wkt, svg, json)"),
+                format!("unknown format `{other}` (known: obj, txt, geojson, wkt, svg, json, off)"),
             )),
         }
     }
 
     /// Guesses the format from a file name's extension
-    /// (`.obj .txt .xy .xyz .geojson .json .wkt .svg`).
+    /// (`.obj .txt .xy .xyz .geojson .json .wkt .svg .off`).
     pub fn from_path(path: &str) -> Result<Format, FormatError> {
         let file = path.rsplit(['/', '\\']).next().unwrap_or(path);
         let ext = file.rsplit_once('.').map(|(_, e)| e).unwrap_or("");
@@ -133,13 +153,15 @@ impl Format {
 impl Format {
     /// Guesses the format of a text from its content (for stdin without `--from`): `<` → SVG,
     /// a JSON object or array → GeoJSON when it has a `"type"` member, else JSON, a WKT
-    /// keyword → WKT, an OBJ element tag (`v`, `f`, `l`, `o`, `g`, …) → OBJ, a number → text.
+    /// keyword → WKT, an OBJ element tag (`v`, `f`, `l`, `o`, `g`, …) → OBJ, an OFF header
+    /// (`OFF`, `COFF`, `NOFF`, `CNOFF`) → OFF, a number → text.
     ///
     /// # Examples
     /// ```
     /// use symcore::Format;
     /// assert_eq!(Format::sniff("  polygon ((0 0, 1 0, 0 1, 0 0))"), Some(Format::Wkt));
     /// assert_eq!(Format::sniff("# c\nv 0 0 0\n"), Some(Format::Obj));
+    /// assert_eq!(Format::sniff("OFF\n4 4 6\n"), Some(Format::Off));
     /// assert_eq!(Format::sniff("1.5 2\n"), Some(Format::Text));
     /// assert_eq!(Format::sniff("hello"), None);
     /// ```
@@ -184,6 +206,8 @@ impl Format {
         const OBJ: [&str; 10] = ["v", "vt", "vn", "f", "l", "o", "g", "s", "mtllib", "usemtl"];
         if OBJ.contains(&tag) {
             Some(Format::Obj)
+        } else if off::is_header(tag) {
+            Some(Format::Off)
         } else if tag.parse::<f64>().is_ok() {
             Some(Format::Text)
         } else {
@@ -244,6 +268,7 @@ pub fn read_shape(text: &str, format: Format) -> Result<Shape, FormatError> {
         Format::Wkt => wkt::read_shape(text),
         Format::Svg => svg::read_shape(text),
         Format::Json => json::read_shape(text),
+        Format::Off => off::read_shape(text),
     }
 }
 
@@ -293,6 +318,7 @@ pub fn write_shape(shape: &Shape, format: Format) -> String {
         Format::Wkt => wkt::write_shape(shape),
         Format::Svg => svg::write_shape(shape),
         Format::Json => json::write_shape(shape),
+        Format::Off => off::write(shape),
     }
 }
 
@@ -343,6 +369,7 @@ pub fn read_points(text: &str, format: Format) -> Result<PointCloud, FormatError
         Format::Wkt => wkt::read_points(text),
         Format::Svg => svg::read_points(text),
         Format::Json => json::read_points(text),
+        Format::Off => off::read_points(text),
     }
 }
 
@@ -378,6 +405,7 @@ pub fn write_points(cloud: &PointCloud, format: Format) -> Result<String, Format
             svg::write_points(cloud)
         }
         Format::Json => json::write_points(cloud),
+        Format::Off => off::write_points(cloud),
     })
 }
 
@@ -536,7 +564,13 @@ mod tests {
                     .collect()
             };
             assert_eq!(bits(&back), bits(&shape), "{f}");
-            assert_eq!(back, shape, "{f}");
+            if f.holds_polylines() {
+                assert_eq!(back, shape, "{f}");
+            } else {
+                // OFF: the polyline comes back as a closed face, everything else as written.
+                let closed: Vec<bool> = back.rings.iter().map(|r| r.closed).collect();
+                assert_eq!(closed, [true, true]);
+            }
             for cloud in [&planar, &spatial] {
                 let Ok(text) = write_points(cloud, f) else {
                     assert!(f == Format::Svg && cloud.dim == Dim::Three);

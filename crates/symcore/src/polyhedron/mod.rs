@@ -1,13 +1,14 @@
 //! Closed oriented polyhedral surfaces, the input of exact 3D symmetry detection of
 //! polyhedra (Wolter, Woo and Volz, 1985, §7–8): the mesh model [`Polyhedron`], its
-//! validation, and the OBJ ([`obj`]) and OFF ([`off`]) readers.
+//! validation, and the OBJ and OFF readers ([`read_polyhedron`]).
 //!
 //! A polyhedron here is what the paper calls one: vertices in space and faces, each face a
 //! cycle of at least three distinct vertices, such that **every directed edge occurs at most
 //! once and its reverse exactly once**. So the surface is closed and consistently oriented.
 //! Disconnected surfaces (a box inside a box), self-intersecting surfaces, non-planar faces
 //! and vertices where two surfaces touch are allowed. Everything else is a
-//! [`PolyhedronError`] that says where: an open edge, an edge shared by three or more faces,
+//! [`PolyhedronError`] that says where (inside [`Error::Mesh`](crate::Error::Mesh), with
+//! the file line when read from a file): an open edge, an edge shared by three or more faces,
 //! two faces traversing an edge the same way (one is flipped), a face with fewer than three
 //! vertices, a repeated vertex or zero area, a non-finite coordinate, a vertex in no face.
 //!
@@ -25,7 +26,7 @@
 //! # Examples
 //! ```
 //! use glam::DVec3;
-//! use symcore::polyhedron::{Polyhedron, PolyhedronError};
+//! use symcore::{Polyhedron, PolyhedronError};
 //! let v = vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z];
 //! let tetra = Polyhedron::new(v.clone(), vec![vec![0, 2, 1], vec![0, 1, 3], vec![1, 2, 3], vec![2, 0, 3]]).unwrap();
 //! assert_eq!((tetra.vertex_count(), tetra.face_count(), tetra.edge_count()), (4, 4, 6));
@@ -34,10 +35,11 @@
 //! assert!(matches!(open, Err(PolyhedronError::OpenEdge { .. })));
 //! ```
 
-pub mod obj;
-pub mod off;
+mod obj;
+mod off;
 
-use crate::error::FormatError;
+use crate::error::{Error, FormatError, FormatErrorKind, MeshError, Position};
+use crate::formats::Format;
 use glam::DVec3;
 use thiserror::Error;
 
@@ -198,24 +200,62 @@ impl PolyhedronError {
     }
 }
 
-/// A polyhedron file could not be read: bad syntax, or a mesh that is not a polyhedron
-/// (with the line of the face or vertex concerned).
-#[derive(Clone, Debug, PartialEq, Error)]
-#[non_exhaustive]
-pub enum PolyhedronReadError {
-    /// The text is not the format (bad number, bad index, missing header, …).
-    #[error(transparent)]
-    Format(#[from] FormatError),
-    /// The text parses but the mesh is not a closed oriented polyhedron.
-    #[error("{format} input, line {line}: {error}")]
-    Invalid {
-        /// `obj` or `off`.
-        format: &'static str,
-        /// 1-based line of the face (or vertex) concerned; 0 if none.
-        line: usize,
-        /// What is wrong.
-        error: PolyhedronError,
-    },
+/// Reads a polyhedron from an OBJ (`v x y z`, `f` faces: any slash form, negative indices
+/// counting back; `vt`, `vn`, `g`, `o`, `s`, materials ignored; an `l` polyline is an error) or
+/// an OFF file (`OFF`, the counts, vertices, faces `k i₁ … i_k` with 0-based indices; colours
+/// ignored), faces counter-clockwise seen from outside.
+///
+/// # Errors
+/// [`Error::Format`] for bad syntax (a vertex without three coordinates, a bad number or
+/// index, an `l` element, no faces at all, a format other than OBJ or OFF), with its line and
+/// column; [`Error::Mesh`] with the line of the face (or vertex) concerned when the mesh is
+/// not a closed oriented polyhedron.
+///
+/// # Examples
+/// ```
+/// use symcore::{Error, Format, read_polyhedron};
+/// let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
+/// let p = read_polyhedron(obj, Format::Obj).unwrap();
+/// assert_eq!((p.vertex_count(), p.face_count(), p.edge_count()), (4, 4, 6));
+/// let off = "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 2 0 3\n";
+/// assert_eq!(read_polyhedron(off, Format::Off).unwrap(), p);
+/// // The last face flipped: a mesh error at its line.
+/// let flipped = obj.replace("f 3 1 4", "f 3 4 1");
+/// let Err(Error::Mesh(e)) = read_polyhedron(&flipped, Format::Obj) else { panic!() };
+/// assert_eq!(e.position.line, 5); // the earliest face on a doubled edge
+/// ```
+pub fn read_polyhedron(text: &str, format: Format) -> Result<Polyhedron, Error> {
+    match format {
+        Format::Obj => obj::read(text),
+        Format::Off => off::read(text),
+        other => Err(FormatError::new(
+            other.name(),
+            0,
+            FormatErrorKind::Unsupported,
+            "polyhedra are read from OBJ or OFF files",
+        )
+        .into()),
+    }
+}
+
+/// A mesh error with the file line of the face or vertex it names.
+fn invalid(
+    format: &'static str,
+    error: PolyhedronError,
+    vertex_line: &[usize],
+    face_line: &[usize],
+) -> Error {
+    let line = error
+        .face()
+        .and_then(|f| face_line.get(f))
+        .or_else(|| error.vertex().and_then(|v| vertex_line.get(v)))
+        .copied()
+        .unwrap_or(0);
+    Error::Mesh(MeshError {
+        format,
+        position: Position { line, column: 0 },
+        error,
+    })
 }
 
 /// A closed, consistently oriented polyhedral surface with its half-edge connectivity.

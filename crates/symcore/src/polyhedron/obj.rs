@@ -5,33 +5,18 @@
 //! has none). Errors name the line (and column for syntax), mesh errors the line of the face
 //! or vertex concerned.
 //!
-//! The 2D shape reader is [`crate::formats::obj`]; this one keeps the third coordinate and
-//! the faces as a surface.
-//!
-//! # Examples
-//! ```
-//! let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n";
-//! let p = symcore::polyhedron::obj::read(text).unwrap();
-//! assert_eq!((p.vertex_count(), p.face_count()), (4, 4));
-//! let open = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\n";
-//! let err = symcore::polyhedron::obj::read(open).unwrap_err();
-//! assert!(err.to_string().contains("line 5"), "{err}");
-//! ```
+//! The 2D shape reader is `formats::obj`; this one keeps the third coordinate and the faces
+//! as a surface.
 
-use super::{Polyhedron, PolyhedronError, PolyhedronReadError};
-use crate::error::{FormatError, FormatErrorKind};
+use super::{Polyhedron, invalid};
+use crate::error::{Error, FormatError, FormatErrorKind};
 use crate::formats::{column_of, error_at, parse_number_at, strip_bom};
 use glam::DVec3;
 
 const NAME: &str = "obj";
 
-/// Reads an OBJ polyhedron.
-///
-/// # Errors
-/// [`PolyhedronReadError::Format`] for bad syntax (a `v` without three coordinates, a bad
-/// number or index, an `l` element, no `f` at all); [`PolyhedronReadError::Invalid`] with
-/// the line of the face or vertex when the mesh is not a closed oriented polyhedron.
-pub fn read(text: &str) -> Result<Polyhedron, PolyhedronReadError> {
+/// Reads an OBJ polyhedron (errors as [`super::read_polyhedron`]).
+pub(super) fn read(text: &str) -> Result<Polyhedron, Error> {
     let mut vertices: Vec<DVec3> = Vec::new();
     let mut vertex_line: Vec<usize> = Vec::new();
     let mut sizes: Vec<usize> = Vec::new();
@@ -122,29 +107,11 @@ fn face_index(raw: &str, tok: &str, line_no: usize, read: usize) -> Result<usize
         })
 }
 
-/// A mesh error with the file line of the face or vertex it names.
-pub(super) fn invalid(
-    format: &'static str,
-    error: PolyhedronError,
-    vertex_line: &[usize],
-    face_line: &[usize],
-) -> PolyhedronReadError {
-    let line = error
-        .face()
-        .and_then(|f| face_line.get(f))
-        .or_else(|| error.vertex().and_then(|v| vertex_line.get(v)))
-        .copied()
-        .unwrap_or(0);
-    PolyhedronReadError::Invalid {
-        format,
-        line,
-        error,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::{MeshError, Position};
+    use crate::polyhedron::PolyhedronError;
 
     const CUBE: &str = "# unit cube\no cube\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n\
         v 0 0 1\nv 1 0 1\nv 0 1 1\nv 1 1 1\nvn 0 0 1\n\
@@ -174,11 +141,11 @@ mod tests {
         assert!(
             matches!(
                 e,
-                PolyhedronReadError::Invalid {
-                    line: 12,
+                Error::Mesh(MeshError {
+                    position: Position { line: 12, .. },
                     error: PolyhedronError::OpenEdge { .. },
                     ..
-                }
+                })
             ),
             "{e}"
         );
@@ -187,52 +154,50 @@ mod tests {
         assert!(
             matches!(
                 &e,
-                PolyhedronReadError::Invalid {
-                    line: 13,
+                Error::Mesh(MeshError {
+                    position: Position { line: 13, .. },
                     error: PolyhedronError::InconsistentOrientation { .. },
                     ..
-                }
+                })
             ),
             "{e}"
         );
         let e = read(&with(3, "v 1 nan 0")).unwrap_err();
         assert!(
-            matches!(&e, PolyhedronReadError::Format(f) if f.kind == FormatErrorKind::NonFinite && f.position.line == 4),
+            matches!(&e, Error::Format(f) if f.kind == FormatErrorKind::NonFinite && f.position.line == 4),
             "{e}"
         );
         let e = read(&with(3, "v 1 0")).unwrap_err();
-        assert!(matches!(&e, PolyhedronReadError::Format(f) if f.kind == FormatErrorKind::Syntax));
+        assert!(matches!(&e, Error::Format(f) if f.kind == FormatErrorKind::Syntax));
         let e = read(&with(12, "f 5 6 9 7")).unwrap_err();
         assert!(
-            matches!(&e, PolyhedronReadError::Format(f) if f.kind == FormatErrorKind::BadIndex && f.position.line == 13)
+            matches!(&e, Error::Format(f) if f.kind == FormatErrorKind::BadIndex && f.position.line == 13)
         );
         let e = read(&with(12, "f 5 6")).unwrap_err();
         assert!(
             matches!(
                 &e,
-                PolyhedronReadError::Invalid {
-                    line: 13,
+                Error::Mesh(MeshError {
+                    position: Position { line: 13, .. },
                     error: PolyhedronError::DegenerateFace { .. },
                     ..
-                }
+                })
             ),
             "{e}"
         );
         let e = read(&with(12, "l 5 6")).unwrap_err();
-        assert!(
-            matches!(&e, PolyhedronReadError::Format(f) if f.kind == FormatErrorKind::Unsupported)
-        );
+        assert!(matches!(&e, Error::Format(f) if f.kind == FormatErrorKind::Unsupported));
         let e = read("v 0 0 0\n").unwrap_err();
-        assert!(matches!(&e, PolyhedronReadError::Format(f) if f.kind == FormatErrorKind::Empty));
+        assert!(matches!(&e, Error::Format(f) if f.kind == FormatErrorKind::Empty));
         let e = read(&format!("{CUBE}v 3 3 3\n")).unwrap_err();
         assert!(
             matches!(
                 &e,
-                PolyhedronReadError::Invalid {
-                    line: 18,
+                Error::Mesh(MeshError {
+                    position: Position { line: 18, .. },
                     error: PolyhedronError::IsolatedVertex { vertex: 8 },
                     ..
-                }
+                })
             ),
             "{e}"
         );

@@ -64,17 +64,17 @@ pub(crate) struct Canvas {
 
 /// A pixel rectangle.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Rect {
-    x: f64,
-    y: f64,
-    w: f64,
-    h: f64,
+pub(super) struct Rect {
+    pub x: f64,
+    pub y: f64,
+    pub w: f64,
+    pub h: f64,
 }
 
 impl Rect {
     /// The rectangle shrunk by `d` on every side, but by at most a quarter of the smaller
     /// side, so a large margin on a small picture still leaves room to draw.
-    fn inset(self, d: f64) -> Rect {
+    pub(super) fn inset(self, d: f64) -> Rect {
         let d = d.min(self.w.min(self.h) / 4.0).max(0.0);
         let (dx, dy) = (d, d);
         Rect {
@@ -88,7 +88,7 @@ impl Rect {
 
 /// World → pixel map: uniform scale (aspect ratio kept), y flipped, content centred.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Fit {
+pub(super) struct Fit {
     scale: f64,
     world_center: DVec2,
     px_center: DVec2,
@@ -97,7 +97,7 @@ struct Fit {
 impl Fit {
     /// Fits `bbox` into `area`. An empty box or one of zero extent is centred at scale 1
     /// (any scale shows a single point the same way).
-    fn new(bbox: Option<BBox>, area: Rect) -> Fit {
+    pub(super) fn new(bbox: Option<BBox>, area: Rect) -> Fit {
         let px_center = DVec2::new(area.x + area.w / 2.0, area.y + area.h / 2.0);
         let Some(b) = bbox else {
             return Fit {
@@ -123,12 +123,12 @@ impl Fit {
         }
     }
 
-    fn map(&self, p: DVec2) -> DVec2 {
+    pub(super) fn map(&self, p: DVec2) -> DVec2 {
         let d = (p - self.world_center) * self.scale;
         DVec2::new(self.px_center.x + d.x, self.px_center.y - d.y)
     }
 
-    fn px(&self, p: DVec2) -> Px {
+    pub(super) fn px(&self, p: DVec2) -> Px {
         let q = self.map(p);
         [q.x as f32, q.y as f32]
     }
@@ -136,9 +136,9 @@ impl Fit {
 
 /// Sizes derived from the options and the canvas.
 #[derive(Clone, Copy, Debug)]
-struct Pens {
-    line: f32,
-    text_scale: u32,
+pub(super) struct Pens {
+    pub line: f32,
+    pub text_scale: u32,
 }
 
 impl Pens {
@@ -213,14 +213,14 @@ pub(crate) fn fmt_num(x: f64) -> String {
 }
 
 /// Canvas under construction, with the shared layout steps.
-struct Builder {
-    canvas: Canvas,
-    pens: Pens,
-    margin: f64,
+pub(super) struct Builder {
+    pub canvas: Canvas,
+    pub pens: Pens,
+    pub margin: f64,
 }
 
 impl Builder {
-    fn new(o: &RenderOptions) -> Result<Builder, RenderError> {
+    pub(super) fn new(o: &RenderOptions) -> Result<Builder, RenderError> {
         o.validate()?;
         Ok(Builder {
             canvas: Canvas {
@@ -234,13 +234,13 @@ impl Builder {
         })
     }
 
-    fn push(&mut self, item: Item) {
+    pub(super) fn push(&mut self, item: Item) {
         self.canvas.items.push(item);
     }
 
     /// Lays out `entries` in a legend band at the bottom (wrapping greedily) and returns the
     /// rectangle left above it for the panels.
-    fn legend(&mut self, entries: &[String], show: bool) -> Rect {
+    pub(super) fn legend(&mut self, entries: &[String], show: bool) -> Rect {
         let full = Rect {
             x: 0.0,
             y: 0.0,

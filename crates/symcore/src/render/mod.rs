@@ -4,7 +4,8 @@
 //! paper draws: the input ghosted in thin grey under the output, each selected edge pair in
 //! its own colour, unpaired edges black, the axis dashed across the shape, contracted edges
 //! circled, and a legend band with the numbers. It works on plain-data scenes
-//! ([`ShapeScene`], [`SymmetrizationScene`], [`DetectionScene`]), so any engine's result can
+//! ([`ShapeScene`], [`SymmetrizationScene`], [`DetectionScene`], [`Detection3dScene`]), so
+//! any engine's result can
 //! be drawn by filling in a few fields.
 //!
 //! | entry point | output |
@@ -12,6 +13,7 @@
 //! | [`shape_png`] / [`shape_svg`] | a shape: even-odd fill (windows are holes), outlines, optional vertex dots and edge ids |
 //! | [`symmetrization_png`] / [`symmetrization_svg`] | before \| after side by side, or an overlay ([`Layout`]) |
 //! | [`detection_png`] / [`detection_svg`] | centre, reflection axes, rotation-order marker, grouped and rectified points |
+//! | [`detection3d_png`] / [`detection3d_svg`] | a polyhedron or 3D point set in an orthographic view with its rotation axes (by fold) and mirror planes |
 //!
 //! The PNG functions need the `render` cargo feature (tiny-skia); SVG needs nothing and works
 //! on wasm. Both come from one display list (`draw.rs`), so they show the same thing in the
@@ -55,16 +57,20 @@ mod png;
 mod scene;
 mod style;
 mod svg;
+mod view3d;
 
 pub use font::{GLYPH_HEIGHT, GLYPH_WIDTH, for_each_ink, text_width};
-pub use scene::{DetectionScene, Layout, Legend, ShapeScene, SymmetrizationScene};
+pub use scene::{
+    Detection3dScene, DetectionScene, Layout, Legend, ShapeScene, SymmetrizationScene,
+};
 pub use style::{
     AXIS, BLACK, CENTER, CONTRACTED, FILL, FILL_TRANSLUCENT, GHOST, LEGEND_BG, POINT, RECTIFIED,
-    RULE, Rgba, TEXT, VERTEX, WHITE, pair_color,
+    RULE, Rgba, TEXT, VERTEX, WHITE, fold_color, pair_color,
 };
+pub use view3d::MAX_PAINTED_FACES;
 
 #[cfg(feature = "render")]
-pub use png::{detection_pixmap, shape_pixmap, symmetrization_pixmap};
+pub use png::{detection_pixmap, detection3d_pixmap, shape_pixmap, symmetrization_pixmap};
 
 use crate::error::OptionError;
 use serde::{Deserialize, Serialize};
@@ -93,6 +99,14 @@ pub enum RenderError {
     BadAxis {
         /// Index of the axis in the scene.
         index: usize,
+    },
+    /// A face names a vertex the scene does not have.
+    #[error("vertex {vertex} does not exist: the scene has {vertex_count} vertices")]
+    VertexOutOfRange {
+        /// The vertex index given.
+        vertex: usize,
+        /// Number of vertices of the scene.
+        vertex_count: usize,
     },
     /// A pair or contracted edge names an edge the shape does not have.
     #[error("edge {edge} does not exist: the shape has {edge_count} edges")]
@@ -135,6 +149,7 @@ impl RenderError {
             Self::Option(_) => "Option",
             Self::NonFinite { .. } => "NonFinite",
             Self::BadAxis { .. } => "BadAxis",
+            Self::VertexOutOfRange { .. } => "VertexOutOfRange",
             Self::EdgeOutOfRange { .. } => "EdgeOutOfRange",
             Self::ShapeMismatch { .. } => "ShapeMismatch",
             Self::Allocation { .. } => "Allocation",
@@ -369,6 +384,54 @@ pub fn detection_svg(
     options: &RenderOptions,
 ) -> Result<String, RenderError> {
     Ok(svg::to_svg(&draw::detection_canvas(scene, options)?))
+}
+
+/// A 3D detection result as SVG text: the orthographic view of [`Detection3dScene`] — the
+/// principal axis (the scene's first) upright, seen from 20° above, from the azimuth at which
+/// no axis is seen end-on; faces painted back to front and translucent (edges only beyond
+/// [`MAX_PAINTED_FACES`] faces), or the points; the rotation axes over 2.6 R through the
+/// centre, coloured by fold ([`fold_color`]) and labelled `Cn`; each mirror plane as its
+/// dashed circle of radius 1.15 R (R = the largest distance of a vertex from the centre).
+///
+/// # Errors
+/// Bad options, non-finite coordinates, a zero axis direction or mirror normal
+/// ([`RenderError::BadAxis`], axes numbered first, then normals), or a face naming a vertex
+/// that does not exist ([`RenderError::VertexOutOfRange`]).
+///
+/// # Examples
+/// ```
+/// use glam::DVec3;
+/// use symcore::{Detection3dScene, RenderOptions, detection3d_svg};
+/// // A regular tetrahedron: three 2-fold axes and four 3-fold ones, six mirror planes.
+/// let v = vec![DVec3::new(1., 1., 1.), DVec3::new(1., -1., -1.), DVec3::new(-1., 1., -1.), DVec3::new(-1., -1., 1.)];
+/// let scene = Detection3dScene {
+///     faces: vec![vec![0, 1, 2], vec![0, 3, 1], vec![0, 2, 3], vec![1, 3, 2]],
+///     rotation_axes: v.iter().map(|&d| (d, Some(3))).collect(),
+///     mirror_normals: vec![DVec3::new(1., -1., 0.)],
+///     vertices: v,
+///     group: "Td".into(),
+///     ..Detection3dScene::default()
+/// };
+/// let svg = detection3d_svg(&scene, &RenderOptions::new(300, 300)).unwrap();
+/// assert!(svg.starts_with("<svg") && svg.contains(">C3</text>"));
+/// let bad = Detection3dScene { faces: vec![vec![0, 1, 9]], ..scene };
+/// assert!(detection3d_svg(&bad, &RenderOptions::new(300, 300)).is_err());
+/// ```
+pub fn detection3d_svg(
+    scene: &Detection3dScene,
+    options: &RenderOptions,
+) -> Result<String, RenderError> {
+    Ok(svg::to_svg(&view3d::detection3d_canvas(scene, options)?))
+}
+
+/// A 3D detection result as PNG bytes. See [`detection3d_svg`] for the picture, the errors
+/// and an example scene.
+#[cfg(feature = "render")]
+pub fn detection3d_png(
+    scene: &Detection3dScene,
+    options: &RenderOptions,
+) -> Result<Vec<u8>, RenderError> {
+    png::encode(&detection3d_pixmap(scene, options)?)
 }
 
 /// A shape as PNG bytes. See [`shape_svg`] for the errors.

@@ -2,7 +2,7 @@
 
 use super::draw::{self, Canvas, Item, Px};
 use super::font;
-use super::scene::{DetectionScene, Layout, ShapeScene, SymmetrizationScene};
+use super::scene::{Detection3dScene, DetectionScene, Layout, ShapeScene, SymmetrizationScene};
 use super::style::Rgba;
 use super::{RenderError, RenderOptions};
 use tiny_skia::{
@@ -170,6 +170,18 @@ pub fn detection_pixmap(
     options: &RenderOptions,
 ) -> Result<Pixmap, RenderError> {
     rasterize(&draw::detection_canvas(scene, options)?)
+}
+
+/// A 3D detection result as a pixmap (see [`super::detection3d_svg`]).
+///
+/// # Errors
+/// As [`super::detection3d_svg`]; [`RenderError::Allocation`] if the raster cannot be
+/// allocated.
+pub fn detection3d_pixmap(
+    scene: &Detection3dScene,
+    options: &RenderOptions,
+) -> Result<Pixmap, RenderError> {
+    rasterize(&super::view3d::detection3d_canvas(scene, options)?)
 }
 
 #[cfg(test)]

@@ -6,7 +6,7 @@
 //! [`Shape`](crate::Shape).
 
 use crate::shape::Shape;
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 /// A single shape: filled rings (even-odd) with outlines, open polylines as strokes.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -97,6 +97,31 @@ pub struct DetectionScene {
     pub grouped_points: Vec<Vec<DVec2>>,
     /// Approximate detection: the points moved to the exactly symmetric positions.
     pub rectified_points: Vec<DVec2>,
+    /// An extra line for the legend band (e.g. the tolerance); empty for none.
+    pub caption: String,
+}
+
+/// A 3D detection result (the point group of a polyhedron or a 3D point set), drawn in an
+/// orthographic view: the faces back to front, or the points; the rotation axes through the
+/// centre, coloured and labelled by their fold; each mirror plane as its circle about the
+/// centre. The view is chosen from the axes (see [`crate::render::detection3d_svg`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Detection3dScene {
+    /// Vertices of the polyhedron, or the points.
+    pub vertices: Vec<DVec3>,
+    /// Faces as vertex index cycles; empty for a point set.
+    pub faces: Vec<Vec<usize>>,
+    /// The centre every symmetry fixes.
+    pub center: DVec3,
+    /// Rotation axes through the centre: direction and fold (`None` = ∞, a linear set's
+    /// axis), the principal axis first.
+    pub rotation_axes: Vec<(DVec3, Option<usize>)>,
+    /// Normals of the mirror planes through the centre.
+    pub mirror_normals: Vec<DVec3>,
+    /// The group's name for the legend (`Oh`, `D5d`, …).
+    pub group: String,
+    /// Whether the inversion through the centre is a symmetry (legend).
+    pub inversion: bool,
     /// An extra line for the legend band (e.g. the tolerance); empty for none.
     pub caption: String,
 }

@@ -94,6 +94,27 @@ pub fn pair_color(i: usize) -> Rgba {
     hsl_to_rgb(hue, saturation, lightness)
 }
 
+/// The colour of a rotation axis of this fold in 3D pictures (`None` = ∞): 2 blue, 3 green,
+/// 4 orange, 5 purple, 6 brown, higher folds from [`pair_color`], ∞ black.
+///
+/// # Examples
+/// ```
+/// use symcore::render::{fold_color, BLACK};
+/// assert_ne!(fold_color(Some(2)), fold_color(Some(3)));
+/// assert_eq!(fold_color(None), BLACK);
+/// ```
+pub fn fold_color(fold: Option<usize>) -> Rgba {
+    match fold {
+        None => BLACK,
+        Some(2) => Rgba::rgb(31, 119, 180),
+        Some(3) => Rgba::rgb(44, 160, 44),
+        Some(4) => Rgba::rgb(255, 127, 14),
+        Some(5) => Rgba::rgb(148, 103, 189),
+        Some(6) => Rgba::rgb(140, 86, 75),
+        Some(k) => pair_color(k),
+    }
+}
+
 /// HSL (hue in degrees, saturation and lightness in 0..=1) to an opaque colour.
 fn hsl_to_rgb(h: f64, s: f64, l: f64) -> Rgba {
     let c = (1.0 - (2.0 * l - 1.0).abs()) * s;
