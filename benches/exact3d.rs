@@ -9,7 +9,7 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
-use symcore::polyhedron::Polyhedron;
+use symcore::Polyhedron;
 use symcore::{
     ExactOptions, detect_exact_points_3d as detect_points_3d,
     detect_exact_polyhedron as detect_polyhedron,

@@ -10,7 +10,7 @@ use glam::{DMat3, DQuat, DVec3};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 use std::f64::consts::{PI, TAU};
-use symcore::polyhedron::Polyhedron;
+use symcore::Polyhedron;
 
 /// The golden ratio.
 pub const PHI: f64 = 1.618_033_988_749_895;

@@ -105,6 +105,8 @@ impl From<Error> for CliError {
         match e {
             Error::Format(f) => f.into(),
             Error::Geometry(g) => g.into(),
+            // A mesh that is not a closed oriented surface: invalid geometry, as for shapes.
+            Error::Mesh(m) => CliError::Geometry(m.to_string()),
             Error::Option(o) => o.into(),
             Error::Render(r) => render_error(r),
             other => CliError::Input(other.to_string()),

@@ -40,7 +40,7 @@ pub fn format(name: &str) -> Result<Format, Error> {
 pub fn load_shape(text: &str, format_name: &str) -> Result<(Shape, Vec<ValidationWarning>), Error> {
     match symcore::read_input(text, format(format_name)?, ReadAs::Shape)? {
         Input::Shape { document, warnings } => Ok((document.shape, warnings)),
-        Input::Points { .. } => kind_mismatch(),
+        Input::Polyhedron { .. } | Input::Points { .. } => kind_mismatch(),
     }
 }
 
@@ -103,7 +103,7 @@ pub fn parse_shape(text: &str, format_name: &str) -> Result<Shape, Error> {
 pub fn parse_points(text: &str, format_name: &str) -> Result<PointCloud, Error> {
     match symcore::read_input(text, format(format_name)?, ReadAs::Points)? {
         Input::Points { cloud, .. } => Ok(cloud),
-        Input::Shape { .. } => kind_mismatch(),
+        Input::Shape { .. } | Input::Polyhedron { .. } => kind_mismatch(),
     }
 }
 
@@ -442,18 +442,21 @@ impl<'de> Deserialize<'de> for DetectOptions {
 #[serde(untagged)]
 pub enum DetectResults {
     /// Exact detection.
-    Exact(ExactReport),
+    Exact(Box<ExactReport>),
     /// Approximate detection.
     Approx(ApproxReport),
 }
 
-/// `sym detect --json`: exact or approximate symmetry of a shape or a point set. What the
-/// text is read as is symcore's rule ([`ExactOptions::read_as`], or the points with `points`
-/// or in mode `approx`), and which exact algorithm runs is [`symcore::detect_exact`]'s.
+/// `sym detect --json`: exact or approximate symmetry of a shape, a polyhedron or a point set.
+/// What the text is read as is symcore's rule ([`ExactOptions::read_as`]: an OBJ or OFF whose
+/// faces are in space is a polyhedron; or the points with `points` or in mode `approx`), and
+/// which exact algorithm runs is [`symcore::detect_exact`]'s: a polyhedron or a 3D point set
+/// without `axis` gets its whole point group (`Oh`, `D5d`, …; JSON with `axes`,
+/// `mirror_planes`, `inversion`, `rotoreflections`).
 ///
 /// # Errors
-/// Format and geometry errors of the input, an [`OptionError`] for a bad option (e.g. 3D
-/// points in exact mode without `axis`), the engines' typed errors.
+/// Format, geometry and mesh errors of the input, an [`OptionError`] for a bad option, the
+/// engines' typed errors.
 ///
 /// # Examples
 /// ```
@@ -462,6 +465,10 @@ pub enum DetectResults {
 /// let json = serde_json::to_value(&r).unwrap();
 /// assert_eq!(json["group"]["name"], "D2");
 /// assert_eq!(json["mode"], "exact");
+/// // The corners of a cube, without an axis: the whole group.
+/// let cube = "0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n";
+/// let json = serde_json::to_value(&symwasm::api::detect(cube, "txt", &o).unwrap()).unwrap();
+/// assert_eq!((json["group"]["name"].as_str(), json["algorithm"].as_str()), (Some("Oh"), Some("points3d")));
 /// ```
 pub fn detect(
     text: &str,
@@ -489,7 +496,10 @@ pub fn detect(
             };
             let input = symcore::read_input(text, fmt, read_as)?;
             let report = symcore::detect_exact(&input, &opts.exact)?;
-            (input.summary(NO_PATH, fmt), DetectResults::Exact(report))
+            (
+                input.summary(NO_PATH, fmt),
+                DetectResults::Exact(Box::new(report)),
+            )
         }
     };
     Ok(Report::new("detect", input, results))
@@ -588,6 +598,7 @@ pub fn error_kind(e: &Error) -> (&'static str, String) {
     match e {
         Error::Format(f) => ("FormatError", f.kind.name().to_ascii_lowercase()),
         Error::Geometry(g) => ("GeometryError", g.kind_name().to_ascii_lowercase()),
+        Error::Mesh(m) => ("MeshError", m.error.kind_name().to_ascii_lowercase()),
         Error::Option(o) => ("OptionError", camel_case(o.name)),
         Error::Miqp(_) => ("MiqpError", "problem".to_string()),
         Error::Render(r) => ("RenderError", r.kind_name().to_ascii_lowercase()),

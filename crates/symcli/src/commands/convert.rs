@@ -47,6 +47,13 @@ pub fn run(args: ConvertArgs, diag: Diag, out: &mut dyn Write) -> Result<(), Cli
                 document.shape.vertex_count()
             ));
         }
+        Input::Polyhedron { mesh } => {
+            diag.info(format!(
+                "{path} ({from}): a polyhedron of {} vertices, {} faces -> {to}",
+                mesh.vertex_count(),
+                mesh.face_count()
+            ));
+        }
         Input::Points { cloud, not_a_shape } => {
             if let Some(e) = not_a_shape {
                 diag.info(format!("{path}: {e}; converting it as a point set"));

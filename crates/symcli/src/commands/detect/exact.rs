@@ -1,6 +1,7 @@
 //! `sym detect --exact`: Wolter–Woo–Volz exact detection of polygons (one or several rings),
-//! planar point sets (`--points`, or OBJ files without faces) and 3D axial symmetry
-//! (`--axis px,py,pz,dx,dy,dz`).
+//! planar point sets (`--points`, or OBJ files without faces), 3D axial symmetry
+//! (`--axis px,py,pz,dx,dy,dz`), and the whole point group of a polyhedron or a 3D point set
+//! ([`super::exact3d`]).
 
 use super::DetectArgs;
 use crate::error::render_error;
@@ -9,7 +10,8 @@ use glam::DVec2;
 use std::io::Write;
 use symcore::render::{self, DetectionScene, RenderOptions};
 use symcore::{
-    ExactOptions, ExactResult, InputSummary, OperationKind, OptionError, ReadAs, Report,
+    ExactOptions, ExactOutcome, ExactResult, InputSummary, OperationKind, OptionError, ReadAs,
+    Report,
 };
 
 /// Runs `sym detect --exact`.
@@ -46,9 +48,14 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
     let report = symcore::detect_exact(&loaded, &opts).map_err(|e| CliError::about(path, e))?;
     let input = loaded.summary(path, format);
     if let Some(png) = &args.png {
-        let scene = detection_scene(&loaded, &report.result);
-        let bytes =
-            render::detection_png(&scene, &RenderOptions::new(800, 800)).map_err(render_error)?;
+        let bytes = match &report.result {
+            ExactOutcome::Axial(r) => {
+                let scene = detection_scene(&loaded, r);
+                render::detection_png(&scene, &RenderOptions::new(800, 800))
+                    .map_err(render_error)?
+            }
+            ExactOutcome::PointGroup(r) => super::exact3d::picture(&loaded, r)?,
+        };
         io::write_bytes(png, &bytes, out)?;
         diag.info(format!("wrote {png} ({} bytes)", bytes.len()));
     }
@@ -58,7 +65,11 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
     for w in &report.warnings {
         diag.warn(w);
     }
-    write_text(&input, &report.result, out).map_err(|e| CliError::Io(format!("stdout: {e}")))
+    match &report.result {
+        ExactOutcome::Axial(r) => write_text(&input, r, out),
+        ExactOutcome::PointGroup(r) => super::exact3d::write_text(&input, r, out),
+    }
+    .map_err(|e| CliError::Io(format!("stdout: {e}")))
 }
 
 fn fmt_vec(v: &[f64]) -> String {
@@ -153,6 +164,11 @@ fn detection_scene(input: &symcore::Input, r: &ExactResult) -> DetectionScene {
         symcore::Input::Points { cloud, .. } => (
             None,
             cloud.points.iter().map(|&p| r.plane_point(p)).collect(),
+        ),
+        // A polyhedron's group is a point group (drawn by `exact3d`), never an axial result.
+        symcore::Input::Polyhedron { mesh } => (
+            None,
+            mesh.vertices().iter().map(|&p| r.plane_point(p)).collect(),
         ),
     };
     let t = &r.tolerance;

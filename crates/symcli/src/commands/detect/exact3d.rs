@@ -1,90 +1,74 @@
-//! `sym detect --exact` on 3D input without `--axis`: a polyhedron (an OBJ with 3D faces)
-//! by Algorithm 3b, or a 3D point set by the axis proposal and Algorithm 2b per axis.
+//! `sym detect --exact` on a polyhedron (an OBJ or OFF whose faces are in space) or a 3D
+//! point set without `--axis`: the whole point group (Algorithm 3b; the axis proposal and
+//! Algorithm 2b per axis for points), printed as text. The JSON report and the picture are
+//! [`super::exact`]'s, like every exact result.
 
-use super::detect::DetectArgs;
-use crate::{CliError, Diag, io};
+use crate::CliError;
+use crate::error::render_error;
 use glam::DVec3;
-use serde::Serialize;
 use std::io::Write;
-use symcore::exact::{self, Exact3dResult, ExactOptions};
-use symcore::formats::Format;
-use symcore::polyhedron::{self, PolyhedronReadError};
-use symcore::report::{InputSummary, Report};
+use symcore::render::{self, Detection3dScene, RenderOptions};
+use symcore::{Exact3dResult, Input, InputSummary};
 
-/// The 3D results, flattened into the report envelope.
-#[derive(Serialize)]
-struct Exact3dReport {
-    /// Always `"exact"`.
-    mode: &'static str,
-    #[serde(flatten)]
-    result: Exact3dResult,
-}
-
-/// A polyhedron from an OBJ file with 3D faces.
-pub fn polyhedron(
-    args: &DetectArgs,
-    text: &str,
-    format: Format,
-    opts: &ExactOptions,
-    diag: Diag,
+/// The text report: what was read, then the group with its axes, planes and
+/// rotoreflections.
+pub(super) fn write_text(
+    input: &InputSummary,
+    r: &Exact3dResult,
     out: &mut dyn Write,
-) -> Result<(), CliError> {
-    let path = args.input.as_str();
-    let poly = polyhedron::obj::read(text).map_err(|e| match e {
-        PolyhedronReadError::Format(_) => CliError::Input(format!("{path}: {e}")),
-        _ => CliError::Geometry(format!("{path}: {e}")),
-    })?;
-    let input = InputSummary {
-        path: path.to_string(),
-        format: format.name().to_string(),
-        rings: poly.face_count(),
-        vertices: poly.vertex_count(),
-        edges: poly.edge_count(),
+) -> std::io::Result<()> {
+    let what = match input.faces {
+        Some(f) => format!(
+            "{} vertices, {} edges, {f} faces",
+            input.vertices, input.edges
+        ),
+        None => format!("{} points", input.vertices),
     };
-    let r = exact::detect_polyhedron(&poly, opts)?;
-    emit(args, input, r, diag, out)
+    writeln!(out, "{}: {what}", input.path)?;
+    write!(out, "{}", r.to_text())
 }
 
-/// A 3D point set.
-pub fn points(
-    args: &DetectArgs,
-    input: InputSummary,
-    points: &[DVec3],
-    opts: &ExactOptions,
-    diag: Diag,
-    out: &mut dyn Write,
-) -> Result<(), CliError> {
-    let r = exact::detect_points_3d(points, opts)?;
-    emit(args, input, r, diag, out)
-}
-
-fn emit(
-    args: &DetectArgs,
-    input: InputSummary,
-    result: Exact3dResult,
-    diag: Diag,
-    out: &mut dyn Write,
-) -> Result<(), CliError> {
-    if args.png.is_some() {
-        diag.warn("--png draws 2D results only; no picture written for a 3D group");
-    }
-    if args.json {
-        let report = Exact3dReport {
-            mode: "exact",
-            result,
-        };
-        return io::print_json(&Report::new("detect", input, report), out);
-    }
-    let head = format!(
-        "{}: {} vertices, {} edges{}\n",
-        input.path,
-        input.vertices,
-        input.edges,
-        if input.rings > 0 {
-            format!(", {} faces", input.rings)
-        } else {
-            String::new()
-        }
+/// The PNG of a point group: the polyhedron (or the points) in an orthographic view with the
+/// listed rotation axes and mirror planes.
+pub(super) fn picture(input: &Input, r: &Exact3dResult) -> Result<Vec<u8>, CliError> {
+    let (vertices, faces) = match input {
+        Input::Polyhedron { mesh } => (
+            mesh.vertices().to_vec(),
+            mesh.faces()
+                .map(|f| f.iter().map(|&v| v as usize).collect())
+                .collect(),
+        ),
+        Input::Points { cloud, .. } => (cloud.points.clone(), Vec::new()),
+        // A shape's group is axial (drawn by `exact`), never a point group.
+        Input::Shape { document, .. } => (
+            document.shape.vertices().map(|p| p.extend(0.0)).collect(),
+            Vec::new(),
+        ),
+    };
+    let v = DVec3::from_array;
+    let mut caption = format!(
+        "exact: eps {} (abs {:.3e}), residual <= {:.3e}",
+        r.tolerance.eps, r.tolerance.abs, r.residual_bound
     );
-    write!(out, "{head}{}", result.to_text()).map_err(|e| CliError::Io(format!("stdout: {e}")))
+    if r.axes.len() < r.axes_total || r.mirror_planes.len() < r.mirror_planes_total {
+        caption.push_str(&format!(
+            "; drawn {} of {} axes, {} of {} planes",
+            r.axes.len(),
+            r.axes_total,
+            r.mirror_planes.len(),
+            r.mirror_planes_total
+        ));
+    }
+    let order = r.group.order.map_or("∞".to_string(), |o| o.to_string());
+    let scene = Detection3dScene {
+        vertices,
+        faces,
+        center: v(r.center),
+        rotation_axes: r.axes.iter().map(|a| (v(a.direction), a.fold)).collect(),
+        mirror_normals: r.mirror_planes.iter().map(|p| v(p.normal)).collect(),
+        group: format!("{} (order {order})", r.group.name),
+        inversion: r.inversion,
+        caption,
+    };
+    render::detection3d_png(&scene, &RenderOptions::new(800, 800)).map_err(render_error)
 }

@@ -3,6 +3,7 @@
 
 mod approx;
 mod exact;
+mod exact3d;
 
 use crate::{CliError, Diag};
 use clap::Args;
