@@ -6,17 +6,17 @@
 use glam::{DMat3, DVec3};
 use rand::Rng;
 use std::collections::HashSet;
-// The detector's API in one place (the crate root may re-export these later).
-use symcore::polyhedron::{Polyhedron, PolyhedronError, PolyhedronReadError, obj};
 use symcore::{
-    Exact3dResult, ExactOptions, detect_exact_points_3d as detect_points_3d,
-    detect_exact_polyhedron as detect_polyhedron,
+    Error, Exact3dResult, ExactOptions, Format, GeometryError, MeshError, Polyhedron,
+    PolyhedronError, detect_exact_points_3d as detect_points_3d,
+    detect_exact_polyhedron as detect_polyhedron, read_polyhedron,
 };
 // The shared fixtures of the root package (also used by benches/exact3d.rs).
-#[allow(dead_code)]
-#[path = "../../../src/fixtures3d.rs"]
-mod fixtures3d;
-use fixtures3d::*;
+use symmetry::fixtures3d::*;
+
+fn read_obj(text: &str) -> Result<Polyhedron, Error> {
+    read_polyhedron(text, Format::Obj)
+}
 
 fn opts() -> ExactOptions {
     ExactOptions::default()
@@ -48,7 +48,7 @@ fn check_solid(label: &str, expected: &str, solid: &Solid, trials: usize, seed: 
     let mut rng = rng(seed);
     for t in 0..trials {
         let moved = solid.mapped(random_motion(&mut rng));
-        let poly = obj::read(&moved.obj_6_digits()).unwrap_or_else(|e| panic!("{label}: {e}"));
+        let poly = read_obj(&moved.obj_6_digits()).unwrap_or_else(|e| panic!("{label}: {e}"));
         let r = detect_polyhedron(&poly, &opts()).unwrap();
         assert_eq!(
             (r.group.name.as_str(), r.group.order),
@@ -417,7 +417,7 @@ fn brute_force_equals_the_detector_on_small_polyhedra() {
     cases.push(("split prism".into(), split));
     for (label, solid) in cases {
         let moved = solid.mapped(random_motion(&mut rng));
-        let poly = obj::read(&moved.obj_6_digits()).unwrap();
+        let poly = read_obj(&moved.obj_6_digits()).unwrap();
         let faces: Vec<Vec<usize>> = poly
             .faces()
             .map(|f| f.iter().map(|&v| v as usize).collect())
@@ -472,23 +472,19 @@ fn bad_polyhedra_and_point_sets_are_typed_errors() {
     ));
     // The reader says which line.
     let text = open.obj_6_digits();
-    match obj::read(&text).unwrap_err() {
-        PolyhedronReadError::Invalid {
-            line,
+    match read_obj(&text).unwrap_err() {
+        Error::Mesh(MeshError {
+            position,
             error: PolyhedronError::OpenEdge { face, .. },
             ..
-        } => {
-            assert_eq!(line, cube.vertices.len() + face + 1);
+        }) => {
+            assert_eq!(position.line, cube.vertices.len() + face + 1);
         }
         e => panic!("{e}"),
     }
     let nan_text = "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n";
-    assert!(matches!(
-        obj::read(nan_text),
-        Err(PolyhedronReadError::Format(_))
-    ));
+    assert!(matches!(read_obj(nan_text), Err(Error::Format(_))));
     // Points: one point, none, NaN, all equal.
-    use symcore::{Error, GeometryError};
     assert!(matches!(
         detect_points_3d(&[DVec3::ONE], &opts()),
         Err(Error::Geometry(GeometryError::TooFewVertices { .. }))

@@ -1,0 +1,1 @@
+//! The shared corpus of issue 19 (placeholder filled in below).
