@@ -25,6 +25,8 @@ mod cli;
 mod approx;
 mod approx_cli;
 mod detectors_agree;
+mod exact3d;
+mod exact3d_cli;
 mod exact_cli;
 
 // Symmetrization and the MIQP solver under it.

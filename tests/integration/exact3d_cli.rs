@@ -1,8 +1,8 @@
 //! `sym detect --exact` on 3D input without an axis: an OBJ polyhedron (Algorithm 3b) and a
 //! 3D point set; mesh errors are geometry errors (exit 4) naming the line.
 
+use crate::support::cli::{scratch_file, sym};
 use serde_json::Value;
-use symmetry::fixtures::{scratch_file, sym};
 use symmetry::fixtures3d::{antiprism, hull, named_solids};
 
 fn json(args: &[&str]) -> Value {

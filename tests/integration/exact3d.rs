@@ -3,7 +3,8 @@
 //! brute-force oracle (every vertex permutation preserving the faces, realised by an
 //! orthogonal map) equals the detector on small polyhedra; bad input is a typed error.
 
-use glam::{DMat3, DVec3};
+use crate::support::oracles::face_preserving_isometries;
+use glam::DVec3;
 use rand::Rng;
 use std::collections::HashSet;
 use symcore::{
@@ -252,99 +253,7 @@ fn irregular_hulls_are_c1() {
 }
 
 // ---------------------------------------------------------------------------------------
-// Brute force: every vertex permutation that maps faces to faces and is realised by an
-// orthogonal map about the centroid.
-
-/// Canonical form of a face as an unoriented cycle.
-fn canon(face: &[usize]) -> Vec<usize> {
-    let l = face.len();
-    let mut best: Option<Vec<usize>> = None;
-    for dir in [false, true] {
-        for s in 0..l {
-            let c: Vec<usize> = (0..l)
-                .map(|t| {
-                    if dir {
-                        face[(s + l - t) % l]
-                    } else {
-                        face[(s + t) % l]
-                    }
-                })
-                .collect();
-            if best.as_ref().is_none_or(|b| c < *b) {
-                best = Some(c);
-            }
-        }
-    }
-    best.unwrap_or_default()
-}
-
-/// Permutations of `0..n` (Heap's algorithm) passed to `f`.
-fn each_permutation(n: usize, mut f: impl FnMut(&[usize])) {
-    let mut a: Vec<usize> = (0..n).collect();
-    let mut c = vec![0usize; n];
-    f(&a);
-    let mut i = 0;
-    while i < n {
-        if c[i] < i {
-            if i % 2 == 0 {
-                a.swap(0, i);
-            } else {
-                a.swap(c[i], i);
-            }
-            f(&a);
-            c[i] += 1;
-            i = 0;
-        } else {
-            c[i] = 0;
-            i += 1;
-        }
-    }
-}
-
-/// The symmetric permutations of the points (with the faces, if given), geometrically:
-/// the linear map fixed by three independent centred points must be orthogonal and map
-/// every point within `tol` of its image.
-fn oracle(points: &[DVec3], faces: Option<&[Vec<usize>]>, eps: f64) -> HashSet<Vec<usize>> {
-    let n = points.len();
-    let c = points.iter().copied().sum::<DVec3>() / n as f64;
-    let p: Vec<DVec3> = points.iter().map(|&x| x - c).collect();
-    let tol = eps * p.iter().map(|x| x.length()).fold(0.0, f64::max);
-    let mut basis = (0, 1, 2, 0.0f64);
-    for a in 0..n {
-        for b in a + 1..n {
-            for d in b + 1..n {
-                let det = DMat3::from_cols(p[a], p[b], p[d]).determinant().abs();
-                if det > basis.3 {
-                    basis = (a, b, d, det);
-                }
-            }
-        }
-    }
-    let (a, b, d, _) = basis;
-    let pinv = DMat3::from_cols(p[a], p[b], p[d]).inverse();
-    let face_set: Option<HashSet<Vec<usize>>> =
-        faces.map(|fs| fs.iter().map(|f| canon(f)).collect());
-    let mut out = HashSet::new();
-    each_permutation(n, |perm| {
-        if let (Some(fs), Some(set)) = (faces, &face_set)
-            && !fs
-                .iter()
-                .all(|f| set.contains(&canon(&f.iter().map(|&v| perm[v]).collect::<Vec<_>>())))
-        {
-            return;
-        }
-        let m = DMat3::from_cols(p[perm[a]], p[perm[b]], p[perm[d]]) * pinv;
-        // Orthogonal up to the rounding of the three points (6 digits: ~10⁻⁴ here).
-        let e = m.transpose() * m - DMat3::IDENTITY;
-        if e.to_cols_array().iter().any(|x| x.abs() > 4.0 * eps) {
-            return;
-        }
-        if (0..n).all(|i| (m * p[i]).distance(p[perm[i]]) <= tol) {
-            out.insert(perm.to_vec());
-        }
-    });
-    out
-}
+// Brute force: `support::oracles::face_preserving_isometries`.
 
 fn detected(r: &Exact3dResult) -> HashSet<Vec<usize>> {
     r.elements().into_iter().map(|e| e.permutation).collect()
@@ -423,12 +332,12 @@ fn brute_force_equals_the_detector_on_small_polyhedra() {
             .map(|f| f.iter().map(|&v| v as usize).collect())
             .collect();
         let r = detect_polyhedron(&poly, &opts()).unwrap();
-        let truth = oracle(poly.vertices(), Some(&faces), opts().eps);
+        let truth = face_preserving_isometries(poly.vertices(), Some(&faces), opts().eps);
         assert_eq!(detected(&r), truth, "{label}: {}", describe(&r));
         assert_eq!(r.group.order, Some(truth.len()));
         // The bare vertices, without faces.
         let p = detect_points_3d(poly.vertices(), &opts()).unwrap();
-        let truth = oracle(poly.vertices(), None, opts().eps);
+        let truth = face_preserving_isometries(poly.vertices(), None, opts().eps);
         assert_eq!(detected(&p), truth, "{label} as points: {}", describe(&p));
     }
 }

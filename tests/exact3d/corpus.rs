@@ -1,1 +1,0 @@
-//! The shared corpus of issue 19 (placeholder filled in below).
