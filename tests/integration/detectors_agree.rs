@@ -1,7 +1,7 @@
 //! One corpus, both detectors: the exact detector (`detect_exact_points`,
 //! `detect_exact_shape`, `detect_exact_axial`) and the approximate one (`detect_approx`) run
 //! on the same shapes and point sets, and must agree wherever both apply. The cases are a
-//! table ([`planar_cases`], [`spatial_cases`]); one loop runs every row and reports every
+//! table ([`planar_cases`], [`spatial_cases`], [`group_cases`]); one loop runs every row and reports every
 //! disagreement at once.
 //!
 //! # What "agree" means
@@ -41,6 +41,11 @@
 //!   map every point within t of its partner (then a symmetry the exact detector promises
 //!   never to miss holds within its tolerance: a miss) or not (a tolerance difference).
 //!   [`KNOWN_DIFFERENCES`] lists both kinds as they stand; every other grouping agrees.
+//! - **Whole 3D groups.** The exact 3D point-set detector (`detect_exact_points_3d`: the
+//!   axis proposal, then Algorithm 2b per axis) finds every symmetry, so on the vertex sets
+//!   of the polyhedra of the exact 3D tests and on the planted groups ([`group_cases`]) its
+//!   Schoenflies name and order must equal the approximate detector's raw grouping's, and
+//!   the table's.
 //!
 //! Every case of at most [`BRUTE_MAX_POINTS`] points is also checked against a third voice
 //! that shares neither detector's code: the brute-force count of distance-preserving
@@ -59,9 +64,11 @@ use rand::rngs::SmallRng;
 use std::f64::consts::TAU;
 use symcore::{
     ApproxOptions, ExactOptions, GroupingResult, PointCloud, Shape, detect_approx,
-    detect_exact_axial, detect_exact_points, detect_exact_shape, min_enclosing_circle,
+    detect_exact_axial, detect_exact_points, detect_exact_points_3d, detect_exact_shape,
+    min_enclosing_circle,
 };
 use symmetry::fixtures::{d6_ring_points, d8_star_polygon, paper_shape, regular_polygon};
+use symmetry::fixtures3d;
 
 /// Cases with at most this many points are also counted by brute force.
 const BRUTE_MAX_POINTS: usize = 10;
@@ -728,5 +735,159 @@ fn spatial_axes_agree() {
         ));
     }
     assert!(checked > 30, "{checked} groupings");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+// ---------- 3D: the whole point group ----------
+
+/// One row of the whole-group table: a 3D vertex set, its tolerance and its group.
+struct GroupCase {
+    name: String,
+    points: Vec<DVec3>,
+    tol: Tol,
+    group: String,
+}
+
+/// The whole-group table: the vertex sets of the polyhedra of the exact 3D tests (the
+/// Platonic and Archimedean solids, prisms, antiprisms and pyramids, boxes, irregular hulls)
+/// under a random rigid motion with scaling and 6-digit rounding, and the planted point
+/// groups of [`spatial_cases`] in noise.
+fn group_cases() -> Vec<GroupCase> {
+    let mut rng = fixtures3d::rng(41);
+    let mut solids: Vec<(String, String, Vec<DVec3>)> = fixtures3d::named_solids()
+        .into_iter()
+        .map(|(name, group, v)| (name.to_string(), group.to_string(), v))
+        .collect();
+    for n in [3, 5, 6, 8, 11] {
+        // (The square prism of these proportions is no cube; the square antiprism's
+        // height keeps it off the cube's and the octahedron's groups.)
+        let dnh = if n == 3 {
+            "D3h".to_string()
+        } else {
+            format!("D{n}h")
+        };
+        solids.push((
+            format!("{n}-prism"),
+            dnh,
+            fixtures3d::prism(n, 0.37).vertices,
+        ));
+        let dnd = format!("D{n}d");
+        solids.push((
+            format!("{n}-antiprism"),
+            dnd,
+            fixtures3d::antiprism(n, 0.37).vertices,
+        ));
+        solids.push((
+            format!("{n}-pyramid"),
+            format!("C{n}v"),
+            fixtures3d::pyramid(n, 1.3).vertices,
+        ));
+    }
+    solids.push((
+        "box 1 × 1.7 × 2.3".into(),
+        "D2h".into(),
+        fixtures3d::cuboid(1.0, 1.7, 2.3).vertices,
+    ));
+    solids.push((
+        "box 1 × 1 × 2.3".into(),
+        "D4h".into(),
+        fixtures3d::cuboid(1.0, 1.0, 2.3).vertices,
+    ));
+    for t in 0..3 {
+        let hull = fixtures3d::hull(&fixtures3d::random_seeds(&mut rng, 9 + 3 * t));
+        solids.push((format!("irregular hull {t}"), "C1".into(), hull.vertices));
+    }
+    let mut cases: Vec<GroupCase> = solids
+        .into_iter()
+        .map(|(name, group, v)| {
+            let motion = fixtures3d::random_motion(&mut rng);
+            GroupCase {
+                name: format!("{name} (vertices)"),
+                points: v
+                    .into_iter()
+                    .map(|p| fixtures3d::round6(motion(p)))
+                    .collect(),
+                tol: Tol::RoundOff,
+                group,
+            }
+        })
+        .collect();
+    for c in spatial_cases().into_iter().filter(|c| c.planted.is_some()) {
+        cases.push(GroupCase {
+            name: c.name,
+            points: c.points,
+            tol: Tol::Abs(c.eps),
+            group: c.groups[0].clone(),
+        });
+    }
+    cases
+}
+
+/// The whole group of every vertex set: the exact 3D detector (the axis proposal and
+/// Algorithm 2b per axis) and the approximate detector's raw grouping give the same
+/// Schoenflies name and order, and the table's; up to [`BRUTE_MAX_POINTS`] points the
+/// brute-force count agrees too.
+#[test]
+fn whole_point_groups_agree() {
+    let cases = group_cases();
+    assert!(cases.len() > 40, "{} cases", cases.len());
+    let mut failures = Vec::new();
+    for c in &cases {
+        let centre = c.points.iter().copied().sum::<DVec3>() / c.points.len() as f64;
+        let radius = c
+            .points
+            .iter()
+            .map(|p| p.distance(centre))
+            .fold(0.0, f64::max);
+        let (exact_eps, approx_eps) = c.tol.for_radius(radius);
+        let exact = match detect_exact_points_3d(&c.points, &ExactOptions::with_eps(exact_eps)) {
+            Ok(r) => (r.group.name, r.group.order.unwrap_or(0)),
+            Err(e) => {
+                failures.push(format!("{}: exact: {e}", c.name));
+                continue;
+            }
+        };
+        let cloud = PointCloud::spatial(c.points.clone());
+        let opts = ApproxOptions::default().eps(approx_eps).max_groupings(1);
+        let approx = match detect_approx(&cloud, &opts) {
+            Ok(r) => match raw_grouping(&r.groupings, c.points.len()) {
+                Ok(g) => (g.group.name.clone(), g.group.order),
+                Err(e) => {
+                    failures.push(format!("{}: {e}", c.name));
+                    continue;
+                }
+            },
+            Err(e) => {
+                failures.push(format!("{}: approx: {e}", c.name));
+                continue;
+            }
+        };
+        let brute = (c.points.len() <= BRUTE_MAX_POINTS)
+            .then(|| distance_preserving_permutations(&c.points, approx_eps));
+        let mut f = Vec::new();
+        if exact != approx {
+            f.push(format!("exact {exact:?} ≠ approx {approx:?}"));
+        }
+        if exact.0 != c.group {
+            f.push(format!("exact {exact:?}, expected {}", c.group));
+        }
+        if let Some(b) = brute
+            && b != exact.1
+        {
+            f.push(format!("brute force counts {b}, exact {}", exact.1));
+        }
+        eprintln!(
+            "{:36} {:>4} points  exact {:>4} {:>3}  approx {:>4} {:>3}  brute {:>4}  {}",
+            c.name,
+            c.points.len(),
+            exact.0,
+            exact.1,
+            approx.0,
+            approx.1,
+            brute.map_or("-".into(), |b| b.to_string()),
+            if f.is_empty() { "ok" } else { "DISAGREE" }
+        );
+        failures.extend(f.into_iter().map(|f| format!("{}: {f}", c.name)));
+    }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

@@ -642,8 +642,18 @@ impl Search<'_> {
         let (l0, _, _) = *lines.first()?;
         // The most symmetric line's stabiliser, by Algorithm 3a / 2b.
         let ax = self.test(l0, true);
-        let mut have = ax.matrices();
         let index = group3d::MatIndex::new(els);
+        // The stabiliser's maps are replaced by the class group's elements they match: the
+        // class group is exact (made so from its fitted maps), so products of its elements
+        // are its elements again, whereas products of the axis test's maps with them drift
+        // by the noise of both fits (enough, in noisy data, to make the closure below grow
+        // spurious near-duplicates). The whole group is verified on every point at the end
+        // either way.
+        let mut have: Vec<DMat3> = ax
+            .matrices()
+            .into_iter()
+            .map(|h| index.find(els, h, 1e-2).map_or(h, |j| els[j as usize]))
+            .collect();
         let mut decided = vec![false; els.len()];
         let mark = |have: &[DMat3], decided: &mut [bool]| {
             for h in have {
