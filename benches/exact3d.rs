@@ -3,7 +3,7 @@
 //! 3a per tested axis is Θ(n)), and 10⁶ 3D points with I_h symmetry (Algorithm 2b per
 //! tested axis, Θ(n log n)). Measured: detection and verification of the whole group from
 //! a validated `Polyhedron` / the points (the mesh validation is timed separately).
-//! Results and load conditions: docs/exact3d.md.
+//! Results and load conditions: docs/exact.md (3D performance).
 //!
 //! `cargo bench --bench exact3d`
 

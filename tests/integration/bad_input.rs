@@ -1,11 +1,11 @@
 //! Runs every case of `tests/bad_inputs/manifest.json` through its reader (and validation)
-//! and checks the error kind and line; then feeds every bad file to every reader in every
+//! (or, stage `detect`, the exact detector's whole path from the text) and checks the error
+//! kind and line; then feeds every bad file to every reader in every
 //! mode to check that none panics.
 
 use crate::support::data::{BAD_INPUTS, read_text};
 use serde_json::Value;
-use symcore::Format;
-use symcore::validate;
+use symcore::{Error, ExactOptions, Format, ReadAs, detect_exact, read_input, validate};
 
 fn manifest() -> Vec<Value> {
     let v: Value =
@@ -44,6 +44,17 @@ fn every_case_fails_with_its_kind() {
                     }
                 }
             }
+            "detect" => match detect_error(&text, format) {
+                None => "detection succeeded".to_string(),
+                Some((kind, line)) => {
+                    if let Some(want) = c.get("line").and_then(Value::as_u64)
+                        && line as u64 != want
+                    {
+                        failures.push(format!("{file}: line {line} != {want}"));
+                    }
+                    kind
+                }
+            },
             "validate" => match symcore::read_shape(&text, format) {
                 Err(e) => format!("read failed: {e}"),
                 Ok(s) => match validate(&s) {
@@ -58,6 +69,22 @@ fn every_case_fails_with_its_kind() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// What `sym detect --exact` meets on `text`: the error as `Variant/kind` with its line, or
+/// `None` if detection succeeds.
+fn detect_error(text: &str, format: Format) -> Option<(String, usize)> {
+    let opts = ExactOptions::default();
+    let e = match read_input(text, format, ReadAs::ShapeOrPoints) {
+        Ok(input) => detect_exact(&input, &opts).err()?,
+        Err(e) => e,
+    };
+    Some(match e {
+        Error::Format(f) => (format!("Format/{}", f.kind.name()), f.position.line),
+        Error::Geometry(g) => (format!("Geometry/{}", g.kind_name()), 0),
+        Error::Mesh(m) => (format!("Mesh/{}", m.error.kind_name()), m.position.line),
+        other => (format!("other: {other}"), 0),
+    })
 }
 
 #[test]
@@ -82,6 +109,7 @@ fn no_reader_panics_on_any_bad_file() {
                 }
                 let _ = symcore::read_points(t, f);
                 let _ = symcore::read_document(t, f);
+                let _ = detect_error(t, f);
             }
         }
     }

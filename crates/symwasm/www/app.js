@@ -139,7 +139,7 @@ function symmetrizeOptions() {
   };
 }
 
-/** Exact detection for shapes and 2D points; approximate for 3D points (exact needs an axis). */
+/** Exact detection for shapes and 2D points; approximate for 3D points (this page draws planar results; the wasm `detect` also gives a 3D point set's or polyhedron's exact group). */
 function detectOptions() {
   if (state.kind === 'points' && state.points && state.points.dim === 'Three') {
     return { mode: 'approx', timeLimitS: Number($('time-limit').value) };

@@ -220,7 +220,19 @@ impl Exact3dResult {
 
     /// The report as text (what `sym detect` prints).
     pub fn to_text(&self) -> String {
-        let v = |a: &[f64; 3]| format!("({:.6}, {:.6}, {:.6})", a[0], a[1], a[2]);
+        // Six decimals, and no "-0.000000" for a component that rounds to zero.
+        let c = |x: f64| {
+            let t = format!("{x:.6}");
+            if t.trim_start_matches('-')
+                .bytes()
+                .all(|b| b == b'0' || b == b'.')
+            {
+                t.trim_start_matches('-').to_string()
+            } else {
+                t
+            }
+        };
+        let v = |a: &[f64; 3]| format!("({}, {}, {})", c(a[0]), c(a[1]), c(a[2]));
         let mut s = String::new();
         let order = self.group.order.map_or("∞".to_string(), |o| o.to_string());
         s.push_str(&format!("group: {} (order {order})\n", self.group.name));

@@ -99,8 +99,9 @@ pub(crate) fn parse(text: &str) -> Result<Mesh, FormatError> {
     let mut vertex_line = Vec::with_capacity(nv.min(cap));
     for k in 0..nv {
         let Some((l, r, b)) = lines.next() else {
+            // At the last line: where more was expected.
             return Err(syntax(
-                0,
+                text.lines().count().max(1),
                 0,
                 format!("the file ends after {k} of {nv} vertices"),
             ));
@@ -125,8 +126,9 @@ pub(crate) fn parse(text: &str) -> Result<Mesh, FormatError> {
     let mut face_line = Vec::with_capacity(nf.min(cap));
     for k in 0..nf {
         let Some((l, r, b)) = lines.next() else {
+            // At the last line: where more was expected.
             return Err(syntax(
-                0,
+                text.lines().count().max(1),
                 0,
                 format!("the file ends after {k} of {nf} faces"),
             ));
