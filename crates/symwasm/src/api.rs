@@ -639,6 +639,28 @@ mod tests {
     }
 
     #[test]
+    fn polyhedra_get_their_point_group_and_mesh_errors_their_kind() {
+        let o: DetectOptions = parse_options("").unwrap();
+        let off =
+            "OFF\n4 4 6\n1 1 1\n1 -1 -1\n-1 1 -1\n-1 -1 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n";
+        let json = serde_json::to_value(detect(off, "off", &o).unwrap()).unwrap();
+        assert_eq!(json["algorithm"], "polyhedron");
+        assert_eq!(
+            (
+                json["group"]["name"].as_str(),
+                json["group"]["order"].as_u64()
+            ),
+            (Some("Td"), Some(24))
+        );
+        assert_eq!(json["mirror_planes"].as_array().unwrap().len(), 6);
+        // The last face missing: an open surface, named by kind and line.
+        let open = off.replace("4 4 6", "4 3 6").replace("3 1 3 2\n", "");
+        let e = detect(&open, "off", &o).unwrap_err();
+        assert_eq!(error_kind(&e), ("MeshError", "openedge".into()));
+        assert!(e.to_string().contains("line "), "{e}");
+    }
+
+    #[test]
     fn shape_json_round_trips_through_write_shape() {
         let text = "0 0\n3 0\n3 1.5\n0.1 2.7\n";
         let shape = parse_shape(text, "txt").unwrap();
