@@ -387,7 +387,7 @@ fn check_points(points: &[DVec3], min: usize, what: &'static str) -> Result<(), 
 /// ```
 /// use glam::DVec3;
 /// use symcore::{ExactOptions, detect_exact_polyhedron as detect_polyhedron};
-/// use symcore::polyhedron::Polyhedron;
+/// use symcore::Polyhedron;
 /// let v: Vec<DVec3> = (0..8)
 ///     .map(|i| DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64))
 ///     .collect();
