@@ -334,6 +334,7 @@ impl FeatureOutcome {
             rings,
             vertices,
             edges,
+            faces: None,
         };
         #[derive(Serialize)]
         struct Line<'a> {

@@ -3,6 +3,7 @@
 
 mod approx;
 mod exact;
+mod exact3d;
 
 use crate::{CliError, Diag};
 use clap::Args;
@@ -109,10 +110,8 @@ fn per_feature(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
         } else {
             let report = symcore::detect_exact(input, &exact)?;
             let r = &report.result;
-            let text = format!(
-                "group {} (order {}), {} mirror(s)\n",
-                r.group.name, r.group.order, r.mirror_count
-            );
+            let order = r.order().map_or("infinite".to_string(), |o| o.to_string());
+            let text = format!("group {} (order {order})\n", r.group_name());
             let v = serde_json::to_value(symcore::Report::new("detect", summary.clone(), report))
                 .map_err(|e| CliError::Io(format!("json: {e}")))?;
             Ok((v, text))
