@@ -91,6 +91,9 @@ pub(crate) struct Dsu {
     /// Σ of the feasible components' costs, and how many are infeasible.
     energy: f64,
     infeasible: u32,
+    /// Whether any interval is finite (else positions are plain means: the hot path of the
+    /// bound skips the clipping).
+    bounded: bool,
 }
 
 impl Dsu {
@@ -120,6 +123,7 @@ impl Dsu {
             log: Vec::new(),
             energy: 0.0,
             infeasible: 0,
+            bounded: radius.is_finite(),
         }
     }
 
@@ -140,7 +144,10 @@ impl Dsu {
     /// weighted mean, clipped to the component's interval).
     pub(crate) fn root_info(&self, r: usize) -> (f64, f64, bool) {
         match self.agg.get(r) {
-            Some(a) if a.w > 0.0 => (a.w, (a.s / a.w).max(a.lo).min(a.hi), a.conflict),
+            Some(a) if a.w > 0.0 && self.bounded => {
+                (a.w, (a.s / a.w).max(a.lo).min(a.hi), a.conflict)
+            }
+            Some(a) if a.w > 0.0 => (a.w, a.s / a.w, a.conflict),
             Some(a) => (0.0, 0.0, a.conflict),
             None => (0.0, 0.0, false),
         }
