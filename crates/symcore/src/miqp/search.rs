@@ -134,6 +134,7 @@ pub fn solve_with<R: Relaxation>(
         None => None,
     };
     if let Some(c) = own
+        && c.objective.is_finite()
         && inc.as_ref().is_none_or(|i| c.objective < i.objective)
     {
         inc = Some(c);

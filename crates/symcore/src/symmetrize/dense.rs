@@ -6,7 +6,8 @@
 //! The model: variables `(x_0, y_0, x_1, y_1, …)`, `H = 2·diag(w)` for both coordinates,
 //! `g = −2·w·x0`, constant `Σ w (x0² + y0²) + λ·P`; binary `z_p` with cost `−λ` and the
 //! indicators `z_p = 1 ⇒ x_a + x_b = 0, y_a − y_b = 0` for both of its matches; the H/V
-//! constraints as linear equalities; per edge, `Σ z ≤ 1` over its candidates.
+//! constraints as linear equalities; per edge, `Σ z ≤ 1` over its candidates; a displacement
+//! bound as box bounds on the coordinates.
 
 use super::hypotheses::Problem;
 use crate::miqp::{BinaryLinear, LinearConstraint, Problem as MiqpProblem, Sense};
@@ -66,6 +67,15 @@ pub(crate) fn dense_problem(pr: &Problem) -> MiqpProblem {
             sense: Sense::Eq,
             b: 0.0,
         });
+    }
+    // The displacement bound as box constraints on every coordinate.
+    if pr.coord_bound.is_finite() {
+        for v in 0..n {
+            p.lower[2 * v] = pr.x0[v] - pr.coord_bound;
+            p.upper[2 * v] = pr.x0[v] + pr.coord_bound;
+            p.lower[2 * v + 1] = pr.y0[v] - pr.coord_bound;
+            p.upper[2 * v + 1] = pr.y0[v] + pr.coord_bound;
+        }
     }
     p.binary_linear = pr
         .edge_candidates()

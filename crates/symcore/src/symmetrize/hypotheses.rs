@@ -53,6 +53,10 @@ pub struct Problem {
     pub hv_x: Vec<(usize, usize)>,
     /// Always-on constraints `y_s = y_t` (near-horizontal edges, H/V option).
     pub hv_y: Vec<(usize, usize)>,
+    /// How far each frame coordinate of a vertex may move (`+∞`: unbounded): the
+    /// displacement bound `max_move / √2` in frame units, so that a vertex moves by at most
+    /// `max_move` in the plane.
+    pub coord_bound: f64,
 }
 
 impl Problem {
@@ -238,5 +242,6 @@ pub fn build_problem(
         lambda,
         hv_x,
         hv_y,
+        coord_bound: f64::INFINITY,
     }
 }

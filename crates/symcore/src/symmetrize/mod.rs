@@ -133,10 +133,15 @@ pub struct SymmetrizeOptions {
     pub node_limit: u64,
     /// Relative optimality gap at which the search stops (default 1e-10).
     pub rel_gap: f64,
-    /// If the output self-intersects, return the input unchanged with a status (default false).
+    /// No vertex moves farther than this, in input units (default none). Each frame coordinate
+    /// may move by `max_move / √2`, so the bound holds in the plane (see the docs).
+    pub max_move: Option<f64>,
+    /// Keep edges the output contracts to a point as zero-length edges (default false: they
+    /// are removed and the report maps input vertices to output vertices).
+    pub keep_contracted: bool,
+    /// If the output is not a valid polygon, return the input unchanged with a status (default
+    /// false).
     pub strict: bool,
-    /// Remove edges contracted to a point from the output (default false: report them only).
-    pub remove_degenerate: bool,
     /// Worker threads of the sweep (default: rayon's default; 1 = sequential).
     pub threads: Option<usize>,
     /// Node relaxation (default [`RelaxationKind::ClosedForm`]).
@@ -162,8 +167,9 @@ impl Default for SymmetrizeOptions {
             time_limit_s: None,
             node_limit: 1_000_000,
             rel_gap: 1e-10,
+            max_move: None,
+            keep_contracted: false,
             strict: false,
-            remove_degenerate: false,
             threads: None,
             relaxation: RelaxationKind::ClosedForm,
             all_angles: false,
@@ -241,6 +247,15 @@ impl SymmetrizeOptions {
                 "must be in [0, 1)",
             ));
         }
+        if let Some(d) = self.max_move
+            && !(d.is_finite() && d > 0.0)
+        {
+            return Err(OptionError::new(
+                "max_move",
+                d,
+                "must be a positive finite distance",
+            ));
+        }
         if self.threads == Some(0) {
             return Err(OptionError::new("threads", 0, "must be at least 1"));
         }
@@ -315,9 +330,14 @@ impl SymmetrizeOptions {
         self.strict = v;
         self
     }
-    /// Sets [`SymmetrizeOptions::remove_degenerate`].
-    pub fn remove_degenerate(mut self, v: bool) -> Self {
-        self.remove_degenerate = v;
+    /// Sets [`SymmetrizeOptions::max_move`].
+    pub fn max_move(mut self, v: Option<f64>) -> Self {
+        self.max_move = v;
+        self
+    }
+    /// Sets [`SymmetrizeOptions::keep_contracted`].
+    pub fn keep_contracted(mut self, v: bool) -> Self {
+        self.keep_contracted = v;
         self
     }
     /// Sets [`SymmetrizeOptions::threads`].

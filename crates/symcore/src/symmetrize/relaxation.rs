@@ -173,8 +173,8 @@ impl<'a> PairRelaxation<'a> {
     /// The root state (nothing selected; H/V constraints applied).
     pub(crate) fn new(problem: &'a Problem) -> Self {
         let n = problem.vertex_count();
-        let mut dx = Dsu::new(&problem.w, &problem.x0);
-        let mut dy = Dsu::new(&problem.w, &problem.y0);
+        let mut dx = Dsu::with_bounds(&problem.w, &problem.x0, problem.coord_bound);
+        let mut dy = Dsu::with_bounds(&problem.w, &problem.y0, problem.coord_bound);
         for &(s, t) in &problem.hv_x {
             dx.union(s, t, false);
         }

@@ -92,12 +92,17 @@ struct Ctx<'a> {
 impl Ctx<'_> {
     fn problem_at(&self, frame: AxisFrame) -> Problem {
         let fpts: Vec<DVec2> = self.pts.iter().map(|&p| frame.frame_point(p)).collect();
-        build_problem(
+        let mut problem = build_problem(
             &self.layout,
             &fpts,
             self.settings.lambda,
             self.settings.hv_deg,
-        )
+        );
+        if let Some(d) = self.settings.max_move {
+            // Per coordinate D/√2 (a box inside the disc of radius D), in frame units.
+            problem.coord_bound = d * frame.scale * std::f64::consts::FRAC_1_SQRT_2;
+        }
+        problem
     }
 
     fn solve_at(&self, frame: AxisFrame) -> Result<Solved, Error> {
