@@ -4,10 +4,15 @@
 mod intersect;
 mod mec;
 mod transform;
+mod validity;
 
 pub use intersect::{Crossing, segments_intersect, self_intersections};
 pub use mec::{Circle, min_enclosing_circle};
 pub use transform::{reflect_across_line, rotate_about, translate};
+pub use validity::{
+    Nesting, ValidityReport, Violation, ViolationKind, check_edges, is_valid, validate_polygon,
+    validate_polygon_against,
+};
 
 use crate::shape::{Ring, Shape};
 use glam::DVec2;
