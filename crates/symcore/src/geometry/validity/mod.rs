@@ -477,8 +477,26 @@ struct Topo<'a> {
 
 impl<'a> Topo<'a> {
     fn new(shape: &'a Shape) -> Topo<'a> {
-        let edges: Vec<Edge> = shape.edges().collect();
-        let finite: Vec<bool> = shape.vertices().map(|p| p.is_finite()).collect();
+        // The same edges as `Shape::edges`, without its nested iterator (this runs at every
+        // node of a search).
+        let mut edges: Vec<Edge> = Vec::with_capacity(shape.edge_count());
+        let mut finite: Vec<bool> = Vec::with_capacity(shape.vertex_count());
+        for (r, ring) in shape.rings.iter().enumerate() {
+            let vb = finite.len();
+            finite.extend(ring.points.iter().map(|p| p.is_finite()));
+            for k in 0..ring.edge_count() {
+                let (i, j) = ring.edge_vertices(k);
+                edges.push(Edge {
+                    id: edges.len(),
+                    ring: r,
+                    local: k,
+                    start: vb + i,
+                    end: vb + j,
+                    a: ring.points[i],
+                    b: ring.points[j],
+                });
+            }
+        }
         let mut rank = vec![None; edges.len()];
         let mut swept_rank = vec![None; edges.len()];
         let mut swept = Vec::new();
@@ -551,8 +569,11 @@ impl<'a> Topo<'a> {
 
     /// Non-finite vertices.
     fn point_violations(&self) -> Vec<Violation> {
-        let offsets = self.shape.vertex_offsets();
         let mut out = Vec::new();
+        if self.finite.iter().all(|&f| f) {
+            return out;
+        }
+        let offsets = self.shape.vertex_offsets();
         for (v, &ok) in self.finite.iter().enumerate() {
             if ok {
                 continue;
@@ -583,13 +604,13 @@ impl<'a> Topo<'a> {
             if !ring.closed || !ring.points.iter().all(|p| p.is_finite()) {
                 continue;
             }
-            let mut pts = ring.points.clone();
-            pts.sort_by(|a, b| cmp_xy(*a, *b));
-            pts.dedup_by(|a, b| cmp_xy(*a, *b) == Ordering::Equal);
-            let degenerate = pts.len() < 3
-                || pts[2..]
-                    .iter()
-                    .all(|&p| orient(pts[0], pts[1], p) == Ordering::Equal);
+            // Degenerate exactly when no three vertices are distinct and off one line:
+            // look for a second distinct vertex, then one off their line (O(n), no sort).
+            let pts = &ring.points;
+            let degenerate = match pts.iter().find(|&&p| p != pts[0]) {
+                None => true,
+                Some(&q) => pts.iter().all(|&p| orient(pts[0], q, p) == Ordering::Equal),
+            };
             if degenerate {
                 out.push(Violation {
                     kind: ViolationKind::DegenerateRing,
@@ -612,8 +633,12 @@ impl<'a> Topo<'a> {
         }
         let (a, b, c, d) = (ee.a, ee.b, ff.a, ff.b);
         let (o1, o2) = (orient(a, b, c), orient(a, b, d));
-        let (o3, o4) = (orient(c, d, a), orient(c, d, b));
         let eq = Ordering::Equal;
+        // Neighbours share their vertex; only a collinear fold-back is a fault.
+        if adj == Adjacency::One && (o1 != eq || o2 != eq) {
+            return None;
+        }
+        let (o3, o4) = (orient(c, d, a), orient(c, d, b));
         // `p` lies on the closed segment `s` given that it is on the segment's line.
         let within = |s: (DVec2, DVec2), p: DVec2| {
             let (lo, hi) = sorted(s.0, s.1);

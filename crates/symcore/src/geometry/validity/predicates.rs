@@ -216,6 +216,23 @@ impl XPt {
         })
     }
 
+    /// Whether `self` and `o` are the crossing of the same two segments.
+    fn same_as(&self, o: &XPt) -> bool {
+        let seg = |p: &[DVec2; 4], k: usize| (p[2 * k], p[2 * k + 1]);
+        let same = |a: (DVec2, DVec2), b: (DVec2, DVec2)| {
+            (a.0 == b.0 && a.1 == b.1) || (a.0 == b.1 && a.1 == b.0)
+        };
+        (same(seg(&self.p, 0), seg(&o.p, 0)) && same(seg(&self.p, 1), seg(&o.p, 1)))
+            || (same(seg(&self.p, 0), seg(&o.p, 1)) && same(seg(&self.p, 1), seg(&o.p, 0)))
+    }
+
+    /// Whether the line `a b` carries one of the two crossing segments.
+    fn on_own_segment(&self, a: DVec2, b: DVec2) -> bool {
+        let [p1, p2, p3, p4] = self.p;
+        let same = |u: DVec2, v: DVec2| (a == u && b == v) || (a == v && b == u);
+        same(p1, p2) || same(p3, p4)
+    }
+
     /// A floating-point approximation of the point.
     pub(super) fn approx(&self) -> DVec2 {
         let [p1, p2, p3, p4] = self.p;
@@ -318,6 +335,8 @@ pub(super) fn cmp_pt(p: &Pt, q: &Pt) -> Ordering {
         (Pt::V(a), Pt::V(b)) => cmp_xy(*a, *b),
         (Pt::X(x), Pt::V(v)) => cmp_x_v(x, *v),
         (Pt::V(v), Pt::X(x)) => cmp_x_v(x, *v).reverse(),
+        // The same crossing found again (the usual case of equality): no arithmetic.
+        (Pt::X(x), Pt::X(y)) if x.same_as(y) => Ordering::Equal,
         (Pt::X(x), Pt::X(y)) => {
             let s = mul_sign(x.d_sign, y.d_sign);
             mul_sign(filtered!(x_minus_y(x, y, 0)), s)
@@ -335,6 +354,8 @@ fn cmp_x_v(x: &XPt, v: DVec2) -> Ordering {
 pub(super) fn orient_pt(a: DVec2, b: DVec2, p: &Pt) -> Ordering {
     match p {
         Pt::V(c) => orient(a, b, *c),
+        // A crossing lies on both its segments (exactly zero: the filter cannot tell).
+        Pt::X(x) if x.on_own_segment(a, b) => Ordering::Equal,
         Pt::X(x) => mul_sign(filtered!(orient_x(a, b, x)), x.d_sign),
     }
 }

@@ -83,7 +83,8 @@ pub(super) fn sweep(segs: &[Seg], queries: &[DVec2]) -> SweepResult {
         ends.push((s.l, i, true));
         ends.push((s.r, i, false));
     }
-    ends.sort_by(|a, b| cmp_xy(a.0, b.0).then(a.1.cmp(&b.1)).then(b.2.cmp(&a.2)));
+    // (Each entry is distinct: an unstable sort gives one order.)
+    ends.sort_unstable_by(|a, b| cmp_xy(a.0, b.0).then(a.1.cmp(&b.1)).then(b.2.cmp(&a.2)));
     let mut qorder: Vec<usize> = (0..queries.len()).collect();
     qorder.sort_by(|&a, &b| cmp_xy(queries[a], queries[b]).then(a.cmp(&b)));
 
@@ -94,6 +95,7 @@ pub(super) fn sweep(segs: &[Seg], queries: &[DVec2]) -> SweepResult {
     let mut below = vec![None; queries.len()];
     let (mut next_end, mut next_query) = (0, 0);
     let (mut upper, mut through, mut group_end) = (Vec::new(), Vec::new(), Vec::new());
+    let mut block: Vec<usize> = Vec::new();
     let below_of = |s: usize, p: &Pt| orient_pt(segs[s].l, segs[s].r, p) == Ordering::Greater;
 
     loop {
@@ -178,12 +180,14 @@ pub(super) fn sweep(segs: &[Seg], queries: &[DVec2]) -> SweepResult {
 
         // Re-insert what continues past p, in the order just after p: by direction
         // (all directions point into the half-plane (−90°, 90°], where this order is total).
-        let mut block: Vec<usize> = through
-            .iter()
-            .copied()
-            .filter(|&s| cmp_pt(&Pt::V(segs[s].r), &p) != Ordering::Equal)
-            .chain(upper.iter().copied())
-            .collect();
+        block.clear();
+        block.extend(
+            through
+                .iter()
+                .copied()
+                .filter(|&s| cmp_pt(&Pt::V(segs[s].r), &p) != Ordering::Equal)
+                .chain(upper.iter().copied()),
+        );
         block.sort_by(|&a, &b| {
             let (s, t) = (segs[a], segs[b]);
             cross_dir(s.l, s.r, t.l, t.r).reverse().then(a.cmp(&b))
