@@ -390,8 +390,11 @@ fn rectangle(r: &mut SplitMix64) -> Design {
     vec![rect(0.0, 0.0, r.range(9.0, 24.0), r.range(7.0, 15.0))]
 }
 
+/// A family's generator: a design from its seeded stream.
+type Family = fn(&mut SplitMix64) -> Design;
+
 /// The families, each drawn three times.
-const KINDS: [(&str, fn(&mut SplitMix64) -> Design); 20] = [
+const KINDS: [(&str, Family); 20] = [
     ("rectangle", rectangle),
     ("l_shape", l_shape),
     ("t_shape", t_shape),

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Symmetrize every footprint in assets/footprints/ with default options and judge the outputs.
 
-    cargo build --release -p symcli --example validity_check   # or point --sym at a build
-    /tmp/venv/bin/python scripts/footprints_before.py [--sym PATH] [--out DIR]
+    cargo build --release -p symcli && cargo build --release --example validity_check
+    /tmp/venv/bin/python scripts/footprints_before.py [--sym PATH] [--out DIR] [-- FLAGS]
 
 For each `fpNN_*.geojson` it runs `sym symmetrize FILE -o OUT.json --report OUT.report.json`
 and then counts:

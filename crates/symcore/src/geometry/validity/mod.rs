@@ -373,10 +373,10 @@ pub fn is_valid(shape: &Shape) -> bool {
 /// ignored): edge-pair kinds with one of them, and ring kinds of the rings they belong to;
 /// nesting against `reference` for those rings when nothing else is found.
 ///
-/// For a search that moves a few vertices of a valid shape: if `shape` differs from a
-/// shape that passed [`validate_polygon_against`] only in the endpoints of `edges`, it is
-/// valid exactly when this returns nothing, and what it returns is what the full check
-/// would. Cost: O(n·m) bounding-box tests for m given edges among n, exact predicates on
+/// For a search that moves a few vertices of a valid shape: pass every edge with a moved
+/// endpoint. If `shape` differs from a shape that passed [`validate_polygon_against`] only
+/// in the endpoints of `edges`, it is valid exactly when this returns nothing, and what it
+/// returns is what the full check would. Cost: O(n·m) bounding-box tests for m given edges among n, exact predicates on
 /// the overlapping ones, plus O(n) point-in-ring work per ring touched.
 ///
 /// # Examples
