@@ -98,6 +98,24 @@ fn sweep_equals_the_rational_oracle_on_nearly_degenerate_shapes() {
     }
 }
 
+/// Coordinates whose products overflow or underflow in f64 (the filters give up, the
+/// exact stage decides): no panic, same answers as the oracle.
+#[test]
+fn sweep_equals_the_rational_oracle_at_extreme_magnitudes() {
+    let mut rng = SplitMix64(8);
+    for case in 0..600 {
+        let s = grid_shape(&mut rng, 3 + case % 4);
+        let s = if case % 3 == 0 {
+            nudge(&mut rng, &s)
+        } else {
+            s
+        };
+        let f = [1e300, 1e-300, 2f64.powi(-1060), 3e-310][case % 4];
+        let s = s.map_points(|p| p * f);
+        assert_matches_oracle(&s, &format!("magnitude case {case}"));
+    }
+}
+
 #[test]
 fn sweep_equals_the_rational_oracle_on_random_float_polygons() {
     let mut rng = SplitMix64(3);
