@@ -18,10 +18,7 @@
 
 use glam::DVec2;
 use std::f64::consts::PI;
-use symcore::formats::{self, Document, FeatureMeta, Format};
-use symcore::geometry::is_valid;
-use symcore::shape::{Ring, Shape};
-use symcore::splitmix::SplitMix64;
+use symcore::{Document, FeatureMeta, Format, Ring, Shape, SplitMix64, is_valid, write_document};
 
 /// One generated footprint.
 pub struct Footprint {
@@ -516,7 +513,7 @@ pub fn files() -> Vec<(String, String)> {
             };
             (
                 format!("{}.geojson", f.id),
-                formats::write_document(&doc, Format::GeoJson),
+                write_document(&doc, Format::GeoJson),
             )
         })
         .collect();
@@ -526,7 +523,7 @@ pub fn files() -> Vec<(String, String)> {
     };
     out.push((
         "footprints.geojson".into(),
-        formats::write_document(&collection, Format::GeoJson),
+        write_document(&collection, Format::GeoJson),
     ));
     out
 }

@@ -10,13 +10,11 @@
 //! true, "points": [[x, y], ...]}, ...]}`, optionally with `"parent": [null, 0, ...]`, the
 //! reference nesting (each ring's containing ring) to judge the nesting against. Each output
 //! line is the `ValidityReport` as JSON with a `"valid"` member added; a line that does not
-//! parse gives `{"error": "..."}`. Files are read by extension through `symcore::formats`.
+//! parse gives `{"error": "..."}`. Files are read by extension with `symcore::read_shape`.
 
 use serde_json::{Value, json};
 use std::io::{BufRead, Write};
-use symcore::formats::{self, Format};
-use symcore::geometry::{Nesting, validate_polygon, validate_polygon_against};
-use symcore::shape::Shape;
+use symcore::{Format, Nesting, Shape, read_shape, validate_polygon, validate_polygon_against};
 
 fn report(shape: &Shape, parent: Option<Vec<Option<usize>>>) -> Value {
     let r = match parent {
@@ -61,7 +59,7 @@ fn main() {
     }
     for path in files {
         let v = match (std::fs::read_to_string(&path), Format::from_path(&path)) {
-            (Ok(text), Ok(format)) => match formats::read_shape(&text, format) {
+            (Ok(text), Ok(format)) => match read_shape(&text, format) {
                 Ok(shape) => report(&shape, None),
                 Err(e) => json!({ "error": e.to_string() }),
             },

@@ -9,10 +9,9 @@
 use glam::DVec2;
 use std::hint::black_box;
 use std::time::Instant;
-use symcore::formats::{self, Format};
-use symcore::geometry::{check_edges, self_intersections, validate_polygon};
-use symcore::shape::{Ring, Shape};
-use symcore::splitmix::SplitMix64;
+use symcore::{
+    Format, Ring, Shape, SplitMix64, check_edges, read_shape, self_intersections, validate_polygon,
+};
 
 /// CPU time of this thread in µs (Linux), or `None`.
 fn cpu_us() -> Option<f64> {
@@ -81,7 +80,7 @@ fn main() {
         let Ok(text) = std::fs::read_to_string(&p) else {
             continue;
         };
-        if let Ok(s) = formats::read_shape(&text, Format::Obj) {
+        if let Ok(s) = read_shape(&text, Format::Obj) {
             let name = p
                 .file_stem()
                 .unwrap_or_default()

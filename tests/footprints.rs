@@ -5,8 +5,7 @@
 #[path = "../examples/make_footprints.rs"]
 mod make_footprints;
 
-use symcore::formats::{self, Format};
-use symcore::geometry::validate_polygon;
+use symcore::{Format, read_document, read_shape, validate_polygon};
 
 const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/footprints");
 
@@ -27,12 +26,12 @@ fn every_footprint_is_valid_and_in_the_collection() {
     let all = make_footprints::footprints();
     assert_eq!(all.len(), 60);
     let text = std::fs::read_to_string(format!("{DIR}/footprints.geojson")).unwrap();
-    let doc = formats::read_document(&text, Format::GeoJson).unwrap();
+    let doc = read_document(&text, Format::GeoJson).unwrap();
     assert_eq!(doc.features.len(), all.len());
     let mut rings = 0;
     for (f, meta) in all.iter().zip(&doc.features) {
         let text = std::fs::read_to_string(format!("{DIR}/{}.geojson", f.id)).unwrap();
-        let shape = formats::read_shape(&text, Format::GeoJson).unwrap();
+        let shape = read_shape(&text, Format::GeoJson).unwrap();
         assert_eq!(shape, f.shape, "{}", f.id);
         let report = validate_polygon(&shape);
         assert!(report.is_valid(), "{}: {:?}", f.id, report.violations);

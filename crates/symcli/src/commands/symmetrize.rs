@@ -1,16 +1,17 @@
 //! `sym symmetrize`: make a polygon exactly mirror symmetric while moving it as little as
 //! possible (Huang, Stoter, Nan), with the axis found by a sweep or given.
 
-use crate::commands::render::{PictureFormat, parse_size, render_error, write_bytes};
+use crate::error::render_error;
+use crate::picture::{PictureFormat, parse_size};
 use crate::{CliError, Diag, io};
 use clap::{Args, ValueEnum};
 use std::io::{IsTerminal, Write};
 use symcore::render::{self, Layout, Legend, RenderOptions, SymmetrizationScene};
-use symcore::report::{InputSummary, Report};
 use symcore::symmetrize::{
     AxisMode, QpBackend, Residual, Settings, SolveStatus, SymmetrizeReport, Symmetrized,
     symmetrize_with_progress,
 };
+use symcore::{InputSummary, Report};
 
 /// `--residual`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -225,7 +226,7 @@ fn write_picture(
             .map_err(render_error)?
             .into_bytes(),
     };
-    write_bytes(path, &bytes, out)
+    io::write_bytes(path, &bytes, out)
 }
 
 /// A few lines for people (stdout, when stdout carries no data).
@@ -368,7 +369,7 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
         ));
     }
     if let (Some(path), Some(format)) = (&args.output, shape_format) {
-        let text = symcore::formats::write_shape(&result.shape, format);
+        let text = symcore::write_shape(&result.shape, format);
         io::write_text(path, &text, out)?;
         diag.info(format!("wrote {path}"));
     }

@@ -1,14 +1,16 @@
 //! Geometry helpers the engines share: bounding boxes, area and centroid, the minimum
-//! enclosing circle, rigid transforms and self-intersection detection.
+//! enclosing circle, reflections and self-intersection detection.
 
 mod intersect;
 mod mec;
 mod transform;
 mod validity;
 
-pub use intersect::{Crossing, segments_intersect, self_intersections};
+pub use intersect::{Crossing, self_intersections};
 pub use mec::{Circle, min_enclosing_circle};
-pub use transform::{reflect_across_line, rotate_about, translate};
+pub use transform::reflect_across_line;
+#[cfg(test)]
+pub use transform::rotate_about;
 pub use validity::{
     Nesting, ValidityReport, Violation, ViolationKind, check_edges, is_valid, validate_polygon,
     validate_polygon_against,

@@ -236,8 +236,7 @@ impl ValidityReport {
 /// # Examples
 /// ```
 /// use glam::DVec2;
-/// use symcore::geometry::{ViolationKind, validate_polygon};
-/// use symcore::shape::Shape;
+/// use symcore::{Shape, ViolationKind, validate_polygon};
 ///
 /// let bowtie = Shape::polygon(vec![
 ///     DVec2::new(0.0, 0.0),
@@ -308,8 +307,7 @@ pub fn validate_polygon(shape: &Shape) -> ValidityReport {
 /// # Examples
 /// ```
 /// use glam::DVec2;
-/// use symcore::geometry::{ViolationKind, validate_polygon, validate_polygon_against};
-/// use symcore::shape::{Ring, Shape};
+/// use symcore::{Ring, Shape, ViolationKind, validate_polygon, validate_polygon_against};
 ///
 /// let square = |x: f64, y: f64, s: f64| {
 ///     Ring::closed(vec![
@@ -357,8 +355,7 @@ pub fn validate_polygon_against(shape: &Shape, reference: &Nesting) -> ValidityR
 /// # Examples
 /// ```
 /// use glam::DVec2;
-/// use symcore::geometry::is_valid;
-/// use symcore::shape::Shape;
+/// use symcore::{Shape, is_valid};
 ///
 /// let tri = Shape::polygon(vec![DVec2::ZERO, DVec2::X, DVec2::Y]);
 /// assert!(is_valid(&tri));
@@ -382,8 +379,7 @@ pub fn is_valid(shape: &Shape) -> bool {
 /// # Examples
 /// ```
 /// use glam::DVec2;
-/// use symcore::geometry::{ViolationKind, check_edges};
-/// use symcore::shape::Shape;
+/// use symcore::{Shape, ViolationKind, check_edges};
 ///
 /// // A square whose vertex 2 was moved across edge 0.
 /// let s = Shape::polygon(vec![
