@@ -41,6 +41,13 @@
 //!   [`SymmetrizationScene`], [`DetectionScene`]) drawn with [`RenderOptions`]; more in
 //!   [`render`].
 //!
+//! ## Polygon validity
+//! - [`validate_polygon`] — exact check that a shape is a valid polygon (simple rings, no
+//!   two rings meeting, no spike or degenerate ring), every fault named by its edges
+//!   ([`ValidityReport`], [`Violation`], [`ViolationKind`]); [`validate_polygon_against`]
+//!   also compares the rings' [`Nesting`] with a reference; [`is_valid`]; [`check_edges`],
+//!   the incremental form for a search that moves a few vertices.
+//!
 //! ## Facts and reports
 //! - [`ShapeInfo::of`] (`sym info`), [`min_enclosing_circle`], [`self_intersections`],
 //!   [`Shape::area`], [`Shape::centroid`], [`Shape::bbox`].
@@ -96,7 +103,10 @@ pub use formats::{
     Document, FeatureMeta, Format, MAX_NESTING, read_document, read_points, read_shape,
     write_document, write_points, write_shape,
 };
-pub use geometry::{BBox, Circle, Crossing, min_enclosing_circle, self_intersections};
+pub use geometry::{
+    BBox, Circle, Crossing, Nesting, ValidityReport, Violation, ViolationKind, check_edges,
+    is_valid, min_enclosing_circle, self_intersections, validate_polygon, validate_polygon_against,
+};
 pub use input::{Converted, Input, ReadAs, convert, read_input};
 pub use miqp::{MiqpError, MiqpOptions, MiqpStatus, QpOptions};
 pub use render::{
