@@ -34,9 +34,11 @@ fn reflect(out: &Symmetrized, p: DVec2) -> DVec2 {
     o + 2.0 * q.dot(d) * d - q
 }
 
-/// Every selected pair's edges are exact mirror images (endpoints in either order).
-fn assert_pairs_symmetric(name: &str, out: &Symmetrized, tol: f64) {
-    let edges: Vec<(DVec2, DVec2)> = out.shape.edges().map(|e| (e.a, e.b)).collect();
+/// Every selected pair's edges are exact mirror images (endpoints in either order), in the
+/// input's numbering (`input`: the shape that was symmetrized).
+fn assert_pairs_symmetric(name: &str, input: &Shape, out: &Symmetrized, tol: f64) {
+    let numbered = out.in_input_numbering(input);
+    let edges: Vec<(DVec2, DVec2)> = numbered.edges().map(|e| (e.a, e.b)).collect();
     for &[e, f] in &out.report.pairs {
         let (a, b) = edges[e];
         let (c, d) = edges[f];
@@ -59,7 +61,7 @@ fn selected_pairs_are_symmetric_to_1e_9() {
         let radius = symcore::min_enclosing_circle(&shape.vertices().collect::<Vec<_>>())
             .unwrap()
             .radius;
-        assert_pairs_symmetric(name, &out, 1e-9 * radius.max(1.0));
+        assert_pairs_symmetric(name, &shape, &out, 1e-9 * radius.max(1.0));
         // Pairs and unpaired edges partition the edges.
         let mut all: Vec<usize> = r
             .pairs
@@ -176,7 +178,7 @@ fn limits_are_statuses() {
     let out = symmetrize(&gear, &s).unwrap();
     assert_eq!(out.report.status, MiqpStatus::NodeLimit);
     assert!(out.report.bound < out.report.objective && out.report.gap > 0.0);
-    assert_pairs_symmetric("gear", &out, 1e-9 * 100.0);
+    assert_pairs_symmetric("gear", &gear, &out, 1e-9 * 100.0);
     let s = SymmetrizeOptions::paper().time_limit_s(Some(0.0));
     let out = symmetrize(&gear, &s).unwrap();
     assert_eq!(out.report.status, MiqpStatus::TimeLimit);

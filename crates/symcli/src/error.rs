@@ -68,6 +68,7 @@ const FLAGS: &[(&str, &str, &str)] = &[
     ("step_deg", "--step", ""),
     ("hv_deg", "--hv", ""),
     ("threads", "--threads", ""),
+    ("max_move", "--max-move", ""),
     ("gap_rel", "--gap-rel", ""),
     ("gap_abs", "--gap-abs", ""),
     ("width", "--size", ""),

@@ -121,8 +121,8 @@ pub use report::{
 pub use shape::{Dim, Edge, PointCloud, Ring, Shape};
 pub use splitmix::SplitMix64;
 pub use symmetrize::{
-    AngleResult, Axis, AxisMode, DEFAULT_LAMBDA, MirrorCheck, Quality, REFERENCE_RADIUS,
-    RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized, symmetrize,
-    symmetrize_with_progress,
+    AngleResult, Axis, AxisMode, CertificateScope, DEFAULT_LAMBDA, MirrorCheck, Quality,
+    REFERENCE_RADIUS, RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized,
+    symmetrize, symmetrize_with_progress,
 };
 pub use validate::{MAX_COORDINATE, ValidationWarning, validate, validate_points};

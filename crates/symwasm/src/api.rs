@@ -215,7 +215,9 @@ pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
 /// - `step`: sweep step in degrees (default 10);
 /// - `hv`: H/V constraints within this many degrees, `true` for 10, `false`/absent for off;
 /// - `residual`: `"unbiased"` (default) or `"paper"`;
-/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `noRefine`, `strict`, `removeDegenerate`,
+/// - `maxMove` (no vertex moves farther, input units), `allowInvalid` (accept an invalid
+///   polygon as output), `keepContracted` (keep contracted edges as zero-length edges);
+/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `noRefine`, `strict`,
 ///   `allAngles` (prove every swept angle, as `--all-angles`).
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -240,8 +242,12 @@ pub struct SymmetrizeOptions {
     pub no_refine: bool,
     /// Return the input if the output self-intersects.
     pub strict: bool,
-    /// Remove edges contracted to a point.
-    pub remove_degenerate: bool,
+    /// No vertex moves farther than this (input units).
+    pub max_move: Option<f64>,
+    /// Accept an invalid polygon as output.
+    pub allow_invalid: bool,
+    /// Keep edges contracted to a point (as zero-length edges).
+    pub keep_contracted: bool,
     /// Prove every swept angle optimal (`--all-angles`).
     pub all_angles: bool,
 }
@@ -294,7 +300,9 @@ impl SymmetrizeOptions {
             Some(other) => return Err(option_error("residual", other, "use unbiased or paper")),
         };
         s.strict = self.strict;
-        s.remove_degenerate = self.remove_degenerate;
+        s.keep_contracted = self.keep_contracted;
+        s.max_move = self.max_move;
+        s.allow_invalid = self.allow_invalid;
         s.hv_deg = match &self.hv {
             None | Some(Value::Null) | Some(Value::Bool(false)) => None,
             Some(Value::Bool(true)) => Some(DEFAULT_HV_DEG),

@@ -99,12 +99,21 @@ pub struct SymmetrizeArgs {
     /// Node relaxation of the branch-and-bound.
     #[arg(long, value_enum, default_value = "closed-form")]
     pub relaxation: RelaxationArg,
-    /// If the output self-intersects, return the input unchanged (status in the report).
+    /// No vertex moves farther than D (input units; for geographic coordinates, metres):
+    /// a constraint of the search.
+    #[arg(long, value_name = "D")]
+    pub max_move: Option<f64>,
+    /// Accept an invalid polygon as output (the paper's formulation; default: the answer is
+    /// the best valid output).
+    #[arg(long)]
+    pub allow_invalid: bool,
+    /// Keep edges the output contracts to a point, as zero-length edges (default: removed).
+    #[arg(long)]
+    pub keep_contracted: bool,
+    /// If the output is not a valid polygon (possible with --paper or --allow-invalid),
+    /// return the input unchanged (status in the report).
     #[arg(long)]
     pub strict: bool,
-    /// Remove edges the output contracts to a point.
-    #[arg(long)]
-    pub remove_degenerate: bool,
     /// Draw before/after to this PNG file.
     #[arg(long)]
     pub png: Option<String>,
@@ -161,7 +170,9 @@ pub fn settings_of(args: &SymmetrizeArgs) -> Result<SymmetrizeOptions, CliError>
     s.time_limit_s = args.time_limit;
     s.threads = args.threads;
     s.strict = args.strict;
-    s.remove_degenerate = args.remove_degenerate;
+    s.max_move = args.max_move;
+    s.allow_invalid = args.allow_invalid;
+    s.keep_contracted = args.keep_contracted;
     s.relaxation = match args.relaxation {
         RelaxationArg::ClosedForm => RelaxationKind::ClosedForm,
         RelaxationArg::DenseQp => RelaxationKind::DenseQp,
@@ -185,16 +196,25 @@ pub fn settings_of(args: &SymmetrizeArgs) -> Result<SymmetrizeOptions, CliError>
     Ok(s)
 }
 
-/// The before/after scene of a result.
+/// The before/after scene of a result (the output in the input's numbering, contracted
+/// edges as points, through the report's vertex map).
 pub fn scene_of(input: &symcore::Shape, out: &Symmetrized) -> SymmetrizationScene {
     let r = &out.report;
+    let outv: Vec<glam::DVec2> = out.shape.vertices().collect();
+    let full: Vec<glam::DVec2> = r
+        .vertex_map
+        .iter()
+        .map(|&m| outv.get(m).copied().unwrap_or_default())
+        .collect();
     SymmetrizationScene {
         input: input.clone(),
-        output: out.shape.clone(),
+        output: input
+            .with_positions(&full)
+            .unwrap_or_else(|| out.shape.clone()),
         pairs: r.pairs.clone(),
         axis_point: glam::DVec2::new(r.axis.point[0], r.axis.point[1]),
         axis_direction: glam::DVec2::new(r.axis.direction[0], r.axis.direction[1]),
-        contracted_edges: r.degenerate_edges.clone(),
+        contracted_edges: r.contracted_edges.clone(),
         legend: Legend {
             // The report's θ (0° = the Y axis, counter-clockwise), so picture and report agree.
             angle_deg: r.axis.angle_deg,
@@ -265,14 +285,17 @@ fn summary(r: &SymmetrizeReport, out: &mut dyn Write) -> std::io::Result<()> {
         r.quality.rms_displacement,
         100.0 * r.quality.area_change_rel
     )?;
-    if !r.degenerate_edges.is_empty() {
-        writeln!(out, "contracted edges: {:?}", r.degenerate_edges)?;
+    if !r.contracted_edges.is_empty() {
+        writeln!(out, "contracted edges: {:?}", r.contracted_edges)?;
     }
-    if !r.self_intersections.is_empty() {
+    if r.valid {
+        writeln!(out, "output: a valid polygon")?;
+    } else {
+        let kinds: Vec<&str> = r.violations.iter().map(|v| v.kind.as_str()).collect();
         writeln!(
             out,
-            "output self-intersections: {:?}{}",
-            r.self_intersections,
+            "output: NOT a valid polygon ({}){}",
+            kinds.join(", "),
             if r.returned_input {
                 " (--strict: input returned)"
             } else {
@@ -280,9 +303,13 @@ fn summary(r: &SymmetrizeReport, out: &mut dyn Write) -> std::io::Result<()> {
             }
         )?;
     }
+    let scope = match r.mirror_certificate.scope {
+        symcore::CertificateScope::Whole => "the whole output",
+        symcore::CertificateScope::Pairs => "the paired edges of the output",
+    };
     writeln!(
         out,
-        "exact detector: the whole output {} mirror symmetric about the axis (max residual {:.1e})",
+        "exact detector: {scope} {} mirror symmetric about the axis (max residual {:.1e})",
         if r.mirror_certificate.holds {
             "is"
         } else {
@@ -348,10 +375,13 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
     }
     let result = result?;
     let r = &result.report;
-    if !r.self_intersections.is_empty() {
+    if !r.input_valid {
+        diag.warn("the input is not a valid polygon: the output's validity is not enforced");
+    }
+    if !r.valid {
         diag.warn(format!(
-            "the symmetrized shape self-intersects ({} crossing edge pairs){}",
-            r.self_intersections.len(),
+            "the symmetrized shape is not a valid polygon ({} violations){}",
+            r.violations.len(),
             if r.returned_input {
                 "; --strict: wrote the input unchanged"
             } else {
@@ -359,12 +389,23 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
             }
         ));
     }
-    if !r.degenerate_edges.is_empty() {
-        diag.warn(format!(
-            "{} edge(s) contracted to a point: {:?}",
-            r.degenerate_edges.len(),
-            r.degenerate_edges
+    if !r.contracted_edges.is_empty() {
+        diag.info(format!(
+            "{} edge(s) contracted to a point{}: {:?}",
+            r.contracted_edges.len(),
+            if r.parameters.keep_contracted {
+                ""
+            } else {
+                " and removed"
+            },
+            r.contracted_edges
         ));
+    }
+    if r.status == MiqpStatus::Infeasible {
+        return Err(CliError::NoSolution(format!(
+            "{}: no symmetric output meets the constraints (--max-move with --hv); nothing written",
+            args.input
+        )));
     }
     if let (Some(path), Some(format)) = (&args.output, shape_format) {
         let text = symcore::write_shape(&result.shape, format);
@@ -372,12 +413,6 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
         diag.info(format!("wrote {path}"));
     }
     for (path, format) in png.into_iter().chain(svg) {
-        if result.shape.vertex_count() != loaded.shape.vertex_count() {
-            return Err(CliError::Usage(
-                "--png/--svg need the same vertices before and after: drop --remove-degenerate"
-                    .into(),
-            ));
-        }
         let scene = scene_of(&loaded.shape, &result);
         write_picture(path, format, &scene, layout, args.size, out)?;
         diag.info(format!("wrote {path}"));

@@ -12,6 +12,8 @@
 //!   and the binary to branch on (`None` when no free binary can improve on
 //!   [`Relaxation::value`], which closes the node);
 //! - optionally [`Relaxation::reduced_cost`] (reduced-cost fixing),
+//!   [`Relaxation::accepts`] and [`Relaxation::repairs`] (lazy constraints: checked on the
+//!   incumbent candidates only, and cut by branching on the binaries that can repair them),
 //!   [`Relaxation::blocks`] (independent subproblems, solved one by one),
 //!   [`Relaxation::start`] (a start incumbent of its own) and [`Relaxation::scores`] /
 //!   [`Relaxation::cost`] for the branching rules that do not use the relaxation's hint.
@@ -165,5 +167,25 @@ pub trait Relaxation {
     /// none).
     fn solution(&mut self) -> Vec<f64> {
         Vec::new()
+    }
+
+    /// Whether the relaxation has *lazy constraints*: constraints checked only on a node's
+    /// own solution ([`Relaxation::accepts`]), not part of its bound (default false).
+    fn lazy(&self) -> bool {
+        false
+    }
+
+    /// With lazy constraints: whether the current node's own solution (the one
+    /// [`Relaxation::value`] evaluates) satisfies them (default true).
+    fn accepts(&mut self) -> bool {
+        true
+    }
+
+    /// After [`Relaxation::accepts`] said no: the open binaries of `cands` of which every
+    /// completion satisfying the lazy constraints selects at least one, most promising
+    /// first; empty when no completion can satisfy them (default: every open binary of
+    /// `cands`).
+    fn repairs(&mut self, cands: &[usize]) -> Vec<usize> {
+        cands.iter().copied().filter(|&p| self.is_open(p)).collect()
     }
 }

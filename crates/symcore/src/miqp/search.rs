@@ -124,7 +124,10 @@ pub fn solve_with<R: Relaxation>(
             0
         }),
         stats: Vec::new(),
+        lazy: false,
+        plain: 0,
     };
+    s.lazy = s.r.lazy();
     // The start incumbent: the user's, then the relaxation's own or the greedy walk.
     let mut inc: Option<Incumbent> = start.and_then(|z| s.evaluate(z));
     // (The greedy start runs even under an expired clock: a limit still returns an answer.)
@@ -133,6 +136,15 @@ pub fn solve_with<R: Relaxation>(
         None if options.greedy_start => s.greedy(),
         None => None,
     };
+    // With lazy constraints a start must satisfy them; the all-zero assignment is the
+    // fallback.
+    let own = own.filter(|c| s.satisfies(&c.ones)).or_else(|| {
+        if s.lazy {
+            s.evaluate(&vec![false; m])
+        } else {
+            None
+        }
+    });
     if let Some(c) = own
         && c.objective.is_finite()
         && inc.as_ref().is_none_or(|i| c.objective < i.objective)
@@ -293,6 +305,11 @@ struct Search<'a, R: Relaxation> {
     lost: f64,
     pseudo: Pseudo,
     stats: Vec<NodeStat>,
+    /// Whether lazy constraints are checked (off inside independent blocks, whose union is
+    /// checked instead), and how many enclosing nodes search without blocks (their
+    /// decomposition's answer failed a lazy constraint).
+    lazy: bool,
+    plain: u32,
 }
 
 impl<R: Relaxation> Search<'_, R> {
@@ -329,11 +346,24 @@ impl<R: Relaxation> Search<'_, R> {
         self.r.ones() == ones
     }
 
-    /// The value of fixing exactly the ones of `z` (`None` if that is not feasible).
+    /// Whether the assignment with exactly `ones` satisfies the lazy constraints (true
+    /// without them).
+    fn satisfies(&mut self, ones: &[usize]) -> bool {
+        if !self.lazy {
+            return true;
+        }
+        let m0 = self.r.mark();
+        let ok = self.fix_exactly(ones) && self.r.value().is_finite() && self.r.accepts();
+        self.r.undo(m0);
+        ok
+    }
+
+    /// The value of fixing exactly the ones of `z` (`None` if that is not feasible or fails
+    /// a lazy constraint).
     fn evaluate(&mut self, z: &[bool]) -> Option<Incumbent> {
         let m0 = self.r.mark();
         let want: Vec<usize> = (0..z.len()).filter(|&k| z[k]).collect();
-        let v = if self.fix_exactly(&want) {
+        let v = if self.fix_exactly(&want) && (!self.lazy || self.r.accepts()) {
             self.r.value()
         } else {
             f64::INFINITY
@@ -534,6 +564,7 @@ impl<R: Relaxation> Search<'_, R> {
         let mut best: Option<(f64, Vec<usize>)> = None;
         let mut lower = f64::INFINITY;
         let mut info = info;
+        let mut plain_here = false;
         loop {
             // Limits are checked before every node, so the node limit is exact.
             if self.o.node_limit.is_some_and(|l| self.nodes >= l) {
@@ -562,9 +593,17 @@ impl<R: Relaxation> Search<'_, R> {
                 own = nb.bound;
             }
             let v = self.r.value();
+            // A node's own solution below the cutoff is the new incumbent, unless it fails a
+            // lazy constraint: then it is *rejected*, and the node must branch on a binary
+            // that can repair it (none: no completion can, and the node closes).
+            let mut rejected = false;
             if v < cutoff {
-                cutoff = v;
-                best = Some((v, self.r.ones()));
+                if self.lazy && !self.r.accepts() {
+                    rejected = true;
+                } else {
+                    cutoff = v;
+                    best = Some((v, self.r.ones()));
+                }
             }
             let tol = self.tol(cutoff);
             if floor >= cutoff - tol {
@@ -602,7 +641,19 @@ impl<R: Relaxation> Search<'_, R> {
                 self.record(id, info, floor, "closed", cutoff);
                 break;
             }
-            if nb.branch.is_none() {
+            let repairs = if rejected {
+                let r = self.r.repairs(&cands);
+                if r.is_empty() {
+                    // No completion satisfies the lazy constraints.
+                    lower = lower.min(cutoff - tol);
+                    self.record(id, info, floor, "closed", cutoff);
+                    break;
+                }
+                r
+            } else {
+                Vec::new()
+            };
+            if nb.branch.is_none() && !rejected {
                 lower = lower.min(floor);
                 if !nb.resolved {
                     self.lost = self.lost.min(floor);
@@ -623,26 +674,50 @@ impl<R: Relaxation> Search<'_, R> {
             }
             // Independent subproblems (blocks without relief can only add to the value and
             // are skipped).
+            // (Not for a rejected node: a block without relief may hold its repair.)
             if self.o.blocks
+                && !rejected
+                && self.plain == 0
                 && let Some(mut blocks) = self.r.blocks(&cands)
             {
                 blocks.retain(|b| b.relief > 0.0);
                 if blocks.len() > 1 {
                     self.record(id, info, floor, "blocks", cutoff);
+                    // The blocks are solved without the lazy constraints (they couple the
+                    // blocks); their union is checked, and if it fails, this node is searched
+                    // again without blocks.
+                    let lazy = std::mem::replace(&mut self.lazy, false);
                     let (found, low) = self.decomposed(blocks, v, cutoff);
-                    lower = lower.min(low.max(floor));
-                    if let Some((val, sel)) = found {
-                        cutoff = val;
-                        best = Some((val, sel));
+                    self.lazy = lazy;
+                    let accepted = match &found {
+                        Some((_, sel)) => self.satisfies(sel),
+                        None => true,
+                    };
+                    if accepted || self.stop.is_some() {
+                        lower = lower.min(low.max(floor));
+                        if let Some((val, sel)) = found.filter(|_| accepted) {
+                            cutoff = val;
+                            best = Some((val, sel));
+                        }
+                        break;
                     }
-                    break;
+                    // (Measured: branching on a binary of the failed union that takes part in
+                    // the violation, with blocks below, costs 4× the nodes on Great_bell.)
+                    self.plain += 1;
+                    plain_here = true;
+                } else {
+                    cands = match blocks.into_iter().next() {
+                        Some(b) => b.vars,
+                        None => Vec::new(),
+                    };
                 }
-                cands = match blocks.into_iter().next() {
-                    Some(b) => b.vars,
-                    None => Vec::new(),
-                };
             }
-            let Some(p) = self.pick(&cands, nb.branch) else {
+            let pick = if rejected && nb.branch.is_none() {
+                repairs.first().copied()
+            } else {
+                self.pick(&cands, nb.branch)
+            };
+            let Some(p) = pick else {
                 lower = lower.min(floor);
                 self.record(id, info, floor, "leaf", cutoff);
                 break;
@@ -695,6 +770,9 @@ impl<R: Relaxation> Search<'_, R> {
                 lower = lower.min(floor);
                 break;
             }
+        }
+        if plain_here {
+            self.plain -= 1;
         }
         self.zlog.truncate(zstart);
         self.r.undo(entry);

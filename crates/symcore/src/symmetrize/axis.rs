@@ -7,6 +7,7 @@ use super::RelaxationKind;
 use super::dense::dense_problem;
 use super::hypotheses::Problem;
 use super::relaxation::PairRelaxation;
+use super::valid::{OutputCheck, ValidOutput, replay};
 use crate::error::Error;
 use crate::miqp::{DenseRelaxation, MiqpOptions, MiqpStatus, solve_with};
 
@@ -41,26 +42,35 @@ pub(crate) fn solve_axis(
     problem: &Problem,
     relaxation: RelaxationKind,
     options: &MiqpOptions,
+    check: Option<OutputCheck<'_>>,
 ) -> Result<AxisSolution, Error> {
-    let result = match relaxation {
-        RelaxationKind::ClosedForm => solve_with(&mut PairRelaxation::new(problem), options, None)?,
-        RelaxationKind::DenseQp => {
-            let dense = dense_problem(problem);
-            let mut relax = DenseRelaxation::new(&dense, &options.qp)?;
+    let result = match (relaxation, check) {
+        (RelaxationKind::ClosedForm, None) => {
+            solve_with(&mut PairRelaxation::new(problem), options, None)?
+        }
+        (RelaxationKind::ClosedForm, Some(check)) => {
+            let mut relax = ValidOutput::new(PairRelaxation::new(problem), problem, check);
             solve_with(&mut relax, options, None)?
+        }
+        (RelaxationKind::DenseQp, check) => {
+            let dense = dense_problem(problem);
+            let mut inner = DenseRelaxation::new(&dense, &options.qp)?;
+            match check {
+                None => solve_with(&mut inner, options, None)?,
+                Some(check) => {
+                    solve_with(&mut ValidOutput::new(inner, problem, check), options, None)?
+                }
+            }
         }
     };
     let selected: Vec<usize> = (0..result.z.len()).filter(|&p| result.z[p]).collect();
     // The selection's exact energy and positions, in closed form (the dense QP's equalities
-    // hold to ~1e-9 only).
-    let mut exact = PairRelaxation::new(problem);
-    for &p in &selected {
-        exact.select(p);
-    }
-    let (x, y) = exact.positions();
+    // hold to ~1e-9 only), replayed exactly as the lazy validity check replays it.
+    let (dx, dy) = replay(problem, &selected);
+    let (x, y) = (dx.solution(), dy.solution());
     Ok(AxisSolution {
         objective: result.objective,
-        deformation: exact.energy(),
+        deformation: dx.energy() + dy.energy(),
         bound: result.bound,
         status: result.status,
         nodes: result.nodes,
@@ -150,7 +160,7 @@ mod tests {
                         if kind == RelaxationKind::DenseQp && (n > 8 || two) {
                             continue; // the dense QP is slow; small cases check it
                         }
-                        let sol = solve_axis(&pr, kind, &options).unwrap();
+                        let sol = solve_axis(&pr, kind, &options, None).unwrap();
                         assert_eq!(sol.status, MiqpStatus::Optimal);
                         assert!(
                             (sol.objective - opt).abs() <= 1e-7 * opt.abs().max(1.0),
@@ -158,7 +168,7 @@ mod tests {
                             sol.objective
                         );
                     }
-                    let sol = solve_axis(&pr, RelaxationKind::ClosedForm, &options).unwrap();
+                    let sol = solve_axis(&pr, RelaxationKind::ClosedForm, &options, None).unwrap();
                     let mut check = PairRelaxation::new(&pr);
                     for &p in &sol.selected {
                         assert!(check.is_open(p));
@@ -171,7 +181,7 @@ mod tests {
                             node_limit: Some(limit),
                             ..MiqpOptions::default()
                         };
-                        let part = solve_axis(&pr, RelaxationKind::ClosedForm, &lim).unwrap();
+                        let part = solve_axis(&pr, RelaxationKind::ClosedForm, &lim, None).unwrap();
                         assert!(part.bound <= opt + tol, "limit {limit}: {}", part.bound);
                         assert!(part.objective >= opt - tol);
                         if limit == 1 {
@@ -201,13 +211,13 @@ mod tests {
             let pts: Vec<DVec2> = s.vertices().collect();
             let pr = build_problem(&RingLayout::of(&s), &pts, 300.0, None);
             let kind = RelaxationKind::ClosedForm;
-            let full = solve_axis(&pr, kind, &MiqpOptions::default()).unwrap();
+            let full = solve_axis(&pr, kind, &MiqpOptions::default(), None).unwrap();
             assert_eq!(full.status, MiqpStatus::Optimal);
             let above = MiqpOptions {
                 cutoff: Some(full.objective + 1.0),
                 ..MiqpOptions::default()
             };
-            let same = solve_axis(&pr, kind, &above).unwrap();
+            let same = solve_axis(&pr, kind, &above, None).unwrap();
             assert_eq!(same.status, MiqpStatus::Optimal);
             assert_eq!(same.selected, full.selected);
             assert_eq!(same.objective.to_bits(), full.objective.to_bits());
@@ -216,7 +226,7 @@ mod tests {
                     cutoff: Some(cutoff),
                     ..MiqpOptions::default()
                 };
-                let below = solve_axis(&pr, kind, &o).unwrap();
+                let below = solve_axis(&pr, kind, &o, None).unwrap();
                 assert_eq!(below.status, MiqpStatus::Pruned, "{n} {cutoff}");
                 assert!(below.bound <= full.objective + 1e-9, "{n} {cutoff}");
                 assert!(below.bound >= cutoff.min(full.objective) - 1e-6 - 1e-10 * cutoff.abs());

@@ -42,6 +42,7 @@ mod refine;
 mod relaxation;
 mod sweep;
 mod union_find;
+mod valid;
 
 pub use frame::REFERENCE_RADIUS;
 pub use sweep::symmetrize_with_progress;
@@ -139,8 +140,12 @@ pub struct SymmetrizeOptions {
     /// Keep edges the output contracts to a point as zero-length edges (default false: they
     /// are removed and the report maps input vertices to output vertices).
     pub keep_contracted: bool,
+    /// Accept outputs that are not valid polygons (default false: validity is a constraint of
+    /// the search, the answer is the best *valid* output; paper mode always allows them, as the
+    /// paper's formulation does).
+    pub allow_invalid: bool,
     /// If the output is not a valid polygon, return the input unchanged with a status (default
-    /// false).
+    /// false; only matters where invalid outputs are allowed).
     pub strict: bool,
     /// Worker threads of the sweep (default: rayon's default; 1 = sequential).
     pub threads: Option<usize>,
@@ -169,6 +174,7 @@ impl Default for SymmetrizeOptions {
             rel_gap: 1e-10,
             max_move: None,
             keep_contracted: false,
+            allow_invalid: false,
             strict: false,
             threads: None,
             relaxation: RelaxationKind::ClosedForm,
@@ -335,6 +341,11 @@ impl SymmetrizeOptions {
         self.max_move = v;
         self
     }
+    /// Sets [`SymmetrizeOptions::allow_invalid`].
+    pub fn allow_invalid(mut self, v: bool) -> Self {
+        self.allow_invalid = v;
+        self
+    }
     /// Sets [`SymmetrizeOptions::keep_contracted`].
     pub fn keep_contracted(mut self, v: bool) -> Self {
         self.keep_contracted = v;
@@ -399,16 +410,32 @@ impl Axis {
     }
 }
 
-/// The exact detector's verdict on the output ([`crate::certify_mirror`]): whether the
-/// mirror about the reported axis maps the whole output onto itself. It holds when every edge is
-/// paired (or lies across the axis); unpaired edges usually break it.
+/// What [`MirrorCheck`] certifies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CertificateScope {
+    /// The whole output: the mirror maps every vertex onto a vertex and every edge onto an
+    /// edge.
+    Whole,
+    /// Only the selected pairs (unpaired edges remain, and the whole output is not mirror
+    /// symmetric): each matched vertex's reflection lands on its partner.
+    Pairs,
+}
+
+/// The exact detector's verdict on the final output ([`crate::certify_mirror`], after
+/// contracted edges are removed): whether the mirror about the reported axis maps the whole
+/// output onto itself (`scope: whole`), or, when unpaired edges keep it from doing so, whether
+/// it maps every selected pair onto its partner (`scope: pairs`, then `holds` agrees with
+/// `symmetry_error`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct MirrorCheck {
-    /// The mirror maps every vertex onto a vertex and every edge onto an edge.
+    /// What is certified.
+    pub scope: CertificateScope,
+    /// Whether the mirror maps it onto itself within `tolerance`.
     pub holds: bool,
     /// Largest distance from a reflected vertex to its image (input units).
     pub max_residual: f64,
-    /// The tolerance used: 1e-9 of the output's enclosing radius.
+    /// The tolerance used: 1e-9 of the input's enclosing radius.
     pub tolerance: f64,
 }
 
@@ -489,11 +516,22 @@ pub struct SymmetrizeReport {
     /// Largest distance between a selected match's reflected vertex and its partner (input
     /// units); ~1e-13 relative in practice.
     pub symmetry_error: f64,
-    /// Edges the output contracts to a point (removed when `remove_degenerate`).
-    pub degenerate_edges: Vec<usize>,
-    /// Crossing edge pairs of the output (global ids of the output shape).
+    /// Input edges the output contracts to a point (removed from the output shape unless
+    /// `keep_contracted`).
+    pub contracted_edges: Vec<usize>,
+    /// Per input vertex (global id), its vertex in the output shape: the identity unless
+    /// contracted edges were removed. Every displacement figure uses it.
+    pub vertex_map: Vec<usize>,
+    /// Whether the output is a valid polygon (exact check, [`crate::validate_polygon`]
+    /// against the input's nesting).
+    pub valid: bool,
+    /// Whether the input was (if not, validity could not be a constraint of the search).
+    pub input_valid: bool,
+    /// What makes the output invalid (output ids; empty when valid).
+    pub violations: Vec<crate::Violation>,
+    /// Edge pairs of the output that cross or touch (output ids; true contacts only, exact).
     pub self_intersections: Vec<[usize; 2]>,
-    /// `strict` found crossings and returned the input unchanged.
+    /// `strict` found the output invalid and returned the input unchanged.
     pub returned_input: bool,
     /// Whether the exact detector finds the whole output mirror symmetric about the axis.
     pub mirror_certificate: MirrorCheck,
@@ -508,11 +546,39 @@ pub struct SymmetrizeReport {
 /// The symmetrized shape and the report.
 #[derive(Clone, Debug)]
 pub struct Symmetrized {
-    /// The output shape (same ring structure and numbering as the input unless
-    /// `remove_degenerate` removed vertices).
+    /// The output shape (same ring structure as the input; numbering as the input unless
+    /// contracted edges were removed: see [`SymmetrizeReport::vertex_map`]).
     pub shape: Shape,
     /// What was done.
     pub report: SymmetrizeReport,
+}
+
+impl Symmetrized {
+    /// The output in the input's numbering: `input` with every vertex at its output position
+    /// (through [`SymmetrizeReport::vertex_map`]; a contracted edge becomes a zero-length edge).
+    /// `input` is the shape that was symmetrized.
+    ///
+    /// # Examples
+    /// ```
+    /// use glam::DVec2;
+    /// use symcore::{Shape, SymmetrizeOptions, symmetrize};
+    /// let kite = Shape::polygon(vec![
+    ///     DVec2::new(0.0, -2.0), DVec2::new(1.05, 0.0), DVec2::new(0.0, 1.0), DVec2::new(-1.0, 0.02),
+    /// ]);
+    /// let out = symmetrize(&kite, &SymmetrizeOptions::default()).unwrap();
+    /// let numbered = out.in_input_numbering(&kite);
+    /// assert_eq!(numbered.vertex_count(), kite.vertex_count());
+    /// ```
+    pub fn in_input_numbering(&self, input: &Shape) -> Shape {
+        let out: Vec<DVec2> = self.shape.vertices().collect();
+        let full: Vec<DVec2> = self
+            .report
+            .vertex_map
+            .iter()
+            .map(|&m| out.get(m).copied().unwrap_or_default())
+            .collect();
+        input.with_positions(&full).unwrap_or_else(|| self.shape.clone())
+    }
 }
 
 /// Symmetrizes `shape` (see the module docs).

@@ -28,14 +28,16 @@
 use super::axis::{AxisSolution, solve_axis};
 use super::frame::AxisFrame;
 use super::hypotheses::{Match, Problem, RingLayout, build_problem};
-use super::output::finish;
+use super::output::{RunFacts, finish};
 use super::refine::refine_axis;
+use super::valid::OutputCheck;
 use super::{AngleResult, Axis, AxisMode, Residual, SymmetrizeOptions, Symmetrized};
 use crate::clock::Deadline;
 use crate::error::{Error, GeometryError};
 use crate::geometry::min_enclosing_circle;
 use crate::miqp::{MiqpOptions, MiqpStatus};
 use crate::shape::Shape;
+use crate::{Nesting, validate_polygon};
 use glam::DVec2;
 
 /// One solved axis.
@@ -84,9 +86,12 @@ impl Solved {
 
 struct Ctx<'a> {
     layout: RingLayout,
+    clean: &'a Shape,
     pts: &'a [DVec2],
     settings: &'a SymmetrizeOptions,
     limits: MiqpOptions,
+    /// The input's nesting when validity is a constraint of the search.
+    enforce: Option<&'a Nesting>,
 }
 
 impl Ctx<'_> {
@@ -120,7 +125,13 @@ impl Ctx<'_> {
         limits: &MiqpOptions,
     ) -> Result<Solved, Error> {
         let clock = Deadline::unlimited();
-        let sol = solve_axis(&problem, self.settings.relaxation, limits)?;
+        let check = self.enforce.map(|nesting| OutputCheck {
+            input: self.clean,
+            pts: self.pts,
+            nesting,
+            frame,
+        });
+        let sol = solve_axis(&problem, self.settings.relaxation, limits, check)?;
         Ok(Solved {
             frame,
             problem,
@@ -283,11 +294,22 @@ pub fn symmetrize_with_progress(
     };
     let f32_coords = settings.paper;
     let deadline = Deadline::new(settings.time_limit_s);
+    // Validity is a constraint of the search (not in paper mode or with allow_invalid), for
+    // a valid input: then the input itself (no pair selected) is a valid answer.
+    let input_validity = validate_polygon(&clean);
+    let input_nesting = input_validity
+        .nesting
+        .filter(|_| input_validity.violations.is_empty());
+    let enforce = input_nesting
+        .as_ref()
+        .filter(|_| !settings.paper && !settings.allow_invalid);
     let ctx = Ctx {
         layout: RingLayout::of(&clean),
+        clean: &clean,
         pts: &pts,
         settings,
         limits: settings.search_options(deadline),
+        enforce,
     };
     let frame_at = |center: DVec2, angle: f64| AxisFrame {
         center,
@@ -298,9 +320,19 @@ pub fn symmetrize_with_progress(
     let frames: Vec<AxisFrame> = match settings.axis {
         AxisMode::Sweep => {
             let n = ((180.0 / settings.step_deg) - 1e-9).ceil().max(1.0) as usize;
-            (0..n)
+            let mut frames: Vec<AxisFrame> = (0..n)
                 .map(|i| frame_at(circle.center, (i as f64 * settings.step_deg).to_radians()))
-                .collect()
+                .collect();
+            // The input's exact mirror axes join the sweep (not in paper mode): an input that
+            // already is mirror symmetric is then answered at its own axis, unchanged.
+            if !settings.paper {
+                frames.extend(
+                    exact_mirrors(&clean)
+                        .into_iter()
+                        .map(|(point, angle)| frame_at(point, angle)),
+                );
+            }
+            frames
         }
         AxisMode::Angle { angle_deg } => vec![frame_at(circle.center, angle_deg.to_radians())],
         AxisMode::Y => vec![frame_at(circle.center, 0.0)],
@@ -420,17 +452,38 @@ pub fn symmetrize_with_progress(
             }
         }
     }
-    Ok(finish(
-        &clean,
-        &pts,
-        best,
+    let run = RunFacts {
+        clean: &clean,
+        pts: &pts,
+        nesting: input_nesting.as_ref(),
         per_angle,
         nodes,
         status,
         refined,
         scale,
-        settings,
-        &run_clock,
-        circle.radius,
-    ))
+        radius: circle.radius,
+        clock: &run_clock,
+    };
+    Ok(finish(best, run, settings))
+}
+
+/// At most this many of the input's exact mirror axes join a sweep (a regular n-gon has n).
+const EXACT_AXES: usize = 4;
+
+/// The input's exact mirror axes (the exact detector at its round-off tolerance), as
+/// `(point, angle θ)` with direction `(−sin θ, cos θ)`.
+fn exact_mirrors(shape: &Shape) -> Vec<(DVec2, f64)> {
+    let Ok(result) = crate::exact::detect_shape(shape, &crate::ExactOptions::default()) else {
+        return Vec::new();
+    };
+    result
+        .operations()
+        .into_iter()
+        .filter(|op| op.kind == crate::OperationKind::Reflection)
+        .filter_map(|op| {
+            let (p, d) = (op.point.get(..2)?, op.direction.get(..2)?);
+            Some((DVec2::new(p[0], p[1]), (-d[0]).atan2(d[1])))
+        })
+        .take(EXACT_AXES)
+        .collect()
 }

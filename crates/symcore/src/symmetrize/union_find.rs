@@ -153,13 +153,6 @@ impl Dsu {
         }
     }
 
-    /// The interval of `t` of the component rooted at `r`.
-    pub(crate) fn root_interval(&self, r: usize) -> (f64, f64) {
-        self.agg
-            .get(r)
-            .map_or((f64::NEG_INFINITY, f64::INFINITY), |a| (a.lo, a.hi))
-    }
-
     /// Total energy `Σ` of the component costs (`+∞` when a component is infeasible).
     pub(crate) fn energy(&self) -> f64 {
         if self.infeasible > 0 {
