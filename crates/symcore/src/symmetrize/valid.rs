@@ -261,3 +261,136 @@ impl<R> ValidOutput<'_, R> {
         Some(t)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::miqp::{MiqpOptions, MiqpStatus};
+    use crate::symmetrize::RelaxationKind;
+    use crate::symmetrize::axis::solve_axis;
+    use crate::symmetrize::hypotheses::{RingLayout, build_problem};
+    use crate::{Ring, validate_polygon, validate_polygon_against};
+
+    /// A random star-shaped polygon (simple, so a valid input): `n` vertices at angles
+    /// `2πk/n` (jittered) about a centre off the axis, radii in [1, 10] — spiky, so mirror
+    /// images of its edges often cross other edges.
+    fn star(n: usize, seed: u64) -> Shape {
+        let mut rng = crate::SplitMix64(seed.wrapping_mul(0x9e37_79b9) ^ 0x51);
+        let c = DVec2::new(6.0 * rng.unit() - 3.0, 2.0 * rng.unit() - 1.0);
+        Shape::new(vec![Ring::closed(
+            (0..n)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * (k as f64 + 0.4 * rng.unit()) / n as f64;
+                    c + DVec2::from_angle(a) * (1.0 + 9.0 * rng.unit())
+                })
+                .collect(),
+        )])
+    }
+
+    /// The best valid output over every feasible selection (each edge in at most one pair),
+    /// by brute force: the output of each selection is built and judged by the full check
+    /// (`validate_polygon_against`, not the incremental one the search uses), independent of
+    /// the search, its bounds and its repair sets. Also the best value ignoring validity.
+    fn brute(pr: &Problem, input: &Shape, nesting: &Nesting, frame: &AxisFrame) -> (f64, f64) {
+        let pts: Vec<DVec2> = input.vertices().collect();
+        let mut best = (f64::INFINITY, f64::INFINITY);
+        let k = pr.candidates.len();
+        let mut chosen: Vec<usize> = Vec::new();
+        let mut used = vec![false; pr.edge_count()];
+        fn walk(
+            p: usize,
+            k: usize,
+            pr: &Problem,
+            used: &mut Vec<bool>,
+            chosen: &mut Vec<usize>,
+            visit: &mut dyn FnMut(&[usize]),
+        ) {
+            if p == k {
+                visit(chosen);
+                return;
+            }
+            walk(p + 1, k, pr, used, chosen, visit);
+            let [a, b] = pr.candidates[p].edges;
+            if !used[a] && !used[b] {
+                used[a] = true;
+                used[b] = true;
+                chosen.push(p);
+                walk(p + 1, k, pr, used, chosen, visit);
+                chosen.pop();
+                used[a] = false;
+                used[b] = false;
+            }
+        }
+        walk(0, k, pr, &mut used, &mut chosen, &mut |sel: &[usize]| {
+            let (dx, dy) = replay(pr, sel);
+            let value = dx.energy() + dy.energy() + pr.lambda * (k - sel.len()) as f64;
+            best.1 = best.1.min(value);
+            if value < best.0 {
+                let out = output_points(&pts, frame, pr, sel, &dx.solution(), &dy.solution());
+                let shape = input.with_positions(&out).unwrap();
+                if validate_polygon_against(&shape, nesting).is_valid() {
+                    best.0 = value;
+                }
+            }
+        });
+        best
+    }
+
+    /// The search with the lazy validity constraint reaches the best valid output of the
+    /// brute force on small random polygons, with both relaxations; its root bound is at most
+    /// that optimum; and the constraint matters on some of them (their unconstrained optimum
+    /// is invalid).
+    #[test]
+    fn search_finds_the_best_valid_output_of_the_brute_force() {
+        let (mut cases, mut binding) = (0, 0);
+        for seed in 0..200u64 {
+            let n = 5 + (seed % 4) as usize;
+            let input = star(n, seed);
+            let Some(nesting) = validate_polygon(&input).nesting else {
+                continue;
+            };
+            let pts: Vec<DVec2> = input.vertices().collect();
+            let angle = 0.4 * (seed as f64);
+            let frame = AxisFrame {
+                center: DVec2::ZERO,
+                angle,
+                scale: 1.0,
+                f32_coords: false,
+            };
+            let fpts: Vec<DVec2> = pts.iter().map(|&p| frame.frame_point(p)).collect();
+            for lambda in [5.0, 50.0] {
+                let pr = build_problem(&RingLayout::of(&input), &fpts, lambda, None);
+                if pr.candidates.len() > 16 {
+                    continue;
+                }
+                let (valid_opt, any_opt) = brute(&pr, &input, &nesting, &frame);
+                let check = OutputCheck {
+                    input: &input,
+                    pts: &pts,
+                    nesting: &nesting,
+                    frame,
+                };
+                let tol = 1e-9 * valid_opt.abs().max(1.0);
+                for kind in [RelaxationKind::ClosedForm, RelaxationKind::DenseQp] {
+                    let sol = solve_axis(&pr, kind, &MiqpOptions::default(), Some(check)).unwrap();
+                    assert_eq!(sol.status, MiqpStatus::Optimal, "seed {seed} λ {lambda}");
+                    assert!(
+                        (sol.objective - valid_opt).abs() <= 1e-7 * valid_opt.abs().max(1.0),
+                        "{kind:?} seed {seed} λ {lambda}: {} vs best valid {valid_opt}",
+                        sol.objective
+                    );
+                }
+                let root = MiqpOptions {
+                    node_limit: Some(1),
+                    ..MiqpOptions::default()
+                };
+                let part = solve_axis(&pr, RelaxationKind::ClosedForm, &root, Some(check)).unwrap();
+                assert!(part.bound <= valid_opt + tol, "seed {seed}: root bound above");
+                binding += usize::from(any_opt < valid_opt - tol);
+                cases += 1;
+            }
+        }
+        assert!(cases >= 100, "{cases} cases");
+        assert!(binding >= 5, "the constraint never mattered ({binding} of {cases})");
+    }
+}
