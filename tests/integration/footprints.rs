@@ -2,7 +2,7 @@
 //! byte for byte, and every footprint reads, is a valid polygon by the exact check, and
 //! appears in the collection with its properties.
 
-#[path = "../examples/make_footprints.rs"]
+#[path = "../../examples/make_footprints.rs"]
 mod make_footprints;
 
 use symcore::{Format, read_document, read_shape, validate_polygon};
