@@ -36,6 +36,7 @@ mod symmetrize_cli;
 
 // Valid output on building footprints.
 mod footprints;
+mod valid_output;
 
 // Pictures.
 mod render;
