@@ -38,6 +38,9 @@ mod symmetrize_cli;
 mod footprints;
 mod valid_output;
 
+// The footprint gallery's pictures are current.
+mod gallery;
+
 // Pictures.
 mod render;
 mod render_cli;

@@ -108,13 +108,20 @@ fn max_move_bounds_every_vertex_in_input_units() {
                     assert_eq!(b.angle_deg, f.angle_deg);
                     if b.status == MiqpStatus::Optimal && f.status == MiqpStatus::Optimal {
                         let slack = 1e-9 * (1.0 + f.objective.abs());
-                        assert!(b.objective >= f.objective - slack, "{name} at {}°", b.angle_deg);
+                        assert!(
+                            b.objective >= f.objective - slack,
+                            "{name} at {}°",
+                            b.angle_deg
+                        );
                     }
                 }
             }
         }
         // The test means something only if the bound cut some answers.
-        assert!(bound_was_binding >= 3, "max_move {d} bound {bound_was_binding} footprints");
+        assert!(
+            bound_was_binding >= 3,
+            "max_move {d} bound {bound_was_binding} footprints"
+        );
     }
 }
 

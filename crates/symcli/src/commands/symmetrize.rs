@@ -7,9 +7,9 @@ use crate::{CliError, Diag, io};
 use clap::{Args, ValueEnum};
 use std::io::{IsTerminal, Write};
 use symcore::miqp::MiqpStatus;
-use symcore::render::{self, Layout, Legend, RenderOptions, SymmetrizationScene};
+use symcore::render::{self, Layout, RenderOptions, SymmetrizationScene};
 use symcore::{
-    AxisMode, RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized,
+    AxisMode, RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport,
     symmetrize_with_progress,
 };
 use symcore::{InputSummary, Report};
@@ -194,36 +194,6 @@ pub fn settings_of(args: &SymmetrizeArgs) -> Result<SymmetrizeOptions, CliError>
     }
     s.validate()?;
     Ok(s)
-}
-
-/// The before/after scene of a result (the output in the input's numbering, contracted
-/// edges as points, through the report's vertex map).
-pub fn scene_of(input: &symcore::Shape, out: &Symmetrized) -> SymmetrizationScene {
-    let r = &out.report;
-    let outv: Vec<glam::DVec2> = out.shape.vertices().collect();
-    let full: Vec<glam::DVec2> = r
-        .vertex_map
-        .iter()
-        .map(|&m| outv.get(m).copied().unwrap_or_default())
-        .collect();
-    SymmetrizationScene {
-        input: input.clone(),
-        output: input
-            .with_positions(&full)
-            .unwrap_or_else(|| out.shape.clone()),
-        pairs: r.pairs.clone(),
-        axis_point: glam::DVec2::new(r.axis.point[0], r.axis.point[1]),
-        axis_direction: glam::DVec2::new(r.axis.direction[0], r.axis.direction[1]),
-        contracted_edges: r.contracted_edges.clone(),
-        legend: Legend {
-            // The report's θ (0° = the Y axis, counter-clockwise), so picture and report agree.
-            angle_deg: r.axis.angle_deg,
-            lambda: r.parameters.lambda,
-            pairs: r.pairs.len(),
-            edges: input.edge_count(),
-            deformation: r.deformation,
-        },
-    }
 }
 
 fn write_picture(
@@ -413,7 +383,7 @@ pub fn run(args: SymmetrizeArgs, diag: Diag, out: &mut dyn Write) -> Result<(), 
         diag.info(format!("wrote {path}"));
     }
     for (path, format) in png.into_iter().chain(svg) {
-        let scene = scene_of(&loaded.shape, &result);
+        let scene = SymmetrizationScene::of(&loaded.shape, &result);
         write_picture(path, format, &scene, layout, args.size, out)?;
         diag.info(format!("wrote {path}"));
     }

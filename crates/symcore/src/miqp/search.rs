@@ -643,9 +643,16 @@ impl<R: Relaxation> Search<'_, R> {
             }
             let repairs = if rejected {
                 let r = self.r.repairs(&cands);
-                if r.is_empty() {
-                    // No completion satisfies the lazy constraints.
-                    lower = lower.min(cutoff - tol);
+                // Every completion that satisfies the lazy constraints selects one of the
+                // repairs, so it costs at least the bound plus the cheapest repair's reduced
+                // cost (no repair: no completion can, and the node closes).
+                let dearer = r
+                    .iter()
+                    .map(|&p| self.r.reduced_cost(p))
+                    .fold(f64::INFINITY, f64::min);
+                floor = floor.max(nb.bound + dearer);
+                if floor >= cutoff - tol {
+                    lower = lower.min(floor.min(cutoff - tol));
                     self.record(id, info, floor, "closed", cutoff);
                     break;
                 }

@@ -70,6 +70,32 @@ pub struct SymmetrizationScene {
     pub legend: Legend,
 }
 
+impl SymmetrizationScene {
+    /// The before/after scene of a symmetrization of `input`: the output in the input's
+    /// numbering (a removed contracted edge drawn as a point), the pairs, the axis and the
+    /// report's numbers for the legend.
+    pub fn of(input: &Shape, out: &crate::Symmetrized) -> Self {
+        let r = &out.report;
+        SymmetrizationScene {
+            input: input.clone(),
+            output: out.in_input_numbering(input),
+            pairs: r.pairs.clone(),
+            axis_point: DVec2::new(r.axis.point[0], r.axis.point[1]),
+            axis_direction: DVec2::new(r.axis.direction[0], r.axis.direction[1]),
+            contracted_edges: r.contracted_edges.clone(),
+            legend: Legend {
+                // The report's θ (0° = the Y axis, counter-clockwise), so picture and report
+                // agree.
+                angle_deg: r.axis.angle_deg,
+                lambda: r.parameters.lambda,
+                pairs: r.pairs.len(),
+                edges: input.edge_count(),
+                deformation: r.deformation,
+            },
+        }
+    }
+}
+
 /// Side by side (before | after) or one overlay panel.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Layout {

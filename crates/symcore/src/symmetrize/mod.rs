@@ -577,7 +577,9 @@ impl Symmetrized {
             .iter()
             .map(|&m| out.get(m).copied().unwrap_or_default())
             .collect();
-        input.with_positions(&full).unwrap_or_else(|| self.shape.clone())
+        input
+            .with_positions(&full)
+            .unwrap_or_else(|| self.shape.clone())
     }
 }
 

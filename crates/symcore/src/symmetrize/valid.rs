@@ -385,12 +385,18 @@ mod tests {
                     ..MiqpOptions::default()
                 };
                 let part = solve_axis(&pr, RelaxationKind::ClosedForm, &root, Some(check)).unwrap();
-                assert!(part.bound <= valid_opt + tol, "seed {seed}: root bound above");
+                assert!(
+                    part.bound <= valid_opt + tol,
+                    "seed {seed}: root bound above"
+                );
                 binding += usize::from(any_opt < valid_opt - tol);
                 cases += 1;
             }
         }
         assert!(cases >= 100, "{cases} cases");
-        assert!(binding >= 5, "the constraint never mattered ({binding} of {cases})");
+        assert!(
+            binding >= 5,
+            "the constraint never mattered ({binding} of {cases})"
+        );
     }
 }

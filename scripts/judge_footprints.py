@@ -1,22 +1,25 @@
 #!/usr/bin/env python3
-"""Symmetrize every footprint in assets/footprints/ with default options and judge the outputs.
+"""Symmetrize every footprint in a folder (default: assets/footprints/) and judge the outputs.
 
     cargo build --release -p symcli && cargo build --release --example validity_check
-    /tmp/venv/bin/python scripts/footprints_before.py [--sym PATH] [--out DIR] [-- FLAGS]
+    /tmp/venv/bin/python scripts/judge_footprints.py [--sym PATH] [--dir DIR] [--out DIR] [-- FLAGS]
 
-For each `fpNN_*.geojson` it runs `sym symmetrize FILE -o OUT.json --report OUT.report.json`
-and then counts:
+For each footprint file it runs `sym symmetrize FILE -o OUT.json --report OUT.report.json`
+(FLAGS appended, e.g. `-- --max-move 0.5`) and then counts:
 - outputs that are invalid by the exact check (`examples/validity_check`) and by shapely's
   `is_valid` (the footprint's first ring as the shell, the others as its holes);
 - the report's `self_intersections` pairs that are real (the exact check reports a violation
   of those two edges) and false (it does not);
-- invalid outputs whose report lists no self-intersection (faults the old check misses).
+- invalid outputs whose report lists no self-intersection (faults the old check misses);
+- the largest distance a vertex moved, recomputed from the input (as `sym convert` reads it)
+  and the output through the report's `vertex_map`, and whether it exceeds `--max-move`.
 Needs shapely (pip install shapely). Prints a table and a summary; writes the outputs and a
 `summary.json` to --out.
 """
 
 import argparse
 import json
+import math
 import subprocess
 import sys
 from collections import Counter
@@ -36,16 +39,32 @@ def shapely_check(rings):
         return False, f"construction failed: {e}"
 
 
+def max_moved(input_json, output_rings, vertex_map):
+    """The largest distance from an input vertex to its output vertex (global ids, rings in
+    order, as symcore numbers them)."""
+    inp = [p for ring in json.loads(input_json.read_text())["rings"] for p in ring["points"]]
+    out = [p for ring in output_rings for p in ring]
+    return max(math.dist(inp[i], out[m]) for i, m in enumerate(vertex_map))
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sym", default=str(ROOT / "target" / "release" / "sym"))
     ap.add_argument("--check", default=str(ROOT / "target" / "release" / "examples" / "validity_check"))
-    ap.add_argument("--out", default="/tmp/footprints_before")
+    ap.add_argument("--dir", default=str(ROOT / "assets" / "footprints"))
+    ap.add_argument("--glob", default="fp*.geojson")
+    ap.add_argument("--out", default="/tmp/footprints_judged")
     ap.add_argument("extra", nargs="*", help="extra sym symmetrize flags")
     args = ap.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    files = sorted((ROOT / "assets" / "footprints").glob("fp*.geojson"))
+    files = sorted(Path(args.dir).glob(args.glob))
+    bound = None
+    for i, flag in enumerate(args.extra):
+        if flag == "--max-move":
+            bound = float(args.extra[i + 1])
+        elif flag.startswith("--max-move="):
+            bound = float(flag.split("=", 1)[1])
     rows = []
     for f in files:
         o, rep = out / (f.stem + ".json"), out / (f.stem + ".report.json")
@@ -54,7 +73,11 @@ def main():
         if run.returncode != 0:
             rows.append({"id": f.stem, "error": run.stderr.strip(), "code": run.returncode})
             continue
-        rows.append({"id": f.stem, "output": str(o), "report": json.loads(rep.read_text())})
+        inp = out / (f.stem + ".input.json")
+        subprocess.run([args.sym, "convert", str(f), str(inp)], check=True,
+                       capture_output=True)
+        rows.append({"id": f.stem, "output": str(o), "input": str(inp),
+                     "report": json.loads(rep.read_text())})
     done = [r for r in rows if "output" in r]
     checked = subprocess.run([args.check, *[r["output"] for r in done]], capture_output=True,
                              text=True, check=True)
@@ -62,8 +85,10 @@ def main():
         r["ours"] = json.loads(line)["report"]
         rings = [ring["points"] for ring in json.loads(Path(r["output"]).read_text())["rings"]]
         r["shapely"] = shapely_check(rings)
+        r["moved"] = max_moved(Path(r["input"]), rings, r["report"]["vertex_map"])
 
-    inv_ours = inv_shapely = both = reported = real = false = missed = 0
+    inv_ours = inv_shapely = both = reported = real = false = missed = over = 0
+    moved = []
     kinds = Counter()
     print(f"{'footprint':24} {'status':10} {'pairs':>5} {'ours':8} {'shapely':8} "
           f"{'reported':>8} {'false':>5}  violations")
@@ -72,6 +97,8 @@ def main():
             print(f"{r['id']:24} error {r['code']}: {r['error']}")
             continue
         ours, (sv, why) = r["ours"], r["shapely"]
+        moved.append(r["moved"])
+        over += bound is not None and r["moved"] > bound + 1e-9
         pairs = {tuple(v["edges"]) for v in ours.get("violations", []) if len(v["edges"]) == 2}
         rep = r["report"]["self_intersections"]
         f_here = sum(1 for a, b in rep if (min(a, b), max(a, b)) not in pairs)
@@ -101,6 +128,8 @@ def main():
                                    for a, b in r["report"]["self_intersections"])),
         "invalid_outputs_reporting_no_self_intersection": missed,
         "violation_kinds": dict(kinds),
+        "max_moved": max(moved, default=0.0),
+        "max_move": bound, "over_max_move": over,
         "sym_flags": args.extra,
     }
     print(json.dumps(summary, indent=1))
