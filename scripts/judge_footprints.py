@@ -85,7 +85,9 @@ def main():
         r["ours"] = json.loads(line)["report"]
         rings = [ring["points"] for ring in json.loads(Path(r["output"]).read_text())["rings"]]
         r["shapely"] = shapely_check(rings)
-        r["moved"] = max_moved(Path(r["input"]), rings, r["report"]["vertex_map"])
+        # (Reports before the vertex map existed kept the input's numbering.)
+        vmap = r["report"].get("vertex_map") or list(range(sum(len(g) for g in rings)))
+        r["moved"] = max_moved(Path(r["input"]), rings, vmap)
 
     inv_ours = inv_shapely = both = reported = real = false = missed = over = 0
     moved = []
