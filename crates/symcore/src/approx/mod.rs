@@ -16,10 +16,10 @@
 //! rectify`) and the wasm API.
 
 mod distances;
-mod grid;
+pub(crate) mod grid;
 mod group;
 mod grouping;
-mod linalg;
+pub(crate) mod linalg;
 mod rectify;
 mod reference;
 mod search;

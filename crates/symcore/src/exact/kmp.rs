@@ -40,7 +40,6 @@ pub fn failure_in<T>(
 
 /// Every shift `k` in `0..n` such that `rotate(s, k) == t` under `eq`, in increasing order.
 /// Empty when the lengths differ or `s` is empty. O(n) comparisons.
-#[cfg(test)]
 pub fn cyclic_matches<T>(s: &[T], t: &[T], eq: impl Fn(&T, &T) -> bool) -> Vec<usize> {
     if s.is_empty() || t.len() != s.len() {
         return Vec::new();
