@@ -320,6 +320,11 @@ fn geographic_layers_are_solved_in_metres() {
     let metres = moves(&[]);
     let degrees = moves(&["--crs", "planar"]);
     assert!(!metres.is_empty() && !degrees.is_empty());
+    // --max-move is in metres on the ground too, and binding here.
+    assert!(metres.iter().any(|&m| m > 0.5));
+    let bounded = moves(&["--max-move", "0.5"]);
+    assert_eq!(bounded.len(), metres.len());
+    assert!(bounded.iter().all(|&m| m <= 0.5 + 1e-6), "{bounded:?}");
     // Vertex noise is ±0.15 m and footprints are 8–40 m: solved on the ground the moves
     // are millimetres to tens of metres; solved in degrees they are below 1e-3 (100 m).
     assert!(metres.iter().all(|&m| m > 1e-3 && m < 100.0), "{metres:?}");

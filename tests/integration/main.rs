@@ -39,6 +39,13 @@ mod symmetrize_cli;
 // Feature layers: batches, GeoJSONSeq, GeoPackage, geographic frames.
 mod gis;
 
+// Valid output on building footprints.
+mod footprints;
+mod valid_output;
+
+// The footprint gallery's pictures are current.
+mod gallery;
+
 // Pictures.
 mod render;
 mod render_cli;

@@ -375,8 +375,6 @@ pub fn symmetrize(
     let threads = settings.threads;
     let mut opts = BatchOptions::default();
     opts.symmetrize = settings;
-    // A GIS layer wants no repeated vertices: edges the output contracts to a point go.
-    opts.symmetrize.remove_degenerate = true;
     opts.crs_mode = match batch.crs {
         CrsArg::Auto => CrsMode::Auto,
         CrsArg::Geographic => CrsMode::Geographic,

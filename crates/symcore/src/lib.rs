@@ -56,6 +56,13 @@
 //!   scenes ([`ShapeScene`], [`SymmetrizationScene`], [`DetectionScene`],
 //!   [`Detection3dScene`]) drawn with [`RenderOptions`]; more in [`render`].
 //!
+//! ## Polygon validity
+//! - [`validate_polygon`] — exact check that a shape is a valid polygon (simple rings, no
+//!   two rings meeting, no spike or degenerate ring), every fault named by its edges
+//!   ([`ValidityReport`], [`Violation`], [`ViolationKind`]); [`validate_polygon_against`]
+//!   also compares the rings' [`Nesting`] with a reference; [`is_valid`]; [`check_edges`],
+//!   the incremental form for a search that moves a few vertices.
+//!
 //! ## Facts and reports
 //! - [`ShapeInfo::of`] (`sym info`), [`min_enclosing_circle`], [`self_intersections`],
 //!   [`Shape::area`], [`Shape::centroid`], [`Shape::bbox`].
@@ -126,7 +133,10 @@ pub use formats::{
 };
 #[cfg(feature = "gpkg")]
 pub use formats::{GpkgReader, GpkgWriter, gpkg_layers};
-pub use geometry::{BBox, Circle, Crossing, min_enclosing_circle, self_intersections};
+pub use geometry::{
+    BBox, Circle, Crossing, Nesting, ValidityReport, Violation, ViolationKind, check_edges,
+    is_valid, min_enclosing_circle, self_intersections, validate_polygon, validate_polygon_against,
+};
 pub use input::{Converted, Input, ReadAs, convert, read_input};
 pub use miqp::{MiqpError, MiqpOptions, MiqpStatus, QpOptions};
 pub use polyhedron::{FaceDefect, Polyhedron, PolyhedronError, read_polyhedron};
@@ -143,8 +153,8 @@ pub use report::{
 pub use shape::{Dim, Edge, PointCloud, Ring, Shape};
 pub use splitmix::SplitMix64;
 pub use symmetrize::{
-    AngleResult, Axis, AxisMode, DEFAULT_LAMBDA, MirrorCheck, Quality, REFERENCE_RADIUS,
-    RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized, symmetrize,
-    symmetrize_with_progress,
+    AngleResult, Axis, AxisMode, CertificateScope, DEFAULT_LAMBDA, MirrorCheck, Quality,
+    REFERENCE_RADIUS, RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized,
+    symmetrize, symmetrize_with_progress,
 };
 pub use validate::{MAX_COORDINATE, ValidationWarning, validate, validate_points};

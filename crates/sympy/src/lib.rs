@@ -68,6 +68,7 @@ fn to_py(e: symcore::Error) -> PyErr {
 /// angle in degrees; `hv`: degrees or `None`).
 fn symmetrize_options(
     lam: f64,
+    max_move: Option<f64>,
     axis: &Bound<'_, PyAny>,
     hv: Option<f64>,
     time_limit: Option<f64>,
@@ -81,9 +82,7 @@ fn symmetrize_options(
     o.lambda = lam;
     o.hv_deg = hv;
     o.time_limit_s = time_limit;
-    // A footprint wants no repeated vertices: edges the output contracts to a point go
-    // (as in `sym symmetrize` on a layer).
-    o.remove_degenerate = true;
+    o.max_move = max_move;
     o.axis = if let Ok(s) = axis.extract::<String>() {
         match s.to_ascii_lowercase().as_str() {
             "sweep" => AxisMode::Sweep,
@@ -168,12 +167,13 @@ fn solve_one(index: usize, wkb: Option<&[u8]>, opts: &SymmetrizeOptions, geograp
 /// `threads` workers (default: all cores) with the GIL released; rows in input order,
 /// identical on any thread count.
 #[pyfunction]
-#[pyo3(signature = (wkbs, *, lam, axis, hv, time_limit, paper, geographic, threads))]
+#[pyo3(signature = (wkbs, *, lam, max_move, axis, hv, time_limit, paper, geographic, threads))]
 #[allow(clippy::too_many_arguments)]
 fn symmetrize_wkb(
     py: Python<'_>,
     wkbs: Vec<Option<Vec<u8>>>,
     lam: f64,
+    max_move: Option<f64>,
     axis: &Bound<'_, PyAny>,
     hv: Option<f64>,
     time_limit: Option<f64>,
@@ -181,7 +181,7 @@ fn symmetrize_wkb(
     geographic: bool,
     threads: Option<usize>,
 ) -> PyResult<Vec<Py<PyAny>>> {
-    let mut opts = symmetrize_options(lam, axis, hv, time_limit, paper)?;
+    let mut opts = symmetrize_options(lam, max_move, axis, hv, time_limit, paper)?;
     if threads == Some(0) {
         return Err(OptionError::new_err(
             "option `threads` = 0: must be at least 1",

@@ -50,6 +50,19 @@ def test_an_asymmetric_house_comes_back_mirror_symmetric():
     assert r.properties()["sym_status"] == "optimal"
 
 
+def test_max_move_bounds_every_vertex():
+    free = symmetry.symmetrize(HOUSE)
+    assert free.max_move > 0.1
+    r = symmetry.symmetrize(HOUSE, max_move=0.1)
+    assert r.ok and r.geometry.is_valid
+    a = np.asarray(HOUSE.exterior.coords)[:-1]
+    b = np.asarray(r.geometry.exterior.coords)[:-1]
+    assert np.linalg.norm(a - b, axis=1).max() <= 0.1 + 1e-9
+    assert r.max_move <= 0.1 + 1e-9
+    many = symmetry.symmetrize_many([HOUSE, HOUSE], max_move=0.1)
+    assert [m.geometry.wkb for m in many] == [r.geometry.wkb] * 2
+
+
 def test_geo_interface_objects_and_dicts_give_the_same_answer():
     class Thing:
         __geo_interface__ = shapely.geometry.mapping(HOUSE)
@@ -112,7 +125,9 @@ def test_bad_input_in_a_batch_gets_statuses_and_the_rest_is_processed():
 def test_options_are_checked_and_named():
     for kw, word in [({"lam": 0}, "lam"), ({"lam": math.inf}, "lam"), ({"hv": 50}, "hv"),
                      ({"time_limit": -1}, "time_limit"), ({"axis": "diagonal"}, "axis"),
-                     ({"axis": math.nan}, "axis"), ({"axis": True}, "axis")]:
+                     ({"axis": math.nan}, "axis"), ({"axis": True}, "axis"),
+                     ({"max_move": 0}, "max_move"), ({"max_move": math.nan}, "max_move"),
+                     ({"max_move": math.inf}, "max_move")]:
         with pytest.raises(symmetry.OptionError, match=word):
             symmetry.symmetrize(HOUSE, **kw)
         with pytest.raises(symmetry.OptionError, match=word):

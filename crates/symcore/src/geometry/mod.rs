@@ -4,12 +4,17 @@
 mod intersect;
 mod mec;
 mod transform;
+mod validity;
 
 pub use intersect::{Crossing, self_intersections};
 pub use mec::{Circle, min_enclosing_circle};
 pub use transform::reflect_across_line;
 #[cfg(test)]
 pub use transform::rotate_about;
+pub use validity::{
+    Nesting, ValidityReport, Violation, ViolationKind, check_edges, is_valid, validate_polygon,
+    validate_polygon_against,
+};
 
 use crate::shape::{Ring, Shape};
 use glam::DVec2;

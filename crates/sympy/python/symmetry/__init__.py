@@ -162,13 +162,10 @@ def _wkbs(geoms: Sequence[Optional[BaseGeometry]]) -> list:
 
 
 def _options(lam, max_move, axis, hv, time_limit, paper) -> dict:
-    if max_move is not None:
-        raise OptionError(
-            "option `max_move`: the displacement bound is not in this build yet"
-        )
     if isinstance(axis, bool):
         raise OptionError(f"option `axis` = {axis!r}: must be \"sweep\", \"y\" or degrees")
-    return dict(lam=float(lam), axis=axis, hv=hv, time_limit=time_limit, paper=bool(paper))
+    return dict(lam=float(lam), max_move=None if max_move is None else float(max_move),
+                axis=axis, hv=hv, time_limit=time_limit, paper=bool(paper))
 
 
 def _run(shapes, opts, geographic, threads) -> list:
