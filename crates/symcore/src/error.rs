@@ -140,6 +140,14 @@ pub enum GeometryError {
     /// The whole shape has zero extent (all vertices coincide).
     #[error("all vertices coincide: the shape has zero extent")]
     ZeroExtent,
+    /// A labelled point set whose labels do not match its points one to one.
+    #[error("{labels} labels for {points} points: a labelled point set needs one label per point")]
+    LabelCount {
+        /// Number of labels.
+        labels: usize,
+        /// Number of points.
+        points: usize,
+    },
 }
 
 impl GeometryError {
@@ -152,6 +160,7 @@ impl GeometryError {
             Self::TooFewVertices { .. } => "TooFewVertices",
             Self::Empty => "Empty",
             Self::ZeroExtent => "ZeroExtent",
+            Self::LabelCount { .. } => "LabelCount",
         }
     }
 }

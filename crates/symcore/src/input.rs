@@ -4,6 +4,8 @@
 //! | entry point | gives |
 //! |---|---|
 //! | [`read_input`] | an [`Input`]: the shape (validated, with GeoJSON metadata and what validation changed) or the point set (coordinates checked), as [`ReadAs`] asks |
+//! | [`read_input_with`] | the same with [`ReadOptions`] (the label field) |
+//! | [`read_inputs`] | every input a text holds: one per frame of an XYZ file, else one |
 //! | [`convert`] | the text in another format (shape or point set), through [`read_input`] |
 //!
 //! The format readers ([`crate::read_shape`], [`crate::read_points`]) only check what the
@@ -11,7 +13,7 @@
 //! [`crate::validate_points`], so every input meets the same policy wherever it comes from.
 
 use crate::error::{Error, FormatError, FormatErrorKind, OptionError};
-use crate::formats::{self, Document, Format};
+use crate::formats::{self, Document, Format, ReadOptions};
 use crate::report::InputSummary;
 use crate::shape::{PointCloud, Shape};
 use crate::validate::{ValidationWarning, validate, validate_points};
@@ -109,24 +111,75 @@ impl Input {
 /// assert!(read_input(pts, Format::Json, ReadAs::Shape).is_err());
 /// ```
 pub fn read_input(text: &str, format: Format, read_as: ReadAs) -> Result<Input, Error> {
-    read_with(
-        text,
-        format,
-        read_as,
-        &[FormatErrorKind::Unsupported, FormatErrorKind::Empty],
-    )
+    read_input_with(text, format, read_as, &ReadOptions::default())
 }
 
-/// [`read_input`], falling back to points (with [`ReadAs::ShapeOrPoints`]) only on the
-/// shape reader's errors of the kinds `fall_back`.
+/// Both kinds of shape-reader error after which [`ReadAs::ShapeOrPoints`] reads points.
+const FALL_BACK: [FormatErrorKind; 2] = [FormatErrorKind::Unsupported, FormatErrorKind::Empty];
+
+/// [`read_input`] with [`ReadOptions`] (where point labels come from).
+///
+/// # Errors
+/// As [`read_input`].
+pub fn read_input_with(
+    text: &str,
+    format: Format,
+    read_as: ReadAs,
+    opts: &ReadOptions,
+) -> Result<Input, Error> {
+    read_with(text, format, read_as, &FALL_BACK, opts)
+}
+
+/// Every input a text holds: one per frame of a multi-frame XYZ file (one molecule each,
+/// read as points), else the one [`read_input_with`] gives.
+///
+/// # Errors
+/// As [`read_input`]; several frames asked for as a [`ReadAs::Shape`] are an error.
+///
+/// # Examples
+/// ```
+/// use symcore::{Format, ReadAs, ReadOptions, read_inputs};
+/// let two = "2\nCO\nC 0 0 0\nO 0 0 1.128\n3\nwater\nO 0 0 0.117\nH 0 0.757 -0.469\nH 0 -0.757 -0.469\n";
+/// let inputs = read_inputs(two, Format::Xyz, ReadAs::ShapeOrPoints, &ReadOptions::default())?;
+/// assert_eq!(inputs.len(), 2);
+/// assert_eq!(inputs[1].points().unwrap().label(0), Some("O"));
+/// # Ok::<(), symcore::Error>(())
+/// ```
+pub fn read_inputs(
+    text: &str,
+    format: Format,
+    read_as: ReadAs,
+    opts: &ReadOptions,
+) -> Result<Vec<Input>, Error> {
+    if format == Format::Xyz && read_as != ReadAs::Shape {
+        let frames = formats::read_point_frames(text, format, opts)?;
+        if frames.len() > 1 {
+            return frames
+                .into_iter()
+                .map(|cloud| {
+                    validate_points(&cloud)?;
+                    Ok(Input::Points {
+                        cloud,
+                        not_a_shape: None,
+                    })
+                })
+                .collect();
+        }
+    }
+    read_input_with(text, format, read_as, opts).map(|i| vec![i])
+}
+
+/// [`read_input_with`], falling back to points (with [`ReadAs::ShapeOrPoints`]) only on
+/// the shape reader's errors of the kinds `fall_back`.
 fn read_with(
     text: &str,
     format: Format,
     read_as: ReadAs,
     fall_back: &[FormatErrorKind],
+    opts: &ReadOptions,
 ) -> Result<Input, Error> {
     let (cloud, not_a_shape) = match read_as {
-        ReadAs::Points => (formats::read_points(text, format)?, None),
+        ReadAs::Points => (formats::read_points_with(text, format, opts)?, None),
         ReadAs::Shape | ReadAs::ShapeOrPoints => match formats::read_document(text, format) {
             Ok(doc) => {
                 let (shape, warnings) = validate(&doc.shape)?;
@@ -134,7 +187,7 @@ fn read_with(
                 return Ok(Input::Shape { document, warnings });
             }
             Err(e) if read_as == ReadAs::ShapeOrPoints && fall_back.contains(&e.kind) => {
-                match formats::read_points(text, format) {
+                match formats::read_points_with(text, format, opts) {
                     Ok(cloud) => (cloud, Some(e)),
                     Err(_) => return Err(e.into()),
                 }
@@ -174,12 +227,38 @@ pub struct Converted {
 /// assert!(convert(pts, Format::Json, Format::Svg, false).is_err()); // SVG is planar
 /// ```
 pub fn convert(text: &str, from: Format, to: Format, points: bool) -> Result<Converted, Error> {
+    convert_with(text, from, to, points, &ReadOptions::default())
+}
+
+/// [`convert`] with [`ReadOptions`] (where point labels come from); the labels are written
+/// where the output format holds them.
+///
+/// # Errors
+/// As [`convert`]; [`Error::Option`] naming `to` for a labelled set in a format without
+/// labels (OBJ, WKT, SVG).
+///
+/// # Examples
+/// ```
+/// use symcore::{Format, ReadOptions, convert_with};
+/// let co = "2\nCO\nC 0 0 0\nO 0 0 1.128\n";
+/// let txt = convert_with(co, Format::Xyz, Format::Text, false, &ReadOptions::default())?;
+/// assert_eq!(txt.text, "0.0 0.0 0.0 C\n0.0 0.0 1.128 O\n");
+/// assert!(convert_with(co, Format::Xyz, Format::Obj, false, &ReadOptions::default()).is_err());
+/// # Ok::<(), symcore::Error>(())
+/// ```
+pub fn convert_with(
+    text: &str,
+    from: Format,
+    to: Format,
+    points: bool,
+    opts: &ReadOptions,
+) -> Result<Converted, Error> {
     let read_as = if points {
         ReadAs::Points
     } else {
         ReadAs::ShapeOrPoints
     };
-    let input = read_with(text, from, read_as, &[FormatErrorKind::Unsupported])?;
+    let input = read_with(text, from, read_as, &[FormatErrorKind::Unsupported], opts)?;
     let text = match &input {
         Input::Shape { document, .. } => formats::write_document(document, to),
         Input::Points { cloud, .. } => {

@@ -7,8 +7,11 @@
 //! ## Reading, checking, writing
 //! - [`read_input`] — a text in a [`Format`] as a validated [`Input`]: a [`Shape`] or a
 //!   [`PointCloud`], decided once ([`ReadAs`]); [`convert`] writes it in another format.
-//! - [`read_shape`], [`read_document`] (with GeoJSON metadata), [`read_points`] — the format
-//!   readers alone; [`Format::from_name`], [`Format::from_path`], [`Format::sniff`].
+//! - [`read_input_with`], [`read_inputs`] (one input per XYZ frame), [`convert_with`] — the
+//!   same with [`ReadOptions`] (where point labels come from).
+//! - [`read_shape`], [`read_document`] (with GeoJSON metadata), [`read_points`],
+//!   [`read_points_with`], [`read_point_frames`] — the format readers alone;
+//!   [`Format::from_name`], [`Format::from_path`], [`Format::sniff`].
 //! - [`write_shape`], [`write_document`], [`write_points`] — the writers (exact round trips).
 //! - [`validate`] (shapes), [`validate_points`] (point sets) — the one input policy.
 //!
@@ -81,7 +84,7 @@ mod validate;
 
 pub use approx::{
     ApproxOptions, ApproxResult, ApproxStatus, GroupInfo, GroupingResult, Isometry, Plateau,
-    Rectified, detect as detect_approx, rectify,
+    Rectified, ToleranceRule, detect as detect_approx, rectify,
 };
 pub use error::{
     Error, FormatError, FormatErrorKind, GeometryError, OptionError, Position, Result,
@@ -93,11 +96,14 @@ pub use exact::{
     detect_shape as detect_exact_shape,
 };
 pub use formats::{
-    Document, FeatureMeta, Format, MAX_NESTING, read_document, read_points, read_shape,
-    write_document, write_points, write_shape,
+    Document, ELEMENTS, FeatureMeta, Format, MAX_NESTING, ReadOptions, read_document,
+    read_point_frames, read_points, read_points_with, read_shape, write_document, write_points,
+    write_shape,
 };
 pub use geometry::{BBox, Circle, Crossing, min_enclosing_circle, self_intersections};
-pub use input::{Converted, Input, ReadAs, convert, read_input};
+pub use input::{
+    Converted, Input, ReadAs, convert, convert_with, read_input, read_input_with, read_inputs,
+};
 pub use miqp::{MiqpError, MiqpOptions, MiqpStatus, QpOptions};
 pub use render::{
     DetectionScene, Layout, Legend, RenderError, RenderOptions, Rgba, ShapeScene,

@@ -31,6 +31,13 @@ pub struct InputSummary {
     pub vertices: usize,
     /// Number of edges.
     pub edges: usize,
+    /// Which frame of a multi-frame file (an XYZ file of several molecules) this is,
+    /// counted from 0; absent for a file that holds one input.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frame: Option<usize>,
+    /// Number of distinct point labels; absent for unlabelled inputs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub labels: Option<usize>,
 }
 
 impl InputSummary {
@@ -42,6 +49,8 @@ impl InputSummary {
             rings: shape.rings.len(),
             vertices: shape.vertex_count(),
             edges: shape.edge_count(),
+            frame: None,
+            labels: None,
         }
     }
 
@@ -53,7 +62,20 @@ impl InputSummary {
             rings: 0,
             vertices: cloud.points.len(),
             edges: 0,
+            frame: None,
+            labels: cloud.labels.as_ref().map(|l| {
+                let mut d: Vec<&String> = l.iter().collect();
+                d.sort_unstable();
+                d.dedup();
+                d.len()
+            }),
         }
+    }
+
+    /// The same summary, naming frame `k` of a multi-frame file.
+    pub fn frame(mut self, k: usize) -> Self {
+        self.frame = Some(k);
+        self
     }
 }
 

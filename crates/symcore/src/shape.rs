@@ -261,13 +261,29 @@ pub enum Dim {
     Three,
 }
 
-/// A 2D or 3D point set; 2D points have `z = 0`.
+/// A 2D or 3D point set; 2D points have `z = 0`. Points may carry labels (element symbols,
+/// feature types, any string): every symmetry, exact and approximate, maps a point only onto
+/// a point with the same label.
+///
+/// # Examples
+/// ```
+/// use glam::DVec3;
+/// use symcore::PointCloud;
+/// let co = PointCloud::spatial(vec![DVec3::ZERO, DVec3::new(0.0, 0.0, 1.128)])
+///     .with_labels(["C", "O"]);
+/// assert_eq!(co.label(1), Some("O"));
+/// assert_eq!(co.label_ids(), Some(vec![0, 1])); // ids in sorted label order
+/// ```
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PointCloud {
     /// Whether the set is planar or spatial.
     pub dim: Dim,
     /// The points (z = 0 for planar sets).
     pub points: Vec<DVec3>,
+    /// One label per point, or `None` for an unlabelled set ([`crate::validate_points`]
+    /// checks that there is one per point).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub labels: Option<Vec<String>>,
 }
 
 impl PointCloud {
@@ -276,6 +292,7 @@ impl PointCloud {
         Self {
             dim: Dim::Two,
             points: points.into_iter().map(|p| p.extend(0.0)).collect(),
+            labels: None,
         }
     }
 
@@ -284,7 +301,35 @@ impl PointCloud {
         Self {
             dim: Dim::Three,
             points,
+            labels: None,
         }
+    }
+
+    /// The same set with these labels, one per point.
+    pub fn with_labels<S: Into<String>>(mut self, labels: impl IntoIterator<Item = S>) -> Self {
+        self.labels = Some(labels.into_iter().map(Into::into).collect());
+        self
+    }
+
+    /// The label of point `i` (`None` for an unlabelled set or an index out of range).
+    pub fn label(&self, i: usize) -> Option<&str> {
+        self.labels.as_ref()?.get(i).map(String::as_str)
+    }
+
+    /// The labels interned as small integers, one per point: equal labels get equal ids,
+    /// numbered in sorted label order (so the ids do not depend on the point order).
+    /// `None` for an unlabelled set.
+    pub fn label_ids(&self) -> Option<Vec<u32>> {
+        let labels = self.labels.as_ref()?;
+        let mut distinct: Vec<&str> = labels.iter().map(String::as_str).collect();
+        distinct.sort_unstable();
+        distinct.dedup();
+        Some(
+            labels
+                .iter()
+                .map(|l| distinct.binary_search(&l.as_str()).unwrap_or(0) as u32)
+                .collect(),
+        )
     }
 
     /// The vertices of a shape as a planar set (global vertex order).

@@ -132,11 +132,13 @@ pub fn validate(shape: &Shape) -> Result<(Shape, Vec<ValidationWarning>), Geomet
 }
 
 /// Checks a point set's coordinates: every one finite and at most [`MAX_COORDINATE`] in
-/// magnitude, and at least one point. Points are never merged or reordered.
+/// magnitude, at least one point, and one label per point when the set is labelled. Points
+/// are never merged or reordered.
 ///
 /// # Errors
 /// [`GeometryError::NonFinite`] or [`GeometryError::TooLarge`] naming the first bad point
-/// (as vertex `i` of ring 0), [`GeometryError::Empty`] for no points.
+/// (as vertex `i` of ring 0), [`GeometryError::Empty`] for no points,
+/// [`GeometryError::LabelCount`] when the labels do not match the points.
 ///
 /// # Examples
 /// ```
@@ -145,14 +147,27 @@ pub fn validate(shape: &Shape) -> Result<(Shape, Vec<ValidationWarning>), Geomet
 /// assert!(validate_points(&PointCloud::planar([DVec2::ZERO, DVec2::X])).is_ok());
 /// let huge = PointCloud::planar([DVec2::ZERO, DVec2::new(1e200, 0.0)]);
 /// assert!(matches!(validate_points(&huge), Err(GeometryError::TooLarge { vertex: 1, .. })));
+/// let short = PointCloud::planar([DVec2::ZERO, DVec2::X]).with_labels(["a"]);
+/// assert!(matches!(validate_points(&short), Err(GeometryError::LabelCount { labels: 1, points: 2 })));
 /// ```
 pub fn validate_points(cloud: &PointCloud) -> Result<(), GeometryError> {
     check_points(
         cloud.points.iter().map(|p| p.as_ref().as_slice()),
         1,
         "point set",
-    )
-    .map(|_| ())
+    )?;
+    check_labels(cloud)
+}
+
+/// A labelled set has one label per point ([`GeometryError::LabelCount`]).
+pub(crate) fn check_labels(cloud: &PointCloud) -> Result<(), GeometryError> {
+    match &cloud.labels {
+        Some(l) if l.len() != cloud.points.len() => Err(GeometryError::LabelCount {
+            labels: l.len(),
+            points: cloud.points.len(),
+        }),
+        _ => Ok(()),
+    }
 }
 
 /// The point-set policy of [`validate_points`] for any point type, with the number of points

@@ -22,6 +22,9 @@ pub struct Distances {
     /// Each point's distance signature: its `min(`[`SIGNATURE_LEN`]`, m)` smallest
     /// distances to the points (itself included), sorted, row-major.
     pub signature: Vec<f64>,
+    /// Each point's label id (empty when the set is unlabelled): a symmetry maps a point
+    /// only onto a point of the same label.
+    pub label: Vec<u32>,
 }
 
 /// Nearest neighbours per point checked before the full pair-deviation scan.
@@ -47,8 +50,8 @@ fn nearest_others(row: &[f64], skip: usize) -> [(u64, u32); NEAR_K] {
 }
 
 impl Distances {
-    /// Builds the frame from centred points.
-    pub fn new(pts: Vec<DVec3>, planar: bool) -> Self {
+    /// Builds the frame from centred points and their label ids (if labelled).
+    pub fn new(pts: Vec<DVec3>, planar: bool, labels: Option<Vec<u32>>) -> Self {
         let m = pts.len();
         // Whole rows in order (the same values as a mirrored half: `|a − b|` and `|b − a|`
         // round alike), which is faster than writing the lower half column by column.
@@ -97,7 +100,13 @@ impl Distances {
             spacing,
             near,
             signature,
+            label: labels.unwrap_or_default(),
         }
+    }
+
+    /// Whether points `i` and `j` carry the same label (always, when unlabelled).
+    pub fn same_label(&self, i: usize, j: usize) -> bool {
+        self.label.is_empty() || self.label[i] == self.label[j]
     }
 
     /// The largest change of a nearest-neighbour distance under `perm` (a lower bound of
@@ -233,7 +242,7 @@ mod tests {
                     DVec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), z)
                 })
                 .collect();
-            let d = Distances::new(pts.clone(), planar);
+            let d = Distances::new(pts.clone(), planar, None);
             // A permutation that swaps a few points: most pairs keep their distance.
             let mut perm: Vec<u32> = (0..m as u32).collect();
             for _ in 0..rng.below(4) {

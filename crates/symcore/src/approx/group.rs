@@ -4,7 +4,12 @@
 //! get their Schoenflies symbol from their operations: the rotation axes and their orders,
 //! the mirror planes, the inversion and the rotoreflections (`C1 Cs Ci Cn Cnv Cnh Sn Dn
 //! Dnh Dnd T Td Th O Oh I Ih`). A planar set seen in 3D also has the reflection in its own
-//! plane, which induces the identity permutation; [`name_planar`] adds it.
+//! plane, which induces the identity permutation; [`name_planar`] adds it. Collinear sets
+//! have every rotation about their line and get the linear groups `C∞v` and `D∞h`
+//! ([`name_linear`]), a single point the whole orthogonal group `Kh` ([`POINT_3D`]).
+//!
+//! This is the one Schoenflies naming of approximate symmetry (fitted, noisy maps); the
+//! exact 3D detector names its exactly closed groups itself.
 
 use glam::{DMat3, DVec3};
 use serde::Serialize;
@@ -18,18 +23,38 @@ pub const AXIS_TOL_RAD: f64 = 0.15;
 /// The group facts reported for a grouping.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GroupInfo {
-    /// `Cn`/`Dn` for planar sets, the Schoenflies symbol for spatial ones.
+    /// `Cn`/`Dn` for 2D sets (`D1`/`D2` when collinear, `D∞` for one point), the
+    /// Schoenflies symbol for 3D ones (`C∞v`, `D∞h`, `Kh` for the degenerate ones).
     pub name: String,
-    /// Number of symmetries (distinct approximate isometries).
+    /// Number of symmetries the points tell apart (distinct approximate isometries).
     pub order: usize,
-    /// Schoenflies symbol of the set as a 3D point set (planar sets embedded at z = 0).
+    /// Schoenflies symbol of the set as a 3D point set (2D sets embedded at z = 0).
     pub point_group_3d: String,
-    /// Number of 3D operations (twice `order` for planar sets: the plane's own mirror).
-    pub order_3d: usize,
-    /// Proper 3D operations (rotations).
-    pub proper: usize,
-    /// Improper 3D operations (reflections, inversion, rotoreflections).
-    pub improper: usize,
+    /// Number of 3D operations (twice `order` for planar sets: the plane's own mirror);
+    /// `None` (JSON `null`) for the infinite groups `C∞v`, `D∞h` and `Kh`.
+    pub order_3d: Option<usize>,
+    /// Proper 3D operations (rotations); `None` when infinite.
+    pub proper: Option<usize>,
+    /// Improper 3D operations (reflections, inversion, rotoreflections); `None` when
+    /// infinite.
+    pub improper: Option<usize>,
+}
+
+/// The 3D point group of a single point (all of O(3)).
+pub const POINT_3D: &str = "Kh";
+
+/// The 2D point group of a single point (all of O(2)).
+pub const POINT_2D: &str = "D∞";
+
+/// Names for a collinear set, `(2D, 3D)`: with a symmetry that reverses its line `D2` and
+/// `D∞h`, else `D1` and `C∞v` (in 2D the line's own reflection, in 3D every rotation about
+/// the line and every plane through it, fix every point).
+pub fn name_linear(reverses: bool) -> (&'static str, &'static str) {
+    if reverses {
+        ("D2", "D∞h")
+    } else {
+        ("D1", "C∞v")
+    }
 }
 
 /// A fast, deterministic hash for permutations (SipHash, the default, dominated closure

@@ -7,6 +7,12 @@
 //! consistent level is a [`Grouping`]: its classes replaced by their centroids, valid for
 //! tolerances in `[distance just merged, next distance)`.
 //!
+//! **Labels.** Points with different labels are never merged (the paper: features of
+//! different types never map onto each other): only pairs of equal labels are sorted and
+//! merged, so a class holds one label and consistency is judged within each label (every
+//! two points of a class are closer than every two points of one label in different
+//! classes).
+//!
 //! Cost: `O(n² log n)` for the sort, near-constant time per merge.
 
 use glam::DVec3;
@@ -29,6 +35,9 @@ pub struct Grouping {
     pub classes: Vec<Vec<usize>>,
     /// The centroid of each class, in the order of `classes`.
     pub centroids: Vec<DVec3>,
+    /// Each class's label id (of its points), in the order of `classes`; `None` when the
+    /// set is unlabelled.
+    pub labels: Option<Vec<u32>>,
 }
 
 /// Union-find with per-class node and edge counts.
@@ -94,7 +103,8 @@ impl Dsu {
     }
 }
 
-/// Options of stage 1.
+/// Options of stage 1. The first grouping (merge distance 0) is listed whatever
+/// `min_points` and `max_tolerance` say.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GroupingLimits {
     /// Stop after this many groupings.
@@ -105,10 +115,16 @@ pub struct GroupingLimits {
     pub max_tolerance: f64,
 }
 
-/// All consistent groupings of `points` in increasing merge distance, without the trivial
-/// one-class grouping, limited by `limits`. `points` must be finite (checked by the caller).
-pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Grouping> {
+/// All consistent groupings of `points` (with their label ids, if labelled) in increasing
+/// merge distance, without the trivial one-class grouping, limited by `limits`. `points`
+/// must be finite (checked by the caller).
+pub fn consistent_groupings(
+    points: &[DVec3],
+    labels: Option<&[u32]>,
+    limits: GroupingLimits,
+) -> Vec<Grouping> {
     let n = points.len();
+    let same = |i: usize, j: usize| labels.is_none_or(|l| l[i] == l[j]);
     // Each pair as one integer key `(distance bits, i, j)`: distances are non-negative, so
     // their bits order them as numbers, and integer keys sort several times faster than
     // a comparison of (distance, i, j). The keys are distinct (each pair once), so the
@@ -116,8 +132,10 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
     let mut keys: Vec<u128> = Vec::with_capacity(n * n.saturating_sub(1) / 2);
     for i in 0..n {
         for j in i + 1..n {
-            let d = points[i].distance(points[j]);
-            keys.push((u128::from(d.to_bits()) << 64) | ((i as u128) << 32) | j as u128);
+            if same(i, j) {
+                let d = points[i].distance(points[j]);
+                keys.push((u128::from(d.to_bits()) << 64) | ((i as u128) << 32) | j as u128);
+            }
         }
     }
     let mut keys = SortedKeys::new(keys);
@@ -125,11 +143,15 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
     let mut out = Vec::new();
     let first = keys.get(0).map_or(f64::INFINITY, dist);
     let min_classes = limits.min_points.max(2);
+    // The first grouping (the raw set, or the merge of coincident points at distance 0) is
+    // always listed, whatever its size: it is the input itself.
     let emit_ok = |classes: usize, lo: f64, out: &Vec<Grouping>| {
-        classes >= min_classes && lo < limits.max_tolerance && out.len() < limits.max_groupings
+        let first = out.is_empty() && lo == 0.0;
+        out.len() < limits.max_groupings
+            && (first || (classes >= min_classes && lo < limits.max_tolerance))
     };
     if first > 0.0 && emit_ok(n, 0.0, &out) {
-        out.push(singletons(points, first));
+        out.push(singletons(points, labels, first));
     }
     let mut dsu = Dsu::new(n);
     let mut classes = n;
@@ -158,7 +180,7 @@ pub fn consistent_groupings(points: &[DVec3], limits: GroupingLimits) -> Vec<Gro
             break; // the last level is the trivial one-class grouping
         };
         if dsu.incomplete == 0 && emit_ok(classes, d0, &out) {
-            out.push(snapshot(&mut dsu, points, d0, next));
+            out.push(snapshot(&mut dsu, points, labels, d0, next));
         }
     }
     out
@@ -198,29 +220,33 @@ impl SortedKeys {
 }
 
 /// The raw set as the first grouping, as [`consistent_groupings`] lists it when no two
-/// points coincide (and the limits allow it): every point its own class, valid below the
-/// smallest pair distance. `None` when two points coincide. `O(n²)` without a sort, so a
-/// caller can start on it before stage 1 ends.
-pub fn raw_grouping(points: &[DVec3]) -> Option<Grouping> {
+/// points of one label coincide (and the limits allow it): every point its own class,
+/// valid below the smallest pair distance within a label. `None` when two such points
+/// coincide, or no two points share a label. `O(n²)` without a sort, so a caller can start
+/// on it before stage 1 ends.
+pub fn raw_grouping(points: &[DVec3], labels: Option<&[u32]>) -> Option<Grouping> {
     let mut first = f64::INFINITY;
     for (i, p) in points.iter().enumerate() {
-        for q in &points[i + 1..] {
-            first = first.min(p.distance(*q));
+        for (j, q) in points.iter().enumerate().skip(i + 1) {
+            if labels.is_none_or(|l| l[i] == l[j]) {
+                first = first.min(p.distance(*q));
+            }
         }
     }
-    (first > 0.0 && first.is_finite()).then(|| singletons(points, first))
+    (first > 0.0 && first.is_finite()).then(|| singletons(points, labels, first))
 }
 
-fn singletons(points: &[DVec3], next_distance: f64) -> Grouping {
+fn singletons(points: &[DVec3], labels: Option<&[u32]>, next_distance: f64) -> Grouping {
     Grouping {
         merge_distance: 0.0,
         next_distance,
         classes: (0..points.len()).map(|i| vec![i]).collect(),
         centroids: points.to_vec(),
+        labels: labels.map(<[u32]>::to_vec),
     }
 }
 
-fn snapshot(dsu: &mut Dsu, points: &[DVec3], lo: f64, hi: f64) -> Grouping {
+fn snapshot(dsu: &mut Dsu, points: &[DVec3], labels: Option<&[u32]>, lo: f64, hi: f64) -> Grouping {
     let n = points.len();
     let mut slot = vec![usize::MAX; n];
     let mut classes: Vec<Vec<usize>> = Vec::new();
@@ -236,11 +262,13 @@ fn snapshot(dsu: &mut Dsu, points: &[DVec3], lo: f64, hi: f64) -> Grouping {
         .iter()
         .map(|c| c.iter().map(|&i| points[i]).sum::<DVec3>() / c.len() as f64)
         .collect();
+    let labels = labels.map(|l| classes.iter().map(|c| l[c[0]]).collect());
     Grouping {
         merge_distance: lo,
         next_distance: hi,
         classes,
         centroids,
+        labels,
     }
 }
 
@@ -316,7 +344,7 @@ mod tests {
             let pts: Vec<DVec3> = (0..7)
                 .map(|_| DVec3::new(rnd(), rnd(), rnd() * 0.3))
                 .collect();
-            let got: Vec<(f64, usize)> = consistent_groupings(&pts, all())
+            let got: Vec<(f64, usize)> = consistent_groupings(&pts, None, all())
                 .iter()
                 .map(|g| (g.merge_distance, g.classes.len()))
                 .collect();
@@ -347,13 +375,13 @@ mod tests {
         let mut pts: Vec<DVec3> = (0..40)
             .map(|_| DVec3::new(rng.unit(), rng.unit(), rng.unit()))
             .collect();
-        let first = consistent_groupings(&pts, all()).into_iter().next();
-        assert_eq!(raw_grouping(&pts), first);
-        assert!(raw_grouping(&pts).is_some());
+        let first = consistent_groupings(&pts, None, all()).into_iter().next();
+        assert_eq!(raw_grouping(&pts, None), first);
+        assert!(raw_grouping(&pts, None).is_some());
         // Two coincident points: stage 1 merges them at distance 0 and lists no raw set.
         pts.push(pts[3]);
-        assert_eq!(raw_grouping(&pts), None);
-        let gs = consistent_groupings(&pts, all());
+        assert_eq!(raw_grouping(&pts, None), None);
+        let gs = consistent_groupings(&pts, None, all());
         assert_eq!(gs[0].merge_distance, 0.0);
         assert_eq!(gs[0].centroids.len(), 40);
     }
@@ -368,7 +396,7 @@ mod tests {
             DVec3::new(0.5, 0.8, 0.0),
             DVec3::new(10.0, 0.0, 0.0),
         ];
-        let got = consistent_groupings(&pts, all());
+        let got = consistent_groupings(&pts, None, all());
         let sizes: Vec<usize> = got.iter().map(|g| g.classes.len()).collect();
         assert_eq!(sizes, vec![4, 2]);
         assert_eq!(got[1].classes, vec![vec![0, 1, 2], vec![3]]);
@@ -376,9 +404,39 @@ mod tests {
     }
 
     #[test]
+    fn labels_are_never_merged_across() {
+        // Two tight pairs of different labels: within each label the pairs are far apart,
+        // so the first merge is at the pair distance of label 0 only.
+        let pts = [
+            DVec3::ZERO,
+            DVec3::new(0.1, 0.0, 0.0),
+            DVec3::new(5.0, 0.0, 0.0),
+            DVec3::new(5.3, 0.0, 0.0),
+        ];
+        let labels = [0, 1, 0, 1];
+        let got = consistent_groupings(&pts, Some(&labels), all());
+        // Pairs of one label: 0–2 (5.0) and 1–3 (5.2); merging either leaves a consistent
+        // partition with a class of one label.
+        let sizes: Vec<usize> = got.iter().map(|g| g.classes.len()).collect();
+        assert_eq!(sizes, vec![4, 3]);
+        assert_eq!(got[1].classes, vec![vec![0, 2], vec![1], vec![3]]);
+        assert_eq!(got[1].labels, Some(vec![0, 1, 1]));
+        for g in &got {
+            for c in &g.classes {
+                assert!(c.iter().all(|&i| labels[i] == labels[c[0]]));
+            }
+        }
+        // The raw interval ends at the smallest distance within a label.
+        assert_eq!(
+            raw_grouping(&pts, Some(&labels)).unwrap().next_distance,
+            5.0
+        );
+    }
+
+    #[test]
     fn duplicates_skip_the_empty_raw_interval() {
         let pts = [DVec3::ZERO, DVec3::ZERO, DVec3::X, DVec3::Y * 3.0];
-        let got = consistent_groupings(&pts, all());
+        let got = consistent_groupings(&pts, None, all());
         assert_eq!(got[0].classes.len(), 3);
         assert_eq!(got[0].merge_distance, 0.0);
         assert_eq!(got[0].next_distance, 1.0);

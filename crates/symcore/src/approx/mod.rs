@@ -6,8 +6,8 @@
 //! | 1 | [`grouping`] | union-find over the sorted pair distances: the consistent tolerance levels, each a grouping of the points into clusters replaced by their centroids |
 //! | 2 | [`search`] | the symmetries of one grouping: depth-first search over images of the reference points, isometry fit, nearest-neighbour extension |
 //! | | [`grid`] | the uniform grid the extension's nearest-neighbour queries read |
-//! | τ | [`tolerance`] | the automatic stage-2 tolerance, one for the whole set: the most stable joint plateau of the groupings' symmetry counts (soft log scale) on which every grouping's permutations form a group |
-//! | | [`group`] | closure, multiplication table, 2D and Schoenflies names |
+//! | τ | [`tolerance`] | the automatic stage-2 tolerance, one for the whole set: the most stable joint plateau of the groupings' symmetry counts on which every grouping's permutations form a group |
+//! | | [`group`] | closure, multiplication table, 2D and Schoenflies names (with the linear and spherical groups of degenerate sets) |
 //! | | [`rectify`] | the exactly symmetric set nearest a grouping (orbit averaging) |
 //! | | [`linalg`] | 3×3 Jacobi eigen solver and best-fit orthogonal maps |
 //!
@@ -28,7 +28,7 @@ mod tolerance;
 use crate::clock::Deadline;
 use crate::error::{Error, GeometryError, OptionError};
 use crate::shape::{Dim, PointCloud};
-use crate::validate::check_points;
+use crate::validate::{check_labels, check_points};
 use distances::Distances;
 use glam::{DMat3, DVec3};
 pub use group::GroupInfo;
@@ -36,8 +36,9 @@ use serde::{Deserialize, Serialize};
 pub use tolerance::Plateau;
 
 /// In automatic mode the search runs up to this fraction of the grouping's median
-/// nearest-neighbour distance; beyond about half the spacing every point is within τ of
-/// two others and the count stops meaning anything. The tolerance chosen is below the
+/// nearest-neighbour distance: the paper's τ (half the smallest centroid distance, the
+/// largest tolerance at which no point's τ-ball holds another point) taken at the typical
+/// point, so that one close pair does not decide it. The tolerance chosen is below the
 /// smallest of these tops over the groupings, so each grouping searches only up to the
 /// smallest top found before it.
 pub const AUTO_TOP_SPACING: f64 = 0.5;
@@ -46,9 +47,22 @@ pub const AUTO_TOP_SPACING: f64 = 0.5;
 const PARALLEL_MIN_POINTS: usize = 64;
 
 /// A 3D set whose thickness (smallest principal axis) is below this fraction of its size
-/// is planar: its symmetries are searched as planar maps and it gains its plane's mirror.
-/// (Round-off in the covariance of an exactly planar set leaves a thickness near 1e-8.)
+/// is planar: its symmetries are searched as planar maps. (Round-off in the covariance of
+/// an exactly planar set leaves a thickness near 1e-8.) Whether a set *counts* as planar or
+/// collinear for its group name is decided at the tolerance instead ([`Degeneracy`]).
 pub const PLANAR_REL: f64 = 1e-6;
+
+/// How the stage-2 tolerance is chosen when it is not fixed ([`ApproxOptions::eps`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ToleranceRule {
+    /// One tolerance for the whole set, on the most stable joint plateau of the groupings'
+    /// symmetry counts (the module `tolerance`; documented in docs/approx.md).
+    #[default]
+    Auto,
+    /// The paper's rule: each grouping gets half its smallest centroid distance.
+    Paper,
+}
 
 /// Options of [`detect`]. `Default` gives the documented defaults, and in JSON a missing field
 /// takes its default.
@@ -65,11 +79,16 @@ pub const PLANAR_REL: f64 = 1e-6;
 #[serde(default, deny_unknown_fields)]
 #[non_exhaustive]
 pub struct ApproxOptions {
-    /// Fixed stage-2 tolerance (absolute length); `None` = automatic (default).
+    /// Fixed stage-2 tolerance (absolute length); `None` = chosen by
+    /// [`ApproxOptions::tolerance_rule`] (default).
     pub eps: Option<f64>,
+    /// How the tolerance is chosen when `eps` is `None` (default [`ToleranceRule::Auto`]).
+    pub tolerance_rule: ToleranceRule,
     /// Analyse at most this many consistent groupings (default 32).
     pub max_groupings: usize,
-    /// Skip groupings with fewer points (default 3: two points are always symmetric).
+    /// Skip coarser groupings with fewer points (default 3: the groupings merged down to two
+    /// points are always symmetric). The first grouping (the raw set) is always analysed,
+    /// whatever its size: one point is `Kh`, two are `D∞h` or `C∞v`.
     pub min_points: usize,
     /// Ignore groupings whose merge distance is at or above this multiple of the set's
     /// radius about its centroid (default 2.0, i.e. every level).
@@ -84,6 +103,7 @@ impl Default for ApproxOptions {
     fn default() -> Self {
         Self {
             eps: None,
+            tolerance_rule: ToleranceRule::Auto,
             max_groupings: 32,
             min_points: 3,
             max_tolerance_rel: 2.0,
@@ -97,6 +117,12 @@ impl ApproxOptions {
     /// Sets a fixed tolerance.
     pub fn eps(mut self, eps: f64) -> Self {
         self.eps = Some(eps);
+        self
+    }
+
+    /// Sets the rule that chooses the tolerance when it is not fixed.
+    pub fn tolerance_rule(mut self, rule: ToleranceRule) -> Self {
+        self.tolerance_rule = rule;
         self
     }
 
@@ -130,6 +156,13 @@ impl ApproxOptions {
             && !(e.is_finite() && e > 0.0)
         {
             return Err(OptionError::new("eps", e, "must be a finite length > 0"));
+        }
+        if self.eps.is_some() && self.tolerance_rule != ToleranceRule::Auto {
+            return Err(OptionError::new(
+                "tolerance_rule",
+                "paper",
+                "a fixed eps leaves no tolerance to choose",
+            ));
         }
         if self.max_groupings == 0 {
             return Err(OptionError::new("max_groupings", 0, "must be at least 1"));
@@ -200,7 +233,7 @@ pub struct GroupingResult {
     pub tolerance: [f64; 2],
     /// The stage-2 tolerance used.
     pub eps: f64,
-    /// `"auto"` or `"fixed"`.
+    /// `"auto"`, `"paper"` or `"fixed"`.
     pub eps_source: &'static str,
     /// The plateau of this grouping's count that the automatic tolerance lies on: the range
     /// over which its count holds (`None` when fixed). The tolerance itself is shared by all
@@ -210,6 +243,9 @@ pub struct GroupingResult {
     pub classes: Vec<Vec<usize>>,
     /// Cluster centroids (the grouping's points).
     pub centroids: Vec<DVec3>,
+    /// Each centroid's label (of its cluster's points); absent for unlabelled sets.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub labels: Option<Vec<String>>,
     /// Symmetry permutations: `p[i]` is where point `i` goes. Identity first.
     pub permutations: Vec<Vec<usize>>,
     /// One fitted map per permutation.
@@ -267,8 +303,6 @@ impl ApproxResult {
     }
 }
 
-/// The set's radius about its centroid, after the point-set checks of
-/// [`crate::validate::validate_points`] and at least two points that do not all coincide.
 /// The exactly symmetric point set nearest one consistent grouping: the analysis, and the
 /// grouping's rectified points if there are any. See [`rectify`].
 #[derive(Clone, Debug, PartialEq)]
@@ -346,6 +380,7 @@ pub fn rectify(
     let points = rectified.map(|points| PointCloud {
         dim: cloud.dim,
         points,
+        labels: g.and_then(|g| g.labels.clone()),
     });
     Ok(Rectified {
         result,
@@ -355,12 +390,16 @@ pub fn rectify(
     })
 }
 
+/// The set's radius about its centroid, after the point-set checks of
+/// [`crate::validate::validate_points`]: at least one point, and several points do not all
+/// coincide. (One point has radius 0.)
 fn set_radius(cloud: &PointCloud) -> Result<f64, GeometryError> {
     let pts = &cloud.points;
-    check_points(pts.iter().map(|p| p.as_ref().as_slice()), 2, "point set")?;
+    check_points(pts.iter().map(|p| p.as_ref().as_slice()), 1, "point set")?;
+    check_labels(cloud)?;
     let c = pts.iter().sum::<DVec3>() / pts.len() as f64;
     let radius = pts.iter().map(|p| p.distance(c)).fold(0.0, f64::max);
-    if radius == 0.0 {
+    if radius == 0.0 && pts.len() > 1 {
         return Err(GeometryError::ZeroExtent);
     }
     Ok(radius)
@@ -392,13 +431,31 @@ fn set_radius(cloud: &PointCloud) -> Result<f64, GeometryError> {
 /// # Ok::<(), symcore::Error>(())
 /// ```
 ///
+/// # Labels
+/// In a labelled set ([`PointCloud::labels`]) stage 1 merges only points of one label and
+/// every symmetry maps each point onto a point of its own label.
+///
+/// # Degenerate sets
+/// A grouping whose points lie within τ of a plane, a line or the centroid is named by the
+/// group it has as such at τ (the reflection in its plane, the rotations about its line
+/// move no point by more than 2τ, so they count as the identity does): coplanar sets get
+/// their plane's mirror (`D6h`, `C2v`), collinear ones `D∞h` or `C∞v`, one point `Kh`.
+///
 /// # Errors
-/// [`Error::Geometry`] for fewer than 2 points, non-finite or huge coordinates and
-/// coincident points; [`Error::Option`] for absurd options. Hitting a node or time limit is
-/// not an error: see [`ApproxResult::status`].
+/// [`Error::Geometry`] for no points, non-finite or huge coordinates, several points that
+/// all coincide, and labels that do not match the points one to one; [`Error::Option`] for
+/// absurd options. Hitting a node or time limit is not an error: see
+/// [`ApproxResult::status`].
 pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, Error> {
     opts.validate()?;
     let radius = set_radius(cloud)?;
+    let label_ids = cloud.label_ids();
+    let names: Option<Vec<String>> = cloud.labels.as_ref().map(|l| {
+        let mut d = l.clone();
+        d.sort_unstable();
+        d.dedup();
+        d
+    });
     let deadline = Deadline::new(opts.time_limit_s);
     let pts: Vec<DVec3> = match cloud.dim {
         Dim::Two => cloud
@@ -422,19 +479,23 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     // depends only on its own spacing: on a large set it is analysed alongside stage 1 and
     // the other groupings, and kept when stage 1 lists it first (it always does then).
     let raw = (pts.len() >= PARALLEL_MIN_POINTS && pts.len() >= opts.min_points.max(2))
-        .then(|| grouping::raw_grouping(&pts))
+        .then(|| grouping::raw_grouping(&pts, label_ids.as_deref()))
         .flatten();
     let ctx = Context {
         dim: cloud.dim,
         opts,
         deadline: &deadline,
+        names: names.as_deref(),
     };
     let mut status = ApproxStatus::Complete;
-    if opts.eps.is_some() {
-        // A fixed tolerance needs no joint choice: each grouping is prepared, searched and
-        // finished in one task, so a large grouping's work does not wait at a barrier.
+    let labels = label_ids.as_deref();
+    if opts.eps.is_some() || opts.tolerance_rule == ToleranceRule::Paper {
+        // A fixed tolerance, or the paper's per-grouping one, needs no joint choice: each
+        // grouping is prepared, searched and finished in one task, so a large grouping's
+        // work does not wait at a barrier.
         let (groupings, done) = alongside_stage1(
             &pts,
+            labels,
             limits,
             raw.as_ref().map(|g| (g, || ctx.analyse_fixed(g))),
             |rest, _| {
@@ -464,13 +525,14 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     // automatic tolerance for the whole set, then finish each. The raw set's top (known
     // once it is prepared) caps the tops of the groupings after it.
     let raw_prep = raw.as_ref().map(|g| {
-        let mut prep = prepare(&g.centroids, cloud.dim);
+        let mut prep = prepare(g, cloud.dim);
         prep.top = auto_top(&prep, f64::INFINITY);
         prep
     });
     let raw_top = raw_prep.as_ref().map(|p| p.top);
     let (groupings, scanned) = alongside_stage1(
         &pts,
+        labels,
         limits,
         raw.as_ref().zip(raw_prep).map(|(g, prep)| {
             (g, move || {
@@ -510,7 +572,7 @@ pub fn detect(cloud: &PointCloud, opts: &ApproxOptions) -> Result<ApproxResult, 
     let out: Vec<GroupingResult> = map_in_order(
         groupings.iter().zip(scans).collect(),
         parallel,
-        |_, (g, s)| finish(g, s, opts, choice),
+        |_, (g, s)| ctx.finish(g, s, choice),
     );
     Ok(ApproxResult {
         dim,
@@ -533,13 +595,14 @@ fn points_in(groupings: &[grouping::Grouping]) -> usize {
 /// stage 1 lists it first (it always does when no two points coincide).
 fn alongside_stage1<T: Send>(
     pts: &[DVec3],
+    labels: Option<&[u32]>,
     limits: grouping::GroupingLimits,
     raw: Option<(&grouping::Grouping, impl FnOnce() -> T + Send)>,
     rest_work: impl Fn(&[grouping::Grouping], bool) -> Vec<T> + Sync,
 ) -> (Vec<grouping::Grouping>, Vec<T>) {
     let raw_grouping = raw.as_ref().map(|r| r.0);
     let stage1_and_rest = || {
-        let groupings = grouping::consistent_groupings(pts, limits);
+        let groupings = grouping::consistent_groupings(pts, labels, limits);
         let listed = raw_grouping.is_some_and(|r| groupings.first() == Some(r));
         let rest = rest_work(&groupings[usize::from(listed)..], listed);
         (groupings, listed, rest)
@@ -567,6 +630,8 @@ struct Context<'a> {
     dim: Dim,
     opts: &'a ApproxOptions,
     deadline: &'a Deadline,
+    /// The distinct labels in sorted order (label id `k` is `names[k]`), if labelled.
+    names: Option<&'a [String]>,
 }
 
 impl Context<'_> {
@@ -575,13 +640,17 @@ impl Context<'_> {
         (!self.deadline.expired()).then(|| scan(prep, self.opts, self.deadline))
     }
 
-    /// With a fixed tolerance a grouping needs no joint choice: it is prepared, searched
-    /// and finished in one task, so a large grouping's work does not wait at a barrier.
+    /// With a fixed tolerance (or the paper's, half the grouping's smallest centroid
+    /// distance) a grouping needs no joint choice: it is prepared, searched and finished in
+    /// one task, so a large grouping's work does not wait at a barrier.
     fn analyse_fixed(&self, g: &grouping::Grouping) -> Option<GroupingResult> {
-        let mut prep = prepare(&g.centroids, self.dim);
-        prep.top = self.opts.eps.unwrap_or(f64::INFINITY);
+        let mut prep = prepare(g, self.dim);
+        prep.top = self
+            .opts
+            .eps
+            .unwrap_or_else(|| paper_tolerance(&prep.frame));
         let outcome = self.search(&prep)?;
-        Some(finish(g, prep.into_scan(outcome), self.opts, None))
+        Some(self.finish(g, prep.into_scan(outcome), None))
     }
 
     /// The automatic mode's scans: each grouping searched at [`AUTO_TOP_SPACING`] times its
@@ -595,7 +664,7 @@ impl Context<'_> {
         parallel: bool,
     ) -> Vec<(Prepared, Option<search::Outcome>)> {
         let mut preps = map_in_order(groupings.iter().collect(), parallel, |_, g| {
-            prepare(&g.centroids, self.dim)
+            prepare(g, self.dim)
         });
         let mut cap = cap.unwrap_or(f64::INFINITY);
         for prep in &mut preps {
@@ -697,10 +766,24 @@ fn join<A: Send, B: Send>(
     (a(), b())
 }
 
+/// The paper's tolerance of a grouping: half its smallest centroid distance (0 for one
+/// point).
+fn paper_tolerance(frame: &Distances) -> f64 {
+    let m = frame.pts.len();
+    let mut least = f64::INFINITY;
+    for i in 0..m {
+        for j in i + 1..m {
+            least = least.min(frame.d(i, j));
+        }
+    }
+    if least.is_finite() { 0.5 * least } else { 0.0 }
+}
+
 /// Centres and aligns one grouping's points (its `top` is set by the caller: the fixed
 /// tolerance, or in automatic mode [`AUTO_TOP_SPACING`] times its point spacing, at most
 /// the earlier groupings' tops).
-fn prepare(centroids: &[DVec3], dim: Dim) -> Prepared {
+fn prepare(g: &grouping::Grouping, dim: Dim) -> Prepared {
+    let centroids = &g.centroids;
     let m = centroids.len();
     let c = centroids.iter().sum::<DVec3>() / m as f64;
     let centred: Vec<DVec3> = centroids.iter().map(|p| *p - c).collect();
@@ -714,7 +797,7 @@ fn prepare(centroids: &[DVec3], dim: Dim) -> Prepared {
         .collect();
     Prepared {
         dim,
-        frame: Distances::new(local, planar),
+        frame: Distances::new(local, planar, g.labels.clone()),
         basis,
         planar,
         centroid: c,
@@ -722,8 +805,11 @@ fn prepare(centroids: &[DVec3], dim: Dim) -> Prepared {
     }
 }
 
-/// Searches one prepared grouping at its scan top.
+/// Searches one prepared grouping at its scan top (one point: the identity alone).
 fn scan(prep: &Prepared, opts: &ApproxOptions, deadline: &Deadline) -> search::Outcome {
+    if prep.frame.pts.len() < 2 || prep.top <= 0.0 {
+        return search::Outcome::identity(prep.frame.pts.len());
+    }
     search::search(
         &prep.frame,
         prep.top,
@@ -755,94 +841,109 @@ impl Prepared {
     }
 }
 
-fn finish(
-    g: &grouping::Grouping,
-    s: Scan,
-    opts: &ApproxOptions,
-    choice: Option<tolerance::Choice>,
-) -> GroupingResult {
-    let Scan {
-        prep:
-            Prepared {
-                dim,
-                frame,
-                basis,
-                planar,
-                centroid: c,
-                top,
-            },
-        outcome,
-        by_dev: _,
-        sweep,
-    } = s;
-    let m = g.centroids.len();
-    let eps = match (opts.eps, choice) {
-        (Some(e), _) => e,
-        (None, Some(ch)) => ch.eps,
-        (None, None) => top,
-    };
-    let plateau = match opts.eps {
-        Some(_) => None,
-        None => tolerance::plateau_at(&sweep, eps).map(|k| sweep[k].tolerance),
-    };
-    // The symmetries at eps, identity first then lexicographic (the search's order).
-    let chosen: Vec<usize> = (0..outcome.found.len())
-        .filter(|&k| outcome.found[k].pair_dev <= eps)
-        .collect();
-    let perms: Vec<&[u32]> = chosen
-        .iter()
-        .map(|&k| outcome.found[k].perm.as_slice())
-        .collect();
-    let table = group::compose_table(&perms);
-    let qs: Vec<DMat3> = chosen.iter().map(|&k| outcome.found[k].q).collect();
-    let classes = isometry_classes(&frame, &qs, eps);
-    let n_classes = classes.iter().copied().max().map_or(0, |k| k + 1);
-    let to_input = |q: DMat3| basis * q * basis.transpose();
-    let isometries: Vec<Isometry> = chosen
-        .iter()
-        .enumerate()
-        .map(|(idx, &k)| {
-            let f = &outcome.found[k];
-            let q = to_input(f.q);
-            Isometry {
-                permutation: idx,
-                matrix: rows(q),
-                proper: q.determinant() > 0.0,
-                pair_deviation: f.pair_dev,
-                residual_max: f.res_max,
-                residual_rms: f.res_rms,
-                class: classes[idx],
-            }
-        })
-        .collect();
-    let group = group_info(&qs, &classes, n_classes, planar, dim);
-    let rectified = table.as_ref().map(|t| {
-        let exact = rectify::exact_representation(&qs, t);
-        rectify::orbit_average(&frame.pts, &perms, &exact)
-            .into_iter()
-            .map(|p| c + basis * p)
-            .collect()
-    });
-    GroupingResult {
-        points: m,
-        symmetries: n_classes,
-        tolerance: [g.merge_distance, g.next_distance],
-        eps,
-        eps_source: if opts.eps.is_some() { "fixed" } else { "auto" },
-        eps_plateau: plateau,
-        classes: g.classes.clone(),
-        centroids: g.centroids.clone(),
-        permutations: perms
+impl Context<'_> {
+    /// The result of one grouping from its scan, at the fixed, paper or chosen tolerance.
+    fn finish(
+        &self,
+        g: &grouping::Grouping,
+        s: Scan,
+        choice: Option<tolerance::Choice>,
+    ) -> GroupingResult {
+        let opts = self.opts;
+        let Scan {
+            prep:
+                Prepared {
+                    dim,
+                    frame,
+                    basis,
+                    planar,
+                    centroid: c,
+                    top,
+                },
+            outcome,
+            by_dev: _,
+            sweep,
+        } = s;
+        let m = g.centroids.len();
+        let (eps, eps_source) = match (opts.eps, choice) {
+            (Some(e), _) => (e, "fixed"),
+            (None, _) if opts.tolerance_rule == ToleranceRule::Paper => (top, "paper"),
+            (None, Some(ch)) => (ch.eps, "auto"),
+            (None, None) => (top, "auto"),
+        };
+        let plateau = match eps_source {
+            "auto" => tolerance::plateau_at(&sweep, eps).map(|k| sweep[k].tolerance),
+            _ => None,
+        };
+        // The symmetries at eps, identity first then lexicographic (the search's order).
+        let chosen: Vec<usize> = (0..outcome.found.len())
+            .filter(|&k| outcome.found[k].pair_dev <= eps)
+            .collect();
+        let perms: Vec<&[u32]> = chosen
             .iter()
-            .map(|p| p.iter().map(|&j| j as usize).collect())
-            .collect(),
-        isometries,
-        group,
-        closed: table.is_some(),
-        rectified,
-        sweep,
-        nodes: outcome.nodes,
-        search_status: outcome.status,
+            .map(|&k| outcome.found[k].perm.as_slice())
+            .collect();
+        let table = group::compose_table(&perms);
+        let qs: Vec<DMat3> = chosen.iter().map(|&k| outcome.found[k].q).collect();
+        let classes = isometry_classes(&frame, &qs, eps);
+        let n_classes = classes.iter().copied().max().map_or(0, |k| k + 1);
+        let to_input = |q: DMat3| basis * q * basis.transpose();
+        let isometries: Vec<Isometry> = chosen
+            .iter()
+            .enumerate()
+            .map(|(idx, &k)| {
+                let f = &outcome.found[k];
+                let q = to_input(f.q);
+                Isometry {
+                    permutation: idx,
+                    matrix: rows(q),
+                    proper: q.determinant() > 0.0,
+                    pair_deviation: f.pair_dev,
+                    residual_max: f.res_max,
+                    residual_rms: f.res_rms,
+                    class: classes[idx],
+                }
+            })
+            .collect();
+        let shape = Degeneracy::of(&frame.pts, planar, eps);
+        let group = group_info(&frame.pts, &perms, &qs, &classes, n_classes, shape, dim);
+        let rectified = table.as_ref().map(|t| {
+            let exact = rectify::exact_representation(&qs, t);
+            rectify::orbit_average(&frame.pts, &perms, &exact)
+                .into_iter()
+                .map(|p| c + basis * p)
+                .collect()
+        });
+        let labels = match (&g.labels, self.names) {
+            (Some(ids), Some(names)) => Some(
+                ids.iter()
+                    .map(|&k| names.get(k as usize).cloned().unwrap_or_default())
+                    .collect(),
+            ),
+            _ => None,
+        };
+        GroupingResult {
+            points: m,
+            symmetries: n_classes,
+            tolerance: [g.merge_distance, g.next_distance],
+            eps,
+            eps_source,
+            eps_plateau: plateau,
+            classes: g.classes.clone(),
+            centroids: g.centroids.clone(),
+            labels,
+            permutations: perms
+                .iter()
+                .map(|p| p.iter().map(|&j| j as usize).collect())
+                .collect(),
+            isometries,
+            group,
+            closed: table.is_some(),
+            rectified,
+            sweep,
+            nodes: outcome.nodes,
+            search_status: outcome.status,
+        }
     }
 }
 
@@ -882,11 +983,61 @@ fn isometry_classes(frame: &Distances, qs: &[DMat3], eps: f64) -> Vec<usize> {
     class
 }
 
+/// What a grouping is at the tolerance τ: its points within τ of the centroid, of a line
+/// or of a plane through the centroid, or none of these. At τ the maps that move no point
+/// by more than 2τ count as the identity (they are the same approximate isometry): the
+/// rotations about such a line, the reflection in such a plane. So the set's group contains
+/// them, and it is named as a point, linear or planar group.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Degeneracy {
+    /// Every point within τ of the centroid.
+    Point,
+    /// Every point within τ of the line through the centroid along `axis`.
+    Linear {
+        /// Unit direction of the line (working frame).
+        axis: DVec3,
+    },
+    /// Every point within τ of the plane through the centroid with unit `normal`.
+    Planar {
+        /// Unit normal (working frame).
+        normal: DVec3,
+    },
+    /// None of these.
+    Spatial,
+}
+
+impl Degeneracy {
+    /// The degeneracy of centred points `x` at `eps` (`planar`: the search found the set
+    /// planar, its normal the working frame's z).
+    fn of(x: &[DVec3], planar: bool, eps: f64) -> Self {
+        if x.iter().all(|p| p.length() <= eps) {
+            return Degeneracy::Point;
+        }
+        let mut cov = DMat3::ZERO;
+        for p in x {
+            cov += linalg::outer(*p, *p);
+        }
+        let (_, vecs) = linalg::sym_eigen(cov);
+        let (axis, normal) = (vecs.x_axis, if planar { DVec3::Z } else { vecs.z_axis });
+        if x.iter().all(|p| (*p - axis * p.dot(axis)).length() <= eps) {
+            return Degeneracy::Linear { axis };
+        }
+        if planar || x.iter().all(|p| p.dot(normal).abs() <= eps) {
+            return Degeneracy::Planar { normal };
+        }
+        Degeneracy::Spatial
+    }
+}
+
+/// The group facts of a grouping (centred points `x`, its permutations and fitted maps,
+/// their isometry classes) named as its [`Degeneracy`] says.
 fn group_info(
+    x: &[DVec3],
+    perms: &[&[u32]],
     qs: &[DMat3],
     classes: &[usize],
     n_classes: usize,
-    planar: bool,
+    shape: Degeneracy,
     dim: Dim,
 ) -> GroupInfo {
     // One map per distinct isometry.
@@ -896,29 +1047,62 @@ fn group_info(
             reps.push(qs[k]);
         }
     }
-    let proper2 = reps.iter().filter(|q| q.determinant() > 0.0).count();
-    if planar {
-        let (name2, name3) = group::name_planar(proper2, reps.len() - proper2);
-        return GroupInfo {
-            name: if dim == Dim::Two {
-                name2
-            } else {
-                name3.clone()
-            },
-            order: reps.len(),
-            point_group_3d: name3,
-            order_3d: 2 * reps.len(),
-            proper: reps.len(),
-            improper: reps.len(),
-        };
-    }
-    GroupInfo {
-        name: group::schoenflies(&reps),
-        order: reps.len(),
-        point_group_3d: group::schoenflies(&reps),
-        order_3d: reps.len(),
-        proper: proper2,
-        improper: reps.len() - proper2,
+    let order = reps.len();
+    let two = dim == Dim::Two;
+    let infinite = |name2: &str, name3: &str| GroupInfo {
+        name: if two { name2 } else { name3 }.to_string(),
+        order,
+        point_group_3d: name3.to_string(),
+        order_3d: None,
+        proper: None,
+        improper: None,
+    };
+    match shape {
+        Degeneracy::Point => infinite(group::POINT_2D, group::POINT_3D),
+        Degeneracy::Linear { axis } => {
+            // A permutation reverses the line when it sends the points' positions along it
+            // to the opposite side (its map restricted to the line is −1).
+            let s: Vec<f64> = x.iter().map(|p| p.dot(axis)).collect();
+            let reverses = perms.iter().any(|p| {
+                s.iter()
+                    .zip(p.iter())
+                    .map(|(a, &j)| a * s[j as usize])
+                    .sum::<f64>()
+                    < 0.0
+            });
+            let (name2, name3) = group::name_linear(reverses);
+            infinite(name2, name3)
+        }
+        Degeneracy::Planar { normal } => {
+            // The in-plane action of a map that keeps the plane: its determinant times the
+            // sign it gives the normal (a fitted 3D map of a nearly planar set may carry
+            // the plane's reflection or not; the permutation is the same).
+            let rotations = reps
+                .iter()
+                .filter(|q| q.determinant() * normal.dot(**q * normal) > 0.0)
+                .count();
+            let (name2, name3) = group::name_planar(rotations, order - rotations);
+            GroupInfo {
+                name: if two { name2 } else { name3.clone() },
+                order,
+                point_group_3d: name3,
+                order_3d: Some(2 * order),
+                proper: Some(order),
+                improper: Some(order),
+            }
+        }
+        Degeneracy::Spatial => {
+            let proper = reps.iter().filter(|q| q.determinant() > 0.0).count();
+            let name = group::schoenflies(&reps);
+            GroupInfo {
+                name: name.clone(),
+                order,
+                point_group_3d: name,
+                order_3d: Some(order),
+                proper: Some(proper),
+                improper: Some(order - proper),
+            }
+        }
     }
 }
 

@@ -72,12 +72,17 @@ fn pick(scores: &[f64], count: impl Fn(usize, usize) -> usize) -> (usize, f64) {
 }
 
 /// The first reference point: among the points at least [`REF_SCORE_FRACTION`] of the
-/// largest distance from the centroid, the one with the fewest points whose signatures are
-/// compatible with its own (ties to the farther point, then the lower index). The count is
+/// largest distance from the centroid, the one with the fewest points of its label whose
+/// signatures are compatible with its own (ties to the farther point, then the lower index). The count is
 /// bounded first on a few signature entries ([`Signatures::probes`]) for every choice, then
 /// taken exactly for the [`FIRST_REF_FULL`] choices with the smallest bounds. Returns it
 /// with the largest distance.
-fn pick_first(norm: &[f64], sig: &Signatures<'_>, tau: f64) -> (usize, f64) {
+fn pick_first(
+    norm: &[f64],
+    sig: &Signatures<'_>,
+    tau: f64,
+    same: impl Fn(usize, usize) -> bool,
+) -> (usize, f64) {
     let m = norm.len();
     let best = norm.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let probes = sig.probes();
@@ -124,7 +129,7 @@ fn pick_first(norm: &[f64], sig: &Signatures<'_>, tau: f64) -> (usize, f64) {
                 .iter()
                 .zip(tj)
                 .fold(0.0f64, |w, (x, y)| w.max((x - y).abs()));
-            if w <= tau {
+            if w <= tau && same(i as usize, j as usize) {
                 bound[i as usize] += 1;
                 bound[j as usize] += 1;
             }
@@ -141,7 +146,7 @@ fn pick_first(norm: &[f64], sig: &Signatures<'_>, tau: f64) -> (usize, f64) {
         .iter()
         .map(|&(_, i)| {
             let c = count_in_window(&sorted, key[i], tau, usize::MAX, |j| {
-                near(norm[j], norm[i]) && sig.compatible(i, j, tau)
+                same(i, j) && near(norm[j], norm[i]) && sig.compatible(i, j, tau)
             });
             (c, i)
         })
@@ -195,7 +200,8 @@ pub(super) fn reference_points(f: &Distances, tau: f64, sig: &Signatures<'_>) ->
     let m = f.pts.len();
     let norm: Vec<f64> = f.pts.iter().map(|p| p.length()).collect();
     let near = |a: f64, b: f64| (a - b).abs() <= tau;
-    let (r1, n1) = pick_first(&norm, sig, tau);
+    let same = |i: usize, j: usize| f.same_label(i, j);
+    let (r1, n1) = pick_first(&norm, sig, tau, same);
     let mut refs = vec![r1];
     let a = f.pts[r1];
     let areas: Vec<f64> = f.pts.iter().map(|p| a.cross(*p).length()).collect();
@@ -203,7 +209,7 @@ pub(super) fn reference_points(f: &Distances, tau: f64, sig: &Signatures<'_>) ->
     let row1 = sorted_by_value(&f.dist[r1 * m..(r1 + 1) * m]);
     let (r2, area) = pick(&areas, |i, limit| {
         count_in_window(&row1, f.d(i, r1), tau, limit, |j| {
-            near(norm[j], norm[i]) && near(f.d(j, r1), f.d(i, r1))
+            same(i, j) && near(norm[j], norm[i]) && near(f.d(j, r1), f.d(i, r1))
         })
     });
     if area <= 1e-9 * n1 * n1 {
@@ -215,7 +221,8 @@ pub(super) fn reference_points(f: &Distances, tau: f64, sig: &Signatures<'_>) ->
         let vols: Vec<f64> = f.pts.iter().map(|p| n.dot(*p).abs()).collect();
         let (r3, vol) = pick(&vols, |i, limit| {
             count_in_window(&row1, f.d(i, r1), tau, limit, |j| {
-                near(norm[j], norm[i])
+                same(i, j)
+                    && near(norm[j], norm[i])
                     && near(f.d(j, r1), f.d(i, r1))
                     && near(f.d(j, r2), f.d(i, r2))
             })

@@ -5,7 +5,9 @@
 //! large tetrahedron (among the well-conditioned choices, those with the fewest possible
 //! images). A depth-first search tries every image of the reference points that keeps all
 //! their pairwise distances (and their distances to `c`) within the tolerance τ and whose
-//! distance signature (sorted nearest distances) matches the reference's within τ. Each
+//! distance signature (sorted nearest distances) matches the reference's within τ (and,
+//! in a labelled set, that carries the reference's label: every image is a point of the
+//! same label). Each
 //! complete assignment fixes an orthogonal map `Q` about `c` (in 3D the orthogonal polar
 //! factor, proper or improper; in 2D both handednesses are tried); every point is then sent
 //! to the nearest *admissible* point of its image (one whose distances to the centroid and
@@ -91,6 +93,23 @@ pub struct Outcome {
     pub status: ApproxStatus,
 }
 
+impl Outcome {
+    /// The outcome of a set with nothing to search (one point): the identity alone.
+    pub fn identity(m: usize) -> Self {
+        Outcome {
+            found: vec![Found {
+                perm: (0..m as u32).collect(),
+                q: DMat3::IDENTITY,
+                pair_dev: 0.0,
+                res_max: 0.0,
+                res_rms: 0.0,
+            }],
+            nodes: 0,
+            status: ApproxStatus::Complete,
+        }
+    }
+}
+
 /// Limits for one search.
 #[derive(Clone, Copy, Debug)]
 pub struct Limits<'a> {
@@ -169,7 +188,11 @@ pub fn search(f: &Distances, tau: f64, limits: Limits<'_>) -> Outcome {
     let refs = reference_points(f, tau, &sig);
     let ref_ok: Vec<Vec<bool>> = refs
         .iter()
-        .map(|&r| (0..m).map(|j| sig.compatible(r, j, tau)).collect())
+        .map(|&r| {
+            (0..m)
+                .map(|j| f.same_label(r, j) && sig.compatible(r, j, tau))
+                .collect()
+        })
         .collect();
     let match_r = MATCH_RADIUS_TAUS * tau;
     let mut by_norm: Vec<(f64, usize)> = f.pts.iter().map(|p| p.length()).zip(0..m).collect();
@@ -460,13 +483,14 @@ impl Searcher<'_> {
         best.map(|b| (b.1, second))
     }
 
-    /// Whether `j` can be the image of `i` given the reference images: distances to the
-    /// centroid and to every reference point kept within τ.
+    /// Whether `j` can be the image of `i` given the reference images: the same label, and
+    /// distances to the centroid and to every reference point kept within τ.
     fn admissible(&self, i: usize, j: usize, images: &[usize]) -> bool {
         // Rows of the references and their images (the matrix is symmetric): each image
         // point's candidates read one contiguous row per reference.
         let m = self.f.pts.len();
-        (self.norms[i] - self.norms[j]).abs() <= self.tau
+        self.f.same_label(i, j)
+            && (self.norms[i] - self.norms[j]).abs() <= self.tau
             && self.refs.iter().zip(images).all(|(&r, &img)| {
                 (self.f.dist[r * m + i] - self.f.dist[img * m + j]).abs() <= self.tau
             })

@@ -18,15 +18,6 @@ fn bad_inputs_are_typed_errors() {
         Err(Error::Geometry(g)) => g,
         other => panic!("{other:?}"),
     };
-    let one = PointCloud::planar([DVec2::ZERO]);
-    assert!(matches!(
-        geometry(&one),
-        GeometryError::TooFewVertices {
-            count: 1,
-            min: 2,
-            ..
-        }
-    ));
     let empty = PointCloud::spatial(vec![]);
     assert_eq!(geometry(&empty), GeometryError::Empty);
     let nan = PointCloud::planar([DVec2::ZERO, DVec2::new(f64::NAN, 0.0)]);
@@ -66,6 +57,7 @@ fn duplicates_and_tiny_sets_do_not_panic() {
         &PointCloud {
             dim: Dim::Two,
             points: pts,
+            labels: None,
         },
         &ApproxOptions::default(),
     )
@@ -73,17 +65,79 @@ fn duplicates_and_tiny_sets_do_not_panic() {
     assert_eq!(r.groupings[0].points, 4);
     assert_eq!(r.groupings[0].symmetries, 8);
     assert_eq!(r.groupings[0].classes[0], vec![0, 4]);
-    // Two points: below the default minimum grouping size, so nothing to report.
+    // Two points: the raw set is analysed whatever its size; the identity and the swap,
+    // a segment (D2 in the plane, D∞h in space).
     let two = PointCloud::planar([DVec2::ZERO, DVec2::X]);
     let r = detect(&two, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
-    assert!(r.groupings.is_empty());
-    let r = detect(&two, &ApproxOptions::default().min_points(2)).unwrap_or_else(|e| panic!("{e}"));
-    // Planar sets count permutations: the identity and the swap.
+    assert_eq!(r.groupings.len(), 1);
     assert_eq!(r.groupings[0].symmetries, 2);
-    // Collinear 3D points: handled as planar.
+    assert_eq!(
+        (
+            r.groupings[0].group.name.as_str(),
+            r.groupings[0].group.point_group_3d.as_str()
+        ),
+        ("D2", "D∞h")
+    );
+    assert_eq!(r.groupings[0].group.order_3d, None);
+    // Collinear 3D points: the swap of the ends, D∞h.
     let line = PointCloud::spatial(vec![DVec3::ZERO, DVec3::ONE, DVec3::ONE * 2.0]);
     let r = detect(&line, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(r.groupings[0].permutations.len(), 2);
+    assert_eq!(r.groupings[0].group.name, "D∞h");
+    // One point: Kh (D∞ in the plane).
+    let one = PointCloud::spatial(vec![DVec3::ONE]);
+    let r = detect(&one, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(
+        (r.groupings.len(), r.groupings[0].group.name.as_str()),
+        (1, "Kh")
+    );
+    let one = PointCloud::planar([DVec2::ONE]);
+    let r = detect(&one, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.groupings[0].group.name, "D∞");
+    assert_eq!(r.groupings[0].group.point_group_3d, "Kh");
+}
+
+#[test]
+fn two_points_are_linear_by_their_labels() {
+    let pair = |a: &str, b: &str| {
+        PointCloud::spatial(vec![DVec3::ZERO, DVec3::new(0.3, 0.4, 1.1)]).with_labels([a, b])
+    };
+    let name = |c: &PointCloud| {
+        let r = detect(c, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+        r.groupings[0].group.name.clone()
+    };
+    assert_eq!(name(&pair("H", "H")), "D∞h");
+    assert_eq!(name(&pair("C", "O")), "C∞v");
+    // A label per point, or an error.
+    let bad = PointCloud::spatial(vec![DVec3::ZERO, DVec3::X]).with_labels(["H"]);
+    assert!(matches!(
+        detect(&bad, &ApproxOptions::default()),
+        Err(Error::Geometry(GeometryError::LabelCount { .. }))
+    ));
+}
+
+#[test]
+fn labels_split_a_ring() {
+    // A regular hexagon: D6 unlabelled, D3 (D3h in space) with alternate labels.
+    let hex: Vec<DVec2> = (0..6)
+        .map(|k| DVec2::from_angle(k as f64 * std::f64::consts::TAU / 6.0))
+        .collect();
+    let plain = PointCloud::planar(hex.clone());
+    let r = detect(&plain, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(r.groupings[0].group.name, "D6");
+    let two = PointCloud::planar(hex).with_labels(["a", "b", "a", "b", "a", "b"]);
+    for opts in [ApproxOptions::default(), ApproxOptions::default().eps(0.01)] {
+        let r = detect(&two, &opts).unwrap_or_else(|e| panic!("{e}"));
+        let g = &r.groupings[0];
+        assert_eq!(
+            (g.group.name.as_str(), g.group.point_group_3d.as_str()),
+            ("D3", "D3h")
+        );
+        assert_eq!(g.labels.as_ref().map(Vec::len), Some(6));
+        for p in &g.permutations {
+            assert!(p.iter().enumerate().all(|(i, &j)| i % 2 == j % 2), "{p:?}");
+        }
+    }
 }
 
 #[test]

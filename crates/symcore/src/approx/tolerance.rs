@@ -5,39 +5,41 @@
 //! tolerance τ is a step function known exactly: constant on `[vₖ, vₖ₊₁)` between
 //! consecutive distinct deviations ([`plateaus`]).
 //!
-//! **One tolerance for the whole set.** τ measures how far the input is from exactly
-//! symmetric (its noise), which every grouping of the set shares: the groupings are the same
-//! points seen at different merge levels. So τ is chosen once, on the *joint* curve of all
-//! analysed groupings ([`choose_joint`]): the breakpoints of every grouping's curve cut
-//! `[0, top)` into joint plateaus on which no count changes, where `top` is the smallest scan
-//! top (half the smallest typical point spacing, beyond which matching is ambiguous for
-//! some grouping). A joint plateau qualifies when every grouping's permutations form a
-//! group on it; the widest qualifying one wins.
+//! What the rule assumes, and why each part is what it is:
 //!
-//! **Stability on a soft log scale.** Width is measured as `ln((hi + τ₀)/(lo + τ₀))` with
-//! `τ₀ =` [`SOFT_FLOOR_OF_TOP`]` · top`. Far above τ₀ this is the log scale (a tolerance is a
-//! length with no natural unit, so doubling it is the same step at any size; an absolute
-//! width would favour the wide but flimsy plateaus high up, where a pentagon's four
-//! centroids pass for a square); far below τ₀ it is linear, so the identity's plateau
-//! `[0, v₁)` has a finite width instead of an infinite one. τ₀ sets where "noise" ends: the
-//! shared Table 1 sets (noise about 1% of the edge) give every expected grouping for τ₀
-//! from 0.15 to 1.5 times `top`; the planted property tests (noise 0.2%, where a second,
-//! spurious D2d appears over S4 at 60 times the noise) need at most 0.35. 0.25 lies inside
-//! both ranges.
+//! 1. **τ is one length for the whole set.** It measures how far the input is from exactly
+//!    symmetric, which every grouping shares: the groupings are the same points seen at
+//!    different merge levels. So one τ is chosen for all analysed groupings
+//!    ([`choose_joint`]); the breakpoints of every grouping's curve cut the range into
+//!    *joint plateaus* on which no count changes.
+//! 2. **τ stays below the unambiguity bound** `T`: half the typical point spacing (the
+//!    paper's τ, half the smallest centroid distance, taken at the median point so that one
+//!    close pair does not decide it; [`super::AUTO_TOP_SPACING`]), the smallest over the
+//!    groupings. Beyond it a point's image could be matched to a neighbour.
+//! 3. **Every grouping's reading must be a group** at τ (closure of its permutations), or
+//!    it is no symmetry at all.
+//! 4. **A tolerance is as stable as its least stable reading.** Each grouping's count holds
+//!    on its own plateau around τ; the joint plateau's score is the smallest of those
+//!    plateaus' stabilities over the groupings (a step of one grouping does not shorten the
+//!    plateaus of the others, but a fragile reading anywhere makes the answer fragile).
+//! 5. **Stability is measured on the distances τ applies to.** τ is an allowance on pair
+//!    distances; a length has no unit, so only its ratio to those distances means anything,
+//!    and the shortest typical distance, the spacing `s = 2T`, is the one it changes most: a
+//!    plateau `[a, b)` allows the relative distance changes `1 + τ/s` from `1 + a/s` to
+//!    `1 + b/s`, and its stability is the log-width of that range, `ln((s + b)/(s + a))`
+//!    ([`stability`]). Far below the spacing this is linear in τ (the identity's plateau
+//!    `[0, v₁)` is finite, not infinitely wide as on a plain log scale), near it it is
+//!    relative (a doubling of a large τ is a large step).
+//! 6. **τ sits at the geometric mean of the chosen plateau's ends** ([`position`]): as far
+//!    in ratio from the step below (the largest deviation accepted) as from the step above
+//!    (the smallest rejected); on the identity's plateau `[0, v₁)`, halfway.
 //!
-//! Inside the chosen plateau τ sits a quarter of the way up on the same scale
-//! ([`PLATEAU_POSITION`]): away from both steps, and low, which keeps the isometry
-//! de-duplication (maps agreeing within 2τ merge) conservative.
-
+//! No constant here is fitted to data. On the shared sets (`../shared/data/pointsets/`)
+//! and the perturbed hexagon of the tests the choice gives every expected grouping for any
+//! scale from `s/8` to `4s` in place of `s` in 5 (a check of the rule, not its source).
+//!
 use super::group::is_group;
 use serde::Serialize;
-
-/// Where in the chosen plateau `[lo, hi)` the tolerance is put, as a fraction of its width
-/// on the soft log scale.
-pub const PLATEAU_POSITION: f64 = 0.25;
-
-/// `τ₀` of the soft log scale as a fraction of the joint scan top.
-pub const SOFT_FLOOR_OF_TOP: f64 = 0.25;
 
 /// One step of the count-versus-tolerance curve.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -82,14 +84,15 @@ pub struct Curve<'a> {
     pub top: f64,
 }
 
-/// The soft-log width of `[lo, hi)`.
-pub fn stability(lo: f64, hi: f64, tau0: f64) -> f64 {
-    ((hi + tau0) / (lo + tau0)).ln()
+/// The stability of the plateau `[lo, hi)` at the spacing `s`: `ln((s + hi)/(s + lo))`.
+pub fn stability(lo: f64, hi: f64, s: f64) -> f64 {
+    ((hi + s) / (lo + s)).ln()
 }
 
-/// The tolerance inside `[lo, hi)`: [`PLATEAU_POSITION`] of the way up on the soft log scale.
-pub fn position(lo: f64, hi: f64, tau0: f64) -> f64 {
-    let t = (lo + tau0) * ((hi + tau0) / (lo + tau0)).powf(PLATEAU_POSITION) - tau0;
+/// The tolerance inside `[lo, hi)`: the geometric mean of its ends, or `hi / 2` when
+/// `lo = 0`.
+pub fn position(lo: f64, hi: f64) -> f64 {
+    let t = if lo > 0.0 { (lo * hi).sqrt() } else { 0.5 * hi };
     t.clamp(lo, hi)
 }
 
@@ -119,15 +122,16 @@ pub struct Choice {
     pub plateau: [f64; 2],
 }
 
-/// Picks one tolerance for all `curves`: the most stable joint plateau below the smallest
-/// scan top on which every grouping's permutations form a group (module docs). `None` when
-/// there is no curve.
+/// Picks one tolerance for all `curves`: the joint plateau below the smallest scan top on
+/// which every grouping's permutations form a group, with the largest score (the smallest
+/// stability of the groupings' own plateaus there; module docs). `None` when there is no
+/// curve.
 pub fn choose_joint(curves: &mut [Curve<'_>]) -> Option<Choice> {
     let top = curves.iter().map(|c| c.top).fold(f64::INFINITY, f64::min);
     if !top.is_finite() {
         return None;
     }
-    let tau0 = SOFT_FLOOR_OF_TOP * top;
+    let spacing = top / super::AUTO_TOP_SPACING;
     let mut cuts: Vec<f64> = curves
         .iter()
         .flat_map(|c| c.sweep.iter().map(|p| p.tolerance[0]))
@@ -136,29 +140,36 @@ pub fn choose_joint(curves: &mut [Curve<'_>]) -> Option<Choice> {
         .collect();
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
-    let mut joint: Vec<(f64, f64)> = cuts.windows(2).map(|w| (w[0], w[1])).collect();
-    // Most stable first; ties to the smaller tolerance.
-    joint.sort_by(|a, b| {
-        stability(b.0, b.1, tau0)
-            .total_cmp(&stability(a.0, a.1, tau0))
-            .then(a.0.total_cmp(&b.0))
-    });
-    for &(lo, hi) in &joint {
+    // Each joint plateau with its score: the least stable reading over the groupings.
+    let score = |lo: f64| {
+        curves
+            .iter()
+            .map(|c| {
+                let own = plateau_at(c.sweep, lo).map_or([0.0, top], |k| c.sweep[k].tolerance);
+                stability(own[0], own[1].min(top), spacing)
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let mut joint: Vec<(f64, f64, f64)> =
+        cuts.windows(2).map(|w| (w[0], w[1], score(w[0]))).collect();
+    // Best score first; ties to the smaller tolerance.
+    joint.sort_by(|a, b| b.2.total_cmp(&a.2).then(a.0.total_cmp(&b.0)));
+    for &(lo, hi, _) in &joint {
         let all_closed = curves.iter_mut().all(|c| match plateau_at(c.sweep, lo) {
             Some(k) => closed_at(c, k),
             None => true,
         });
         if all_closed {
             return Some(Choice {
-                eps: position(lo, hi, tau0),
+                eps: position(lo, hi),
                 plateau: [lo, hi],
             });
         }
     }
     // The identity alone is always a group, so [0, first deviation) qualifies; this is
     // reached only when a curve is empty.
-    joint.first().map(|&(lo, hi)| Choice {
-        eps: position(lo, hi, tau0),
+    joint.first().map(|&(lo, hi, _)| Choice {
+        eps: position(lo, hi),
         plateau: [lo, hi],
     })
 }
@@ -193,8 +204,9 @@ mod tests {
 
     #[test]
     fn a_wide_plateau_high_up_loses_to_a_long_one_on_the_log_scale() {
-        // {e, s} on [0.04, 0.28) (ratio 7) against {e, s, t, u} on [0.32, 0.59), wider in
-        // absolute length but less than a doubling: the pentagon's 4-point grouping.
+        // {e, s} on [0.04, 0.28) against {e, s, t, u} on [0.32, 0.59), wider in absolute
+        // length but nearer the spacing 1.18, where widths are relative: the pentagon's
+        // 4-point grouping.
         let e: &[u32] = &[0, 1, 2, 3];
         let s: &[u32] = &[1, 0, 2, 3];
         let t: &[u32] = &[0, 1, 3, 2];

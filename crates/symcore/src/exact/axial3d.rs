@@ -3,8 +3,8 @@
 //!
 //! Points are expressed in cylindrical coordinates about the axis (a right-handed frame
 //! `e1, e2, e3 = axis direction`, see [`frame`]); points within `tol / 2` of the axis are
-//! fixed, the others are grouped into cycles of equal `(r, z)` (single linkage on z, then on
-//! r, gap `2·tol`), and each cycle is encoded by its successive angle differences exactly as
+//! fixed, the others are grouped into cycles of equal label and `(r, z)` (single linkage on
+//! z, then on r, gap `2·tol`, within each label), and each cycle is encoded by its successive angle differences exactly as
 //! in the planar case: rotation order = gcd of the cycle orders, mirrors = planes common to
 //! all cycles, everything verified in 3D.
 
@@ -30,8 +30,9 @@ pub fn frame(dir: DVec3) -> Option<(DVec3, DVec3, DVec3)> {
     Some((e1, e2, e3))
 }
 
-/// The axial group of `local` points (already in the axis frame, axis = z).
-pub fn detect(local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
-    let rings = points2d::split_rings(local, tol, true);
+/// The axial group of `local` points (already in the axis frame, axis = z), mapping points
+/// only onto points of their label (`labels`: one id per point, if labelled).
+pub fn detect(local: &[DVec3], tol: f64, angle_tol: f64, labels: Option<&[u32]>) -> Found {
+    let rings = points2d::split_rings(local, tol, true, labels);
     points2d::search(local, &rings, tol, angle_tol, &|_| true)
 }

@@ -118,6 +118,16 @@ pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, E
 /// assert!(r.operations().iter().all(|o| o.permutation[4] == 4));
 /// ```
 pub fn detect_points_2d(points: &[DVec2], opts: &ExactOptions) -> Result<ExactResult, Error> {
+    points_2d(points, None, opts)
+}
+
+/// [`detect_points_2d`] of a point set whose points carry label ids (one per point, if
+/// labelled): operations map points only onto points of their label.
+fn points_2d(
+    points: &[DVec2],
+    labels: Option<&[u32]>,
+    opts: &ExactOptions,
+) -> Result<ExactResult, Error> {
     opts.validate()?;
     crate::validate::check_points(points.iter().map(|p| p.as_ref().as_slice()), 3, "point set")?;
     let mut ext = Extremes::new();
@@ -131,7 +141,7 @@ pub fn detect_points_2d(points: &[DVec2], opts: &ExactOptions) -> Result<ExactRe
     if tolerance.radius.is_nan() || tolerance.radius <= 0.0 {
         return Err(GeometryError::ZeroExtent.into());
     }
-    let rings = points2d::split_rings(&local, tolerance.abs, false);
+    let rings = points2d::split_rings(&local, tolerance.abs, false, labels);
     let found = points2d::search(
         &local,
         &rings,
@@ -176,6 +186,17 @@ pub fn detect_axial_3d(
     axis_dir: DVec3,
     opts: &ExactOptions,
 ) -> Result<ExactResult, Error> {
+    axial_3d(points, None, axis_point, axis_dir, opts)
+}
+
+/// [`detect_axial_3d`] of points with label ids (one per point, if labelled).
+fn axial_3d(
+    points: &[DVec3],
+    labels: Option<&[u32]>,
+    axis_point: DVec3,
+    axis_dir: DVec3,
+    opts: &ExactOptions,
+) -> Result<ExactResult, Error> {
     opts.validate()?;
     crate::validate::check_points(points.iter().map(|p| p.as_ref().as_slice()), 2, "point set")?;
     let bad_axis = |why: &str| {
@@ -208,7 +229,12 @@ pub fn detect_axial_3d(
         abs: opts.eps * radius,
         angle_deg: opts.angle_tol_deg,
     };
-    let found = axial3d::detect(&local, tolerance.abs, opts.angle_tol_deg.to_radians());
+    let found = axial3d::detect(
+        &local,
+        tolerance.abs,
+        opts.angle_tol_deg.to_radians(),
+        labels,
+    );
     let placement = Placement {
         origin: axis_point,
         e1,
@@ -229,7 +255,9 @@ pub fn detect_axial_3d(
 /// The exact symmetry of a validated input ([`crate::read_input`]), the algorithm chosen by
 /// what it is: a shape → [`detect_shape`]; a point set with [`ExactOptions::axis`] →
 /// [`detect_axial_3d`] about it; a planar point set (or a 3D one whose z are all 0) →
-/// [`detect_points_2d`]. Read the input as [`ExactOptions::read_as`] says.
+/// [`detect_points_2d`]. Read the input as [`ExactOptions::read_as`] says. In a labelled
+/// point set ([`crate::PointCloud::labels`]) every operation maps points only onto points
+/// of the same label (rings are keyed by radius and label).
 ///
 /// # Tolerance
 /// Real coordinates never match exactly, so symbols are compared with a tolerance:
@@ -293,10 +321,16 @@ pub fn detect_axial_3d(
 /// ```
 pub fn detect_exact(input: &Input, opts: &ExactOptions) -> Result<ExactReport, Error> {
     opts.validate()?;
+    if let Input::Points { cloud, .. } = input {
+        crate::validate::check_labels(cloud)?;
+    }
+    let labels = input.points().and_then(|c| c.label_ids());
+    let labels = labels.as_deref();
     let result = match (input, opts.axis) {
         (Input::Shape { document, .. }, _) => detect_shape(&document.shape, opts)?,
-        (Input::Points { cloud, .. }, Some(a)) => detect_axial_3d(
+        (Input::Points { cloud, .. }, Some(a)) => axial_3d(
             &cloud.points,
+            labels,
             DVec3::new(a[0], a[1], a[2]),
             DVec3::new(a[3], a[4], a[5]),
             opts,
@@ -309,7 +343,7 @@ pub fn detect_exact(input: &Input, opts: &ExactOptions) -> Result<ExactReport, E
                 )
                 .into());
             }
-            detect_points_2d(&cloud.points_2d(), opts)?
+            points_2d(&cloud.points_2d(), labels, opts)?
         }
     };
     Ok(ExactReport::new(result, input.warnings()))

@@ -46,7 +46,7 @@ pub fn preserves_edges(next: &[Option<u32>], perm: &[u32]) -> bool {
 /// The group of a whole shape (`local` = all vertices minus the vertex mean).
 pub fn detect(shape: &Shape, local: &[DVec3], tol: f64, angle_tol: f64) -> Found {
     let next = next_vertex(shape);
-    let rings = points2d::split_rings(local, tol, false);
+    let rings = points2d::split_rings(local, tol, false, None);
     points2d::search(local, &rings, tol, angle_tol, &|perm| {
         preserves_edges(&next, perm)
     })

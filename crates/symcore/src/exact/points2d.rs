@@ -2,7 +2,9 @@
 //! 3D axial detectors share.
 //!
 //! Points are grouped into *rings* of equal radius about the centroid (single linkage on the
-//! sorted radii with gap `2·tol`), each ring is sorted by angle and encoded by its successive
+//! sorted radii with gap `2·tol`) and equal label (a symmetry maps a point only onto a point
+//! of its label, so each label's points form rings of their own), each ring is sorted by
+//! angle and encoded by its successive
 //! angle differences (labelled, see [`super::labels`]); KMP on each ring gives its rotation
 //! order `k_r` (minimal period) and one mirror (a match of the reversed encoding). The set's
 //! rotation order is `gcd(k_r)`; its mirrors are the lines common to all rings. Points within
@@ -52,8 +54,9 @@ fn group_by(ids: &[usize], value: &[f64], gap: f64) -> Vec<Vec<usize>> {
     groups
 }
 
-/// Groups points into rings of equal radius (and, with `by_z`, equal height) within `2·tol`.
-pub fn split_rings(local: &[DVec3], tol: f64, by_z: bool) -> Rings {
+/// Groups points into rings of equal label (`labels`: one id per point, if labelled) and
+/// equal radius (and, with `by_z`, equal height) within `2·tol`.
+pub fn split_rings(local: &[DVec3], tol: f64, by_z: bool, labels: Option<&[u32]>) -> Rings {
     let mut out = Rings {
         angles: local.iter().map(|p| p.y.atan2(p.x)).collect(),
         ..Rings::default()
@@ -68,16 +71,33 @@ pub fn split_rings(local: &[DVec3], tol: f64, by_z: bool) -> Rings {
         }
     }
     let gap = 2.0 * tol;
-    let groups = if by_z {
-        // Points on one ring share the height *and* the radius within the gap.
-        let heights: Vec<f64> = local.iter().map(|p| p.z).collect();
-        group_by(&ids, &heights, gap)
-            .iter()
-            .flat_map(|g| group_by(g, &radii, gap))
-            .collect()
-    } else {
-        group_by(&ids, &radii, gap)
+    // One label at a time (labels in id order, points in index order within each).
+    let by_label: Vec<Vec<usize>> = match labels {
+        None => vec![ids],
+        Some(l) => {
+            let mut sorted = ids;
+            sorted.sort_unstable_by_key(|&i| (l[i], i));
+            sorted
+                .chunk_by(|&a, &b| l[a] == l[b])
+                .map(<[usize]>::to_vec)
+                .collect()
+        }
     };
+    let heights: Vec<f64> = local.iter().map(|p| p.z).collect();
+    let groups: Vec<Vec<usize>> = by_label
+        .iter()
+        .flat_map(|ids| {
+            if by_z {
+                // Points on one ring share the height *and* the radius within the gap.
+                group_by(ids, &heights, gap)
+                    .iter()
+                    .flat_map(|g| group_by(g, &radii, gap))
+                    .collect::<Vec<_>>()
+            } else {
+                group_by(ids, &radii, gap)
+            }
+        })
+        .collect();
     for mut g in groups {
         g.sort_unstable_by_key(|&i| (key(out.angles[i]), i));
         out.rings.push(g);

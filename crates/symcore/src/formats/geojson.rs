@@ -8,6 +8,14 @@
 //! A third coordinate must be 0 in shapes; in point sets it makes the set 3D.
 //! Each Feature's `id` and `properties` are kept in the [`Document`].
 //!
+//! **Point labels** come from a Feature property named by the reader's label field
+//! ([`super::ReadOptions::label_field`], `sym … --label-field NAME`): every position of a
+//! Feature's geometry gets that Feature's value (a string, or a number written as one); a
+//! Feature without it is an error naming the Feature. Without a label field, points are
+//! unlabelled, unless the FeatureCollection has the foreign member `"sym:label_field"`
+//! naming the property, which the writer adds when it writes a labelled set (one Point
+//! Feature per point, the label in `"label"`), so that write → read keeps the labels.
+//!
 //! **Writing** gives a FeatureCollection. Exterior rings are written counter-clockwise and
 //! holes clockwise, as RFC 7946 §3.1.6 asks, and every ring is closed (first position
 //! repeated). Where a ring had to be reversed for that, its index within the Geometry is
@@ -29,12 +37,21 @@ const NAME: &str = "geojson";
 /// Foreign member listing the rings (indices within one Geometry) written reversed.
 pub const REVERSED_MEMBER: &str = "sym:reversed_rings";
 
+/// Foreign member of a FeatureCollection naming the property that holds point labels.
+pub const LABEL_FIELD_MEMBER: &str = "sym:label_field";
+
+/// The property the writer puts point labels in.
+pub const LABEL_PROPERTY: &str = "label";
+
 /// What one traversal collects.
 #[derive(Default)]
 struct Collected {
     rings: Vec<Ring>,
     points: Vec<DVec3>,
     spatial: bool,
+    /// Per Feature: the label (if a label field was asked for), and how many points and
+    /// rings it added.
+    labels: Vec<(Option<String>, usize, usize)>,
 }
 
 fn err(kind: FormatErrorKind, msg: impl Into<String>) -> FormatError {
@@ -400,23 +417,56 @@ fn id_value(id: &geojson::feature::Id) -> Value {
     }
 }
 
-/// Walks the document; returns collected geometry and per-Feature metadata.
-fn traverse(gj: &GeoJson, shapes: bool) -> Result<(Collected, Vec<FeatureMeta>), FormatError> {
+/// The label property `field` of a Feature (`path` names it in errors).
+fn feature_label(f: &geojson::Feature, field: &str, path: &str) -> Result<String, FormatError> {
+    match f.properties.as_ref().and_then(|p| p.get(field)) {
+        Some(Value::String(s)) => Ok(s.clone()),
+        Some(Value::Number(n)) => Ok(n.to_string()),
+        Some(other) => Err(err(
+            FormatErrorKind::Structure,
+            format!("{path}.properties.{field}: `{other}` is not a label (a string or number)"),
+        )),
+        None => Err(err(
+            FormatErrorKind::Structure,
+            format!("{path}: no property `{field}` (a label on some points only)"),
+        )),
+    }
+}
+
+/// Walks the document; returns collected geometry and per-Feature metadata. With
+/// `label_field`, every Feature's label is read ([`feature_label`]).
+fn traverse(
+    gj: &GeoJson,
+    shapes: bool,
+    label_field: Option<&str>,
+) -> Result<(Collected, Vec<FeatureMeta>), FormatError> {
     let mut out = Collected::default();
     let mut features = Vec::new();
     let mut feature = |f: &geojson::Feature, path: &str, out: &mut Collected| {
         let before = out.rings.len();
+        let points_before = out.points.len();
+        let label = label_field
+            .map(|field| feature_label(f, field, path))
+            .transpose()?;
         if let Some(g) = &f.geometry {
             collect(g, 0, &format!("{path}.geometry"), shapes, out)?;
         }
+        let (points, rings) = (out.points.len() - points_before, out.rings.len() - before);
+        out.labels.push((label, points, rings));
         features.push(FeatureMeta {
-            rings: out.rings.len() - before,
+            rings,
             id: f.id.as_ref().map(id_value),
             properties: f.properties.clone(),
         });
         Ok::<(), FormatError>(())
     };
     match gj {
+        GeoJson::Geometry(_) if label_field.is_some() => {
+            return Err(err(
+                FormatErrorKind::Structure,
+                "a bare Geometry has no properties to read labels from",
+            ));
+        }
         GeoJson::Geometry(g) => collect(g, 0, "geometry", shapes, &mut out)?,
         GeoJson::Feature(f) => feature(f, "feature", &mut out)?,
         GeoJson::FeatureCollection(fc) => {
@@ -440,7 +490,7 @@ fn traverse(gj: &GeoJson, shapes: bool) -> Result<(Collected, Vec<FeatureMeta>),
 /// ```
 pub fn read(text: &str) -> Result<Document, FormatError> {
     let gj = parse(text)?;
-    let (c, features) = traverse(&gj, true).map_err(|e| place(text, e))?;
+    let (c, features) = traverse(&gj, true, None).map_err(|e| place(text, e))?;
     if c.rings.is_empty() {
         return Err(err(FormatErrorKind::Empty, "no polygon or line geometry"));
     }
@@ -451,21 +501,53 @@ pub fn read(text: &str) -> Result<Document, FormatError> {
 }
 
 /// Reads a point set: the positions of `Point`/`MultiPoint` geometries, or, when there are
-/// none, the vertices of the polygons and lines. 3D when any position has a z.
-pub fn read_points(text: &str) -> Result<PointCloud, FormatError> {
+/// none, the vertices of the polygons and lines. 3D when any position has a z. Labelled
+/// from the Feature property `label_field` (or the collection's `sym:label_field`).
+pub fn read_points(text: &str, label_field: Option<&str>) -> Result<PointCloud, FormatError> {
     let gj = parse(text)?;
-    let (c, _) = traverse(&gj, false).map_err(|e| place(text, e))?;
-    if !c.points.is_empty() {
-        return Ok(if c.spatial {
+    let own = match &gj {
+        GeoJson::FeatureCollection(fc) => fc
+            .foreign_members
+            .as_ref()
+            .and_then(|m| m.get(LABEL_FIELD_MEMBER))
+            .and_then(Value::as_str)
+            .map(str::to_string),
+        _ => None,
+    };
+    let field = label_field.or(own.as_deref());
+    let (c, _) = traverse(&gj, false, field).map_err(|e| place(text, e))?;
+    let from_points = !c.points.is_empty();
+    // Each Feature's label, once per position it added (its points, or the vertices of
+    // its rings when the set is read from ring vertices).
+    let labels: Option<Vec<String>> = field.map(|_| {
+        let mut next_ring = 0;
+        let mut out = Vec::new();
+        for (l, points, rings) in &c.labels {
+            let n = if from_points {
+                *points
+            } else {
+                let r = &c.rings[next_ring..next_ring + rings];
+                next_ring += rings;
+                r.iter().map(Ring::len).sum()
+            };
+            out.extend(std::iter::repeat_n(l.clone().unwrap_or_default(), n));
+        }
+        out
+    });
+    let mut cloud = if from_points {
+        if c.spatial {
             PointCloud::spatial(c.points)
         } else {
             PointCloud::planar(c.points.iter().map(|p| p.truncate()))
-        });
-    }
-    if c.rings.is_empty() {
-        return Err(err(FormatErrorKind::Empty, "no positions"));
-    }
-    Ok(PointCloud::from_shape(&Shape::new(c.rings)))
+        }
+    } else {
+        if c.rings.is_empty() {
+            return Err(err(FormatErrorKind::Empty, "no positions"));
+        }
+        PointCloud::from_shape(&Shape::new(c.rings))
+    };
+    cloud.labels = labels;
+    Ok(cloud)
 }
 
 fn position_json(p: DVec2) -> Value {
@@ -633,7 +715,8 @@ pub fn write(doc: &Document) -> String {
     out
 }
 
-/// Writes a point set as one MultiPoint Feature.
+/// Writes a point set as one MultiPoint Feature, or a labelled set as one Point Feature per
+/// point with its label in [`LABEL_PROPERTY`] (and [`LABEL_FIELD_MEMBER`] naming it).
 pub fn write_points(cloud: &PointCloud) -> String {
     let coords: Vec<Value> = cloud
         .points
@@ -643,9 +726,22 @@ pub fn write_points(cloud: &PointCloud) -> String {
             Dim::Three => json!([p.x, p.y, p.z]),
         })
         .collect();
-    let fc = json!({"type": "FeatureCollection", "features": [
-        {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPoint", "coordinates": coords}}
-    ]});
+    let fc = match &cloud.labels {
+        None => json!({"type": "FeatureCollection", "features": [
+            {"type": "Feature", "properties": {}, "geometry": {"type": "MultiPoint", "coordinates": coords}}
+        ]}),
+        Some(labels) => {
+            let features: Vec<Value> = coords
+                .into_iter()
+                .zip(labels)
+                .map(|(c, l)| {
+                    json!({"type": "Feature", "properties": {LABEL_PROPERTY: l},
+                           "geometry": {"type": "Point", "coordinates": c}})
+                })
+                .collect();
+            json!({"type": "FeatureCollection", LABEL_FIELD_MEMBER: LABEL_PROPERTY, "features": features})
+        }
+    };
     let mut out = String::new();
     pretty(&fc, 0, &mut out);
     out.push('\n');
@@ -820,9 +916,40 @@ mod tests {
 
     #[test]
     fn points() {
-        let c = read_points(r#"{"type": "MultiPoint", "coordinates": [[0, 0, 1], [1, 2, 3]]}"#)
-            .unwrap();
+        let c = read_points(
+            r#"{"type": "MultiPoint", "coordinates": [[0, 0, 1], [1, 2, 3]]}"#,
+            None,
+        )
+        .unwrap();
         assert_eq!(c.dim, Dim::Three);
-        assert_eq!(read_points(&write_points(&c)).unwrap(), c);
+        assert_eq!(read_points(&write_points(&c), None).unwrap(), c);
+    }
+
+    #[test]
+    fn point_labels_from_properties() {
+        let text = r#"{"type": "FeatureCollection", "features": [
+          {"type": "Feature", "properties": {"el": "C"}, "geometry": {"type": "Point", "coordinates": [0, 0]}},
+          {"type": "Feature", "properties": {"el": 8},
+           "geometry": {"type": "MultiPoint", "coordinates": [[1, 0], [2, 0]]}}]}"#;
+        let c = read_points(text, Some("el")).unwrap();
+        assert_eq!(
+            c.labels,
+            Some(vec!["C".to_string(), "8".into(), "8".into()])
+        );
+        assert_eq!(read_points(text, None).unwrap().labels, None);
+        // Written with the member naming the property: read back without being told.
+        let back = read_points(&write_points(&c), None).unwrap();
+        assert_eq!(back, c);
+        let e = read_points(text, Some("name")).unwrap_err();
+        assert_eq!(e.kind, FormatErrorKind::Structure);
+        assert!(e.message.contains("features[0]"), "{e}");
+        // Ring vertices take their Feature's label.
+        let poly = r#"{"type": "FeatureCollection", "features": [
+          {"type": "Feature", "properties": {"k": "a"}, "geometry": {"type": "Polygon",
+           "coordinates": [[[0, 0], [1, 0], [0, 1], [0, 0]]]}},
+          {"type": "Feature", "properties": {"k": "b"}, "geometry": {"type": "LineString",
+           "coordinates": [[5, 5], [6, 6]]}}]}"#;
+        let c = read_points(poly, Some("k")).unwrap();
+        assert_eq!(c.labels.unwrap().join(""), "aaabb");
     }
 }

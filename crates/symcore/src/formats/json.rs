@@ -1,9 +1,10 @@
 //! Plain JSON for point sets and shapes.
 //!
 //! - Point sets: `{"points": [[x, y], …]}` or `{"points": [[x, y, z], …]}` (a bare array of
-//!   points is accepted too). Other members (`name`, `dim`, `expected`, … as in
-//!   `../shared/data/pointsets/*.json`) are ignored, except that a `dim` of 2 or 3 must agree
-//!   with the points' arity.
+//!   points is accepted too), with optional `"labels": ["C", "O", …]`, one string (or
+//!   integer) per point (another member with the reader's label field). Other members
+//!   (`name`, `dim`, `expected`, … as in `../shared/data/pointsets/*.json`) are ignored,
+//!   except that a `dim` of 2 or 3 must agree with the points' arity.
 //! - Shapes: `{"rings": [{"points": [[x, y], …], "closed": true}, …]}`, the serde form of
 //!   [`Shape`]; `closed` defaults to `true`.
 //!
@@ -66,7 +67,7 @@ fn position(v: &Value, path: &str) -> Result<(DVec3, usize), FormatError> {
 /// let c = symcore::read_points(text, symcore::Format::Json).unwrap();
 /// assert_eq!((c.points.len(), c.dim), (3, symcore::Dim::Two));
 /// ```
-pub fn read_points(text: &str) -> Result<PointCloud, FormatError> {
+pub fn read_points(text: &str, label_field: Option<&str>) -> Result<PointCloud, FormatError> {
     let v = parse(text)?;
     let (list, dim) = match &v {
         Value::Array(a) => (a, None),
@@ -102,11 +103,46 @@ pub fn read_points(text: &str) -> Result<PointCloud, FormatError> {
             "`dim` is {d} but the points have {arity} coordinates"
         )));
     }
-    Ok(if arity == 3 {
+    let n = pts.len();
+    let mut cloud = if arity == 3 {
         PointCloud::spatial(pts)
     } else {
         PointCloud::planar(pts.iter().map(|p| p.truncate()))
-    })
+    };
+    let field = label_field.unwrap_or("labels");
+    match v.get(field) {
+        Some(l) => cloud.labels = Some(labels(l, field, n)?),
+        None if label_field.is_some() => {
+            return Err(structure(format!(
+                "no `{field}` member to read labels from"
+            )));
+        }
+        None => {}
+    }
+    Ok(cloud)
+}
+
+/// The labels array `v` (member `field`) of a set of `n` points.
+fn labels(v: &Value, field: &str, n: usize) -> Result<Vec<String>, FormatError> {
+    let Some(list) = v.as_array() else {
+        return Err(structure(format!("`{field}` must be an array of strings")));
+    };
+    if list.len() != n {
+        return Err(structure(format!(
+            "`{field}` has {} entries for {n} points (a label on some points only)",
+            list.len()
+        )));
+    }
+    list.iter()
+        .enumerate()
+        .map(|(i, l)| match l {
+            Value::String(s) => Ok(s.clone()),
+            Value::Number(x) if x.is_i64() || x.is_u64() => Ok(x.to_string()),
+            other => Err(structure(format!(
+                "{field}[{i}]: `{other}` is not a label (a string)"
+            ))),
+        })
+        .collect()
 }
 
 fn read_shape_value(v: &Value) -> Result<Shape, FormatError> {
@@ -189,7 +225,12 @@ pub fn write_shape(shape: &Shape) -> String {
 /// Writes a point set as `{"dim": 2|3, "points": [...]}`.
 pub fn write_points(cloud: &PointCloud) -> String {
     let dim = if cloud.dim == Dim::Three { 3 } else { 2 };
-    let mut out = format!("{{\n \"dim\": {dim},\n \"points\": [");
+    let mut out = format!("{{\n \"dim\": {dim},\n");
+    if let Some(labels) = &cloud.labels {
+        let list = serde_json::to_string(labels).unwrap_or_else(|_| "[]".into());
+        out.push_str(&format!(" \"labels\": {list},\n"));
+    }
+    out.push_str(" \"points\": [");
     for (i, p) in cloud.points.iter().enumerate() {
         out.push_str(if i > 0 { ",\n  " } else { "\n  " });
         if dim == 3 {
@@ -206,23 +247,48 @@ pub fn write_points(cloud: &PointCloud) -> String {
 mod tests {
     use super::*;
 
+    fn read_points_(text: &str) -> Result<PointCloud, FormatError> {
+        read_points(text, None)
+    }
+
+    #[test]
+    fn labels_are_read_and_written() {
+        let text = r#"{"points": [[0, 0, 0], [0, 0, 1.128]], "labels": ["C", "O"]}"#;
+        let c = read_points_(text).unwrap();
+        assert_eq!(c.label(1), Some("O"));
+        assert_eq!(read_points_(&write_points(&c)).unwrap(), c);
+        let other = r#"{"points": [[0, 0], [1, 0]], "kind": ["a", 7]}"#;
+        let c = read_points(other, Some("kind")).unwrap();
+        assert_eq!(c.labels, Some(vec!["a".to_string(), "7".into()]));
+        assert!(read_points(other, Some("labels")).is_err());
+        let short = r#"{"points": [[0, 0], [1, 0]], "labels": ["a"]}"#;
+        let e = read_points_(short).unwrap_err();
+        assert_eq!(e.kind, FormatErrorKind::Structure);
+        assert!(e.message.contains("some points only"), "{e}");
+        let bad = r#"{"points": [[0, 0], [1, 0]], "labels": ["a", null]}"#;
+        assert!(read_points_(bad).unwrap_err().message.contains("labels[1]"));
+    }
+
     #[test]
     fn errors() {
-        let e = read_points("{\"points\": [[1, 2], [3]]}").unwrap_err();
+        let e = read_points_("{\"points\": [[1, 2], [3]]}").unwrap_err();
         assert_eq!(e.kind, FormatErrorKind::Structure);
         assert!(e.message.contains("points[1]"));
-        let e = read_points("{\"points\": [[1, 2],\n [3, 1e999]]}").unwrap_err();
+        let e = read_points_("{\"points\": [[1, 2],\n [3, 1e999]]}").unwrap_err();
         assert_eq!((e.kind, e.position.line), (FormatErrorKind::NonFinite, 2));
-        let e = read_points("{\"points\": [[1, 2], [3, 4]").unwrap_err();
+        let e = read_points_("{\"points\": [[1, 2], [3, 4]").unwrap_err();
         assert_eq!(e.kind, FormatErrorKind::Syntax);
-        let e = read_points("{\"points\": [[1, \"a\"]]}").unwrap_err();
+        let e = read_points_("{\"points\": [[1, \"a\"]]}").unwrap_err();
         assert_eq!(e.kind, FormatErrorKind::BadNumber);
         let deep = format!("{}{}", "[".repeat(500), "]".repeat(500));
         assert_eq!(
-            read_points(&deep).unwrap_err().kind,
+            read_points_(&deep).unwrap_err().kind,
             FormatErrorKind::TooDeep
         );
-        assert_eq!(read_points(" \n").unwrap_err().kind, FormatErrorKind::Empty);
+        assert_eq!(
+            read_points_(" \n").unwrap_err().kind,
+            FormatErrorKind::Empty
+        );
         let e = read_shape("{\"points\": [[1, 2]]}").unwrap_err();
         assert_eq!(e.kind, FormatErrorKind::Unsupported);
     }
@@ -238,12 +304,12 @@ mod tests {
             let path = entry.unwrap().path();
             if path.extension().is_some_and(|e| e == "json") {
                 let text = std::fs::read_to_string(&path).unwrap();
-                let c = read_points(&text).unwrap();
+                let c = read_points_(&text).unwrap();
                 let v: Value = serde_json::from_str(&text).unwrap();
                 let want = if v["dim"] == 3 { Dim::Three } else { Dim::Two };
                 assert_eq!(c.dim, want, "{path:?}");
                 assert_eq!(c.points.len(), v["points"].as_array().unwrap().len());
-                assert_eq!(read_points(&write_points(&c)).unwrap(), c);
+                assert_eq!(read_points_(&write_points(&c)).unwrap(), c);
                 n += 1;
             }
         }

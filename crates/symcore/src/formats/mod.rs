@@ -7,6 +7,9 @@ mod obj;
 mod svg;
 mod text;
 mod wkt;
+mod xyz;
+
+pub use xyz::ELEMENTS;
 
 use crate::error::{FormatError, FormatErrorKind, Position};
 use crate::shape::{Dim, PointCloud, Shape};
@@ -21,11 +24,17 @@ pub const MAX_NESTING: usize = 64;
 /// | format | name | extensions | read | write |
 /// |---|---|---|---|---|
 /// | OBJ (`v`, `f`, `l`) | `obj` | `.obj` | shapes, point sets (`v`) | shapes, point sets |
-/// | plain text (`x y [z]`, blank line between rings) | `txt` | `.txt` `.xy` `.xyz` | shapes, point sets | shapes, point sets |
+/// | plain text (`x y [z] [label]`, blank line between rings) | `txt` | `.txt` `.xy` | shapes, point sets (labelled) | shapes, point sets (labelled) |
+/// | XYZ (standard and extended, frames; or plain text lines) | `xyz` | `.xyz` | point sets (labelled: elements), text-line shapes | point sets (labelled: extended XYZ) |
 /// | GeoJSON (RFC 7946) | `geojson` | `.geojson` | shapes (+ Feature properties), point sets | shapes, point sets |
 /// | WKT | `wkt` | `.wkt` | shapes, point sets (`MULTIPOINT`) | shapes, point sets |
 /// | SVG | `svg` | `.svg` | shapes (`polygon`, `polyline`, `path`), point sets (`circle`) | shapes, 2D point sets |
-/// | JSON (`{"points": …}` / `{"rings": …}`) | `json` | `.json` | point sets, shapes | point sets, shapes |
+/// | JSON (`{"points": …}` / `{"rings": …}`) | `json` | `.json` | point sets (`labels`), shapes | point sets (`labels`), shapes |
+///
+/// Point labels (element symbols, feature types) are read from the text label column, XYZ
+/// element symbols and extended XYZ columns, JSON `labels` and, with
+/// [`ReadOptions::label_field`], GeoJSON Point properties; formats without labels (OBJ, WKT,
+/// SVG) refuse to write a labelled set.
 ///
 /// # Untrusted input
 /// Readers return a typed [`FormatError`] with the line (and column where it is known) and
@@ -53,7 +62,7 @@ pub const MAX_NESTING: usize = 64;
 pub enum Format {
     /// Wavefront OBJ.
     Obj,
-    /// Plain text `x y` per line (`x y z` for 3D point sets).
+    /// Plain text `x y` per line (`x y z` for 3D point sets, optionally a label).
     Text,
     /// GeoJSON (RFC 7946).
     GeoJson,
@@ -63,17 +72,21 @@ pub enum Format {
     Svg,
     /// JSON `{"points": [[x, y], …]}` point sets (or `{"rings": …}` shapes).
     Json,
+    /// XYZ molecules (standard or extended XYZ, one or several frames); plain text lines
+    /// when the file has no atom count line.
+    Xyz,
 }
 
 impl Format {
     /// Every format, in a fixed order.
-    pub const ALL: [Format; 6] = [
+    pub const ALL: [Format; 7] = [
         Format::Obj,
         Format::Text,
         Format::GeoJson,
         Format::Wkt,
         Format::Svg,
         Format::Json,
+        Format::Xyz,
     ];
 
     /// Short name, as `--from/--to` spell it.
@@ -85,22 +98,25 @@ impl Format {
             Format::Wkt => "wkt",
             Format::Svg => "svg",
             Format::Json => "json",
+            Format::Xyz => "xyz",
         }
     }
 
-    /// Parses a `--from/--to` name (case-insensitive; `text`, `xy`, `xyz` mean [`Format::Text`]).
+    /// Parses a `--from/--to` name (case-insensitive; `text` and `xy` mean [`Format::Text`]).
     ///
     /// # Examples
     /// ```
     /// use symcore::Format;
     /// assert_eq!(Format::from_name("GeoJSON").unwrap(), Format::GeoJson);
-    /// assert_eq!(Format::from_name("xyz").unwrap(), Format::Text);
+    /// assert_eq!(Format::from_name("xy").unwrap(), Format::Text);
+    /// assert_eq!(Format::from_name("xyz").unwrap(), Format::Xyz);
     /// assert!(Format::from_name("dxf").is_err());
     /// ```
     pub fn from_name(name: &str) -> Result<Format, FormatError> {
         match name.to_ascii_lowercase().as_str() {
             "obj" => Ok(Format::Obj),
-            "txt" | "text" | "xy" | "xyz" => Ok(Format::Text),
+            "txt" | "text" | "xy" => Ok(Format::Text),
+            "xyz" => Ok(Format::Xyz),
             "geojson" => Ok(Format::GeoJson),
             "wkt" => Ok(Format::Wkt),
             "svg" => Ok(Format::Svg),
@@ -109,7 +125,7 @@ impl Format {
                 "unknown",
                 0,
                 FormatErrorKind::UnknownFormat,
-                format!("unknown format `{other}` (known: obj, txt, geojson, wkt, svg, json)"),
+                format!("unknown format `{other}` (known: obj, txt, xyz, geojson, wkt, svg, json)"),
             )),
         }
     }
@@ -133,7 +149,9 @@ impl Format {
 impl Format {
     /// Guesses the format of a text from its content (for stdin without `--from`): `<` → SVG,
     /// a JSON object or array → GeoJSON when it has a `"type"` member, else JSON, a WKT
-    /// keyword → WKT, an OBJ element tag (`v`, `f`, `l`, `o`, `g`, …) → OBJ, a number → text.
+    /// keyword → WKT, an OBJ element tag (`v`, `f`, `l`, `o`, `g`, …) → OBJ, a line that is
+    /// one whole number (an atom count) → XYZ, a number or a labelled point line (`C 0 0 0`)
+    /// → text.
     ///
     /// # Examples
     /// ```
@@ -141,6 +159,8 @@ impl Format {
     /// assert_eq!(Format::sniff("  polygon ((0 0, 1 0, 0 1, 0 0))"), Some(Format::Wkt));
     /// assert_eq!(Format::sniff("# c\nv 0 0 0\n"), Some(Format::Obj));
     /// assert_eq!(Format::sniff("1.5 2\n"), Some(Format::Text));
+    /// assert_eq!(Format::sniff("3\nwater\nO 0 0 0\n"), Some(Format::Xyz));
+    /// assert_eq!(Format::sniff("C 0 0 0\nO 0 0 1.13\n"), Some(Format::Text));
     /// assert_eq!(Format::sniff("hello"), None);
     /// ```
     pub fn sniff(text: &str) -> Option<Format> {
@@ -182,9 +202,16 @@ impl Format {
             .split(|c: char| c.is_whitespace() || c == ',')
             .next()?;
         const OBJ: [&str; 10] = ["v", "vt", "vn", "f", "l", "o", "g", "s", "mtllib", "usemtl"];
+        let fields: Vec<&str> = first
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|f| !f.is_empty())
+            .collect();
+        let number = |f: &&str| f.parse::<f64>().is_ok();
         if OBJ.contains(&tag) {
             Some(Format::Obj)
-        } else if tag.parse::<f64>().is_ok() {
+        } else if fields.len() == 1 && tag.parse::<usize>().is_ok() {
+            Some(Format::Xyz)
+        } else if number(&tag) || (fields.len() >= 3 && fields[1..].iter().all(number)) {
             Some(Format::Text)
         } else {
             None
@@ -244,6 +271,7 @@ pub fn read_shape(text: &str, format: Format) -> Result<Shape, FormatError> {
         Format::Wkt => wkt::read_shape(text),
         Format::Svg => svg::read_shape(text),
         Format::Json => json::read_shape(text),
+        Format::Xyz => xyz::read_shape(text),
     }
 }
 
@@ -293,6 +321,7 @@ pub fn write_shape(shape: &Shape, format: Format) -> String {
         Format::Wkt => wkt::write_shape(shape),
         Format::Svg => svg::write_shape(shape),
         Format::Json => json::write_shape(shape),
+        Format::Xyz => text::write_shape(shape),
     }
 }
 
@@ -319,13 +348,45 @@ pub fn write_document(doc: &Document, format: Format) -> String {
     }
 }
 
+/// Options of the point readers ([`read_points_with`], [`read_point_frames`]).
+///
+/// # Examples
+/// ```
+/// use symcore::{Format, ReadOptions, read_points_with};
+/// let text = r#"{"type": "FeatureCollection", "features": [
+///   {"type": "Feature", "properties": {"el": "C"}, "geometry": {"type": "Point", "coordinates": [0, 0, 0]}},
+///   {"type": "Feature", "properties": {"el": "O"}, "geometry": {"type": "Point", "coordinates": [0, 0, 1.13]}}]}"#;
+/// let co = read_points_with(text, Format::GeoJson, &ReadOptions::default().label_field("el"))?;
+/// assert_eq!(co.labels, Some(vec!["C".to_string(), "O".to_string()]));
+/// # Ok::<(), symcore::FormatError>(())
+/// ```
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct ReadOptions {
+    /// Where point labels come from, for the formats that name their fields: a GeoJSON
+    /// Feature property, a JSON member (instead of `labels`), an extended XYZ column
+    /// (instead of `species`). `None` reads each format's default (GeoJSON points are then
+    /// unlabelled, unless written by this crate with its `sym:label_field` member).
+    pub label_field: Option<String>,
+}
+
+impl ReadOptions {
+    /// Sets the label field.
+    pub fn label_field(mut self, name: impl Into<String>) -> Self {
+        self.label_field = Some(name.into());
+        self
+    }
+}
+
 /// Reads a point set (2D or 3D) from text in the given format.
 ///
 /// Formats that hold shapes give their vertices (OBJ `v` lines, SVG vertices, GeoJSON
 /// positions of any geometry); GeoJSON/WKT/JSON points with a third coordinate make a 3D set.
+/// Labels are read as [`Format`] lists; [`read_points_with`] chooses the label field.
 ///
 /// # Errors
-/// A [`FormatError`] with position and kind, as [`read_shape`].
+/// A [`FormatError`] with position and kind, as [`read_shape`]; an XYZ file of several
+/// frames is a [`FormatErrorKind::Structure`] error (read it with [`read_point_frames`]).
 ///
 /// # Examples
 /// ```
@@ -336,20 +397,77 @@ pub fn write_document(doc: &Document, format: Format) -> String {
 /// assert_eq!((v.dim, v.points.len()), (Dim::Two, 3)); // a shape file gives its vertices
 /// ```
 pub fn read_points(text: &str, format: Format) -> Result<PointCloud, FormatError> {
+    read_points_with(text, format, &ReadOptions::default())
+}
+
+/// [`read_points`] with [`ReadOptions`].
+///
+/// # Errors
+/// As [`read_points`]; a label field for a format without named fields (OBJ, text, WKT,
+/// SVG) is [`FormatErrorKind::Unsupported`], a label field that some point lacks
+/// [`FormatErrorKind::Structure`].
+pub fn read_points_with(
+    text: &str,
+    format: Format,
+    opts: &ReadOptions,
+) -> Result<PointCloud, FormatError> {
+    if let Some(f) = &opts.label_field
+        && !matches!(format, Format::GeoJson | Format::Json | Format::Xyz)
+    {
+        return Err(FormatError::new(
+            format.name(),
+            0,
+            FormatErrorKind::Unsupported,
+            format!(
+                "label field `{f}`: only geojson, json and xyz name their fields (text labels are a column)"
+            ),
+        ));
+    }
+    let label_field = opts.label_field.as_deref();
     match format {
         Format::Obj => obj::read_points(text),
         Format::Text => text::read_points(text),
-        Format::GeoJson => geojson::read_points(text),
+        Format::GeoJson => geojson::read_points(text, label_field),
         Format::Wkt => wkt::read_points(text),
         Format::Svg => svg::read_points(text),
-        Format::Json => json::read_points(text),
+        Format::Json => json::read_points(text, label_field),
+        Format::Xyz => xyz::read_points(text, opts),
     }
 }
 
-/// Writes a point set in the given format.
+/// Every point set a text holds: the frames of an XYZ file (one molecule each), or the one
+/// set of any other format.
 ///
 /// # Errors
-/// [`FormatErrorKind::Unsupported`] for a 3D set in SVG (a 2D picture).
+/// As [`read_points_with`].
+///
+/// # Examples
+/// ```
+/// use symcore::{Format, ReadOptions, read_point_frames};
+/// let two = "2\nCO\nC 0 0 0\nO 0 0 1.128\n2\nH2\nH 0 0 0\nH 0 0 0.741\n";
+/// let frames = read_point_frames(two, Format::Xyz, &ReadOptions::default())?;
+/// assert_eq!(frames.len(), 2);
+/// assert_eq!(frames[1].label(0), Some("H"));
+/// # Ok::<(), symcore::FormatError>(())
+/// ```
+pub fn read_point_frames(
+    text: &str,
+    format: Format,
+    opts: &ReadOptions,
+) -> Result<Vec<PointCloud>, FormatError> {
+    match format {
+        Format::Xyz => xyz::read_frames(text, opts),
+        _ => read_points_with(text, format, opts).map(|c| vec![c]),
+    }
+}
+
+/// Writes a point set in the given format, with its labels where the format holds them
+/// (text label column, extended XYZ, JSON `labels`, GeoJSON Point properties).
+///
+/// # Errors
+/// [`FormatErrorKind::Unsupported`] for a 3D set in SVG (a 2D picture), a labelled set in a
+/// format without labels (OBJ, WKT, SVG), or a label the text or XYZ column cannot hold
+/// (whitespace; in text also an empty label or one that reads as a number).
 ///
 /// # Examples
 /// ```
@@ -361,9 +479,18 @@ pub fn read_points(text: &str, format: Format) -> Result<PointCloud, FormatError
 /// assert!(write_points(&c, Format::Svg).is_err());
 /// ```
 pub fn write_points(cloud: &PointCloud, format: Format) -> Result<String, FormatError> {
+    if cloud.labels.is_some() && matches!(format, Format::Obj | Format::Wkt | Format::Svg) {
+        return Err(FormatError::new(
+            format.name(),
+            0,
+            FormatErrorKind::Unsupported,
+            format!("{format} cannot hold point labels; use xyz, txt, json or geojson"),
+        ));
+    }
     Ok(match format {
         Format::Obj => obj::write_points(cloud),
-        Format::Text => text::write_points(cloud),
+        Format::Text => text::write_points(cloud)?,
+        Format::Xyz => xyz::write_points(cloud)?,
         Format::GeoJson => geojson::write_points(cloud),
         Format::Wkt => wkt::write_points(cloud),
         Format::Svg => {
@@ -499,7 +626,8 @@ mod tests {
             Format::from_path("a/b.c/x.GeoJSON").unwrap(),
             Format::GeoJson
         );
-        assert_eq!(Format::from_path("pts.xyz").unwrap(), Format::Text);
+        assert_eq!(Format::from_path("pts.xyz").unwrap(), Format::Xyz);
+        assert_eq!(Format::from_path("pts.xy").unwrap(), Format::Text);
         assert_eq!(Format::from_path("p.json").unwrap(), Format::Json);
         let e = Format::from_path("dir.obj/noext").unwrap_err();
         assert_eq!(e.kind, FormatErrorKind::UnknownFormat);
