@@ -5,7 +5,7 @@
 
 use crate::CliError;
 use std::io::{Read, Write};
-use symcore::{Format, Input, PointCloud, ReadAs, Shape, ValidationWarning};
+use symcore::{Format, Input, PointCloud, ReadAs, ReadOptions, Shape, ValidationWarning};
 
 /// Reads a whole file, or stdin for `-`. Text that is not UTF-8 is unreadable input
 /// (exit 3); a file that cannot be opened is an I/O error (exit 5).
@@ -31,7 +31,7 @@ pub fn pick_format(path: &str, explicit: Option<&str>) -> Result<Format, CliErro
         // input cannot be read as anything we know.
         Some(name) => Format::from_name(name).map_err(|e| CliError::Usage(e.message)),
         None if path == "-" => Err(CliError::Usage(
-            "writing stdout needs --to (obj, txt, geojson, wkt, svg, json)".into(),
+            "writing stdout needs --to (obj, txt, xyz, geojson, wkt, svg, json)".into(),
         )),
         None => Format::from_path(path).map_err(|e| CliError::Input(e.message)),
     }
@@ -56,6 +56,42 @@ pub fn load(path: &str, from: Option<&str>, read_as: ReadAs) -> Result<(Input, F
     let input =
         symcore::read_input(&text, format, read_as).map_err(|e| CliError::about(path, e))?;
     Ok((input, format))
+}
+
+/// Reads and validates every input a file holds (one per frame of a multi-frame XYZ file,
+/// else one) as `read_as` says; errors name the path.
+pub fn load_all(
+    path: &str,
+    from: Option<&str>,
+    read_as: ReadAs,
+    read: &ReadOptions,
+) -> Result<(Vec<Input>, Format), CliError> {
+    let (text, format) = read_source(path, from)?;
+    check_label_field(read, format)?;
+    let inputs =
+        symcore::read_inputs(&text, format, read_as, read).map_err(|e| CliError::about(path, e))?;
+    Ok((inputs, format))
+}
+
+/// `--label-field` names a field of the formats that have named fields only.
+pub fn check_label_field(read: &ReadOptions, format: Format) -> Result<(), CliError> {
+    match &read.label_field {
+        Some(f) if !matches!(format, Format::GeoJson | Format::Json | Format::Xyz) => {
+            Err(CliError::Usage(format!(
+                "--label-field {f}: {format} has no named fields (geojson properties, json \
+                 members and extended xyz columns do; text labels are a column of their own)"
+            )))
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The reader options from `--label-field`.
+pub fn read_options(label_field: Option<&str>) -> ReadOptions {
+    match label_field {
+        Some(f) => ReadOptions::default().label_field(f),
+        None => ReadOptions::default(),
+    }
 }
 
 /// What `read_input` never gives for what was asked.
@@ -106,9 +142,18 @@ impl LoadedPoints {
     }
 }
 
-/// Reads a point set (2D or 3D; a shape file gives its vertices); errors carry the path.
-pub fn load_points(path: &str, from: Option<&str>) -> Result<LoadedPoints, CliError> {
-    let (Input::Points { cloud, .. }, format) = load(path, from, ReadAs::Points)? else {
+/// Reads a point set (2D or 3D; a shape file gives its vertices) with the reader options
+/// `read`; errors carry the path.
+pub fn load_points(
+    path: &str,
+    from: Option<&str>,
+    read: &ReadOptions,
+) -> Result<LoadedPoints, CliError> {
+    let (text, format) = read_source(path, from)?;
+    check_label_field(read, format)?;
+    let input = symcore::read_input_with(&text, format, ReadAs::Points, read)
+        .map_err(|e| CliError::about(path, e))?;
+    let Input::Points { cloud, .. } = input else {
         return Err(other_kind(path));
     };
     let path = path.to_string();
@@ -137,5 +182,11 @@ pub fn write_bytes(path: &str, bytes: &[u8], out: &mut dyn Write) -> Result<(), 
 /// Prints a JSON value (pretty) followed by a newline.
 pub fn print_json(value: &impl serde::Serialize, out: &mut dyn Write) -> Result<(), CliError> {
     let s = serde_json::to_string_pretty(value).map_err(|e| CliError::Io(format!("json: {e}")))?;
+    writeln!(out, "{s}").map_err(|e| CliError::Io(format!("stdout: {e}")))
+}
+
+/// Prints a JSON value on one line (JSON Lines: one object per input of a batch).
+pub fn print_json_line(value: &impl serde::Serialize, out: &mut dyn Write) -> Result<(), CliError> {
+    let s = serde_json::to_string(value).map_err(|e| CliError::Io(format!("json: {e}")))?;
     writeln!(out, "{s}").map_err(|e| CliError::Io(format!("stdout: {e}")))
 }

@@ -12,7 +12,7 @@ pub struct ConvertArgs {
     pub input: String,
     /// Output file (`-` = stdout, needs --to).
     pub output: String,
-    /// Input format (obj, txt, geojson, wkt, svg, json); default: from the extension.
+    /// Input format (obj, txt, xyz, geojson, wkt, svg, json); default: from the extension.
     #[arg(long)]
     pub from: Option<String>,
     /// Output format; default: from the extension.
@@ -23,6 +23,10 @@ pub struct ConvertArgs {
     /// points anyway.
     #[arg(long)]
     pub points: bool,
+    /// Read point labels from this field (a GeoJSON property, a JSON member, an extended
+    /// XYZ column); they are written where the output format holds labels.
+    #[arg(long, value_name = "NAME")]
+    pub label_field: Option<String>,
 }
 
 /// Runs `sym convert`.
@@ -34,8 +38,10 @@ pub fn run(args: ConvertArgs, diag: Diag, out: &mut dyn Write) -> Result<(), Cli
     })?;
     let (text, from) = io::read_source(&args.input, args.from.as_deref())?;
     let path = &args.input;
-    let converted =
-        symcore::convert(&text, from, to, args.points).map_err(|e| CliError::about(path, e))?;
+    let read = io::read_options(args.label_field.as_deref());
+    io::check_label_field(&read, from)?;
+    let converted = symcore::convert_with(&text, from, to, args.points, &read)
+        .map_err(|e| CliError::about(path, e))?;
     match &converted.input {
         Input::Shape { document, warnings } => {
             for w in warnings {

@@ -10,7 +10,7 @@ use symcore::{InputSummary, Report, ShapeInfo};
 pub struct InfoArgs {
     /// Input file (`-` = stdin; the format is guessed from the content without --from).
     pub input: String,
-    /// Input format (obj, txt, geojson, wkt, svg, json); default: from the extension.
+    /// Input format (obj, txt, xyz, geojson, wkt, svg, json); default: from the extension.
     #[arg(long)]
     pub from: Option<String>,
     /// Print one JSON object instead of text.

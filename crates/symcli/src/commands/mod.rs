@@ -13,7 +13,8 @@ pub mod symmetrize;
 pub(crate) fn approx_options(
     eps: Option<f64>,
     max_groupings: Option<usize>,
-) -> symcore::ApproxOptions {
+    tolerance_rule: Option<&str>,
+) -> Result<symcore::ApproxOptions, crate::CliError> {
     let mut opts = symcore::ApproxOptions::default();
     if let Some(e) = eps {
         opts = opts.eps(e);
@@ -21,5 +22,17 @@ pub(crate) fn approx_options(
     if let Some(n) = max_groupings {
         opts = opts.max_groupings(n);
     }
-    opts
+    if let Some(rule) = tolerance_rule {
+        let rule = match rule {
+            "auto" => symcore::ToleranceRule::Auto,
+            "paper" => symcore::ToleranceRule::Paper,
+            other => {
+                return Err(crate::CliError::Usage(format!(
+                    "--tolerance-rule {other}: expected auto or paper"
+                )));
+            }
+        };
+        opts = opts.tolerance_rule(rule);
+    }
+    Ok(opts)
 }

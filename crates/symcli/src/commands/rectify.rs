@@ -29,6 +29,13 @@ pub struct RectifyArgs {
     /// Fixed stage-2 symmetry tolerance (absolute length); default: automatic.
     #[arg(long)]
     pub eps: Option<f64>,
+    /// How the tolerance is chosen without --eps: `auto` or `paper` (as `sym detect`).
+    #[arg(long, value_name = "auto|paper")]
+    pub tolerance_rule: Option<String>,
+    /// Read point labels from this field (a GeoJSON property, a JSON member, an extended
+    /// XYZ column); the rectified points keep their labels where the output format can.
+    #[arg(long, value_name = "NAME")]
+    pub label_field: Option<String>,
     /// Analyse at most this many consistent groupings.
     #[arg(long)]
     pub max_groupings: Option<usize>,
@@ -57,9 +64,10 @@ pub fn run(args: RectifyArgs, diag: Diag, out: &mut dyn Write) -> Result<(), Cli
             "--json prints on stdout: write the points to a file with -o".into(),
         ));
     }
-    let opts = approx_options(args.eps, args.max_groupings);
+    let opts = approx_options(args.eps, args.max_groupings, args.tolerance_rule.as_deref())?;
     opts.validate()?;
-    let loaded = io::load_points(&args.input, args.from.as_deref())?;
+    let read = io::read_options(args.label_field.as_deref());
+    let loaded = io::load_points(&args.input, args.from.as_deref(), &read)?;
     let r = symcore::rectify(&loaded.cloud, &opts, args.grouping)
         .map_err(|e| CliError::about(&loaded.path, e))?;
     let k = r.grouping.ok_or_else(|| {

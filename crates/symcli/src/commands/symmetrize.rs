@@ -46,7 +46,7 @@ pub enum LayoutArg {
 pub struct SymmetrizeArgs {
     /// Input polygon file (`-` = stdin, needs --from).
     pub input: String,
-    /// Input format (obj, txt, geojson, wkt, svg, json); default: from the extension.
+    /// Input format (obj, txt, xyz, geojson, wkt, svg, json); default: from the extension.
     #[arg(long)]
     pub from: Option<String>,
     /// Write the symmetrized shape here (format by extension or --to; `-` = stdout).

@@ -6,58 +6,95 @@
 //! [`symcore::Report`] envelope around [`symcore::ApproxReport`]; `--png`
 //! draws the default grouping (its orbits and the rectified points).
 
-use super::DetectArgs;
+use super::{DetectArgs, Item, Output, print_report};
 use crate::commands::approx_options;
 use crate::error::render_error;
-use crate::io::{self, LoadedPoints};
-use crate::{CliError, Diag};
+use crate::{CliError, Diag, io};
 use glam::{DVec2, DVec3};
 use std::io::Write;
 use symcore::render::{self, DetectionScene, RenderOptions};
 use symcore::{ApproxOptions, ApproxReport, ApproxResult, ApproxStatus, Dim, PointCloud, Report};
 
-/// Runs `sym detect --approx`.
-pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
-    if args.axis.is_some() {
-        return Err(CliError::Usage(
-            "--axis is for exact detection; --approx finds the symmetries itself".into(),
-        ));
-    }
-    let opts = approx_options(args.eps, args.max_groupings);
-    opts.validate()?;
-    // Approximate detection always works on points: `--points` changes nothing here.
-    let loaded = io::load_points(&args.input, args.from.as_deref())?;
-    let result = symcore::detect_approx(&loaded.cloud, &opts)
-        .map_err(|e| CliError::about(&loaded.path, e))?;
-    let report = ApproxReport::from(result);
-    let (result, default) = (&report.result, report.default_grouping);
-    if result.status != ApproxStatus::Complete {
-        diag.warn(format!(
-            "analysis stopped early ({:?}): the groupings are what was found",
-            result.status
-        ));
-    }
-    if let Some(png) = &args.png {
-        let bytes = detection_picture(&loaded.cloud, result, default)?;
-        io::write_bytes(png, &bytes, out)?;
-        diag.info(format!("wrote {png} ({} bytes)", bytes.len()));
-    }
-    if args.json {
-        return io::print_json(&Report::new("detect", loaded.summary(), report), out);
-    }
-    let text = human(&loaded, result, default, diag.verbose > 0);
-    out.write_all(text.as_bytes())
-        .map_err(|e| CliError::Io(format!("stdout: {e}")))
+/// `sym detect --approx` with its options checked.
+pub(super) struct Approx {
+    opts: ApproxOptions,
 }
 
-fn human(loaded: &LoadedPoints, r: &ApproxResult, default: Option<usize>, verbose: bool) -> String {
+impl Approx {
+    /// The options from the flags.
+    pub(super) fn new(args: &DetectArgs) -> Result<Self, CliError> {
+        if args.axis.is_some() {
+            return Err(CliError::Usage(
+                "--axis is for exact detection; --approx finds the symmetries itself".into(),
+            ));
+        }
+        let opts = approx_options(args.eps, args.max_groupings, args.tolerance_rule.as_deref())?;
+        opts.validate()?;
+        Ok(Self { opts })
+    }
+
+    /// Analyses one input (approximate detection always works on points: `--points`
+    /// changes nothing here).
+    pub(super) fn detect(
+        &self,
+        item: &Item<'_>,
+        args: &DetectArgs,
+        diag: Diag,
+        output: Output,
+        out: &mut dyn Write,
+    ) -> Result<(), CliError> {
+        let Some(cloud) = item.input.points() else {
+            return Err(CliError::Input(format!("{}: not a point set", item.path)));
+        };
+        let result =
+            symcore::detect_approx(cloud, &self.opts).map_err(|e| CliError::about(item.path, e))?;
+        let report = ApproxReport::from(result);
+        let (result, default) = (&report.result, report.default_grouping);
+        if result.status != ApproxStatus::Complete {
+            diag.warn(format!(
+                "{}: analysis stopped early ({:?}): the groupings are what was found",
+                item.name(),
+                result.status
+            ));
+        }
+        if let Some(png) = &args.png {
+            let bytes = detection_picture(cloud, result, default)?;
+            io::write_bytes(png, &bytes, out)?;
+            diag.info(format!("wrote {png} ({} bytes)", bytes.len()));
+        }
+        if output != Output::Text {
+            return print_report(&Report::new("detect", item.summary(), report), output, out);
+        }
+        let text = human(&item.name(), cloud, result, default, diag.verbose > 0);
+        out.write_all(text.as_bytes())
+            .map_err(|e| CliError::Io(format!("stdout: {e}")))
+    }
+}
+
+/// `n` as a count, or `∞` for `None` (the infinite groups).
+fn count(n: Option<usize>) -> String {
+    n.map_or_else(|| "∞".to_string(), |n| n.to_string())
+}
+
+fn human(
+    name: &str,
+    cloud: &PointCloud,
+    r: &ApproxResult,
+    default: Option<usize>,
+    verbose: bool,
+) -> String {
     use std::fmt::Write as _;
     let mut s = String::new();
+    let labels = cloud.labels.as_ref().map_or(String::new(), |l| {
+        let mut d: Vec<&String> = l.iter().collect();
+        d.sort_unstable();
+        d.dedup();
+        format!(", {} labels", d.len())
+    });
     let _ = writeln!(
         s,
-        "{}: {} points ({}D), {} consistent grouping(s), {:?}, {:.1} ms",
-        loaded.path,
-        loaded.cloud.points.len(),
+        "{name}: {} points ({}D{labels}), {} consistent grouping(s), {:?}, {:.1} ms",
+        cloud.points.len(),
         r.dim,
         r.groupings.len(),
         r.status,
@@ -100,8 +137,8 @@ fn human(loaded: &LoadedPoints, r: &ApproxResult, default: Option<usize>, verbos
             gi.name,
             gi.order,
             gi.point_group_3d,
-            gi.proper,
-            gi.improper,
+            count(gi.proper),
+            count(gi.improper),
             if g.closed {
                 ""
             } else {

@@ -2,7 +2,7 @@
 //! planar point sets (`--points`, or OBJ files without faces) and 3D axial symmetry
 //! (`--axis px,py,pz,dx,dy,dz`).
 
-use super::DetectArgs;
+use super::{DetectArgs, Item, Output, print_report};
 use crate::error::render_error;
 use crate::{CliError, Diag, io};
 use glam::DVec2;
@@ -12,53 +12,84 @@ use symcore::{
     ExactOptions, ExactResult, InputSummary, OperationKind, OptionError, ReadAs, Report,
 };
 
-/// Runs `sym detect --exact`.
-pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliError> {
-    if args.max_groupings.is_some() {
-        return Err(CliError::Usage(
-            "--max-groupings belongs to --approx, not --exact".into(),
-        ));
+/// `sym detect --exact` with its options checked.
+pub(super) struct Exact {
+    opts: ExactOptions,
+    points: bool,
+}
+
+impl Exact {
+    /// The options from the flags.
+    pub(super) fn new(args: &DetectArgs) -> Result<Self, CliError> {
+        if args.max_groupings.is_some() {
+            return Err(CliError::Usage(
+                "--max-groupings belongs to --approx, not --exact".into(),
+            ));
+        }
+        if args.tolerance_rule.is_some() {
+            return Err(CliError::Usage(
+                "--tolerance-rule belongs to --approx; --exact takes --eps".into(),
+            ));
+        }
+        let mut opts = ExactOptions::default();
+        if let Some(eps) = args.eps {
+            opts.eps = eps;
+        }
+        if let Some(axis) = &args.axis {
+            let six = <[f64; 6]>::try_from(axis.as_slice()).map_err(|_| {
+                OptionError::new(
+                    "axis",
+                    format!("{axis:?}"),
+                    "needs six numbers px,py,pz,dx,dy,dz",
+                )
+            })?;
+            opts.axis = Some(six);
+        }
+        opts.validate()?;
+        Ok(Self {
+            opts,
+            points: args.points,
+        })
     }
-    let mut opts = ExactOptions::default();
-    if let Some(eps) = args.eps {
-        opts.eps = eps;
+
+    /// How the inputs are read: a polygon file unless --points or --axis; a file with no
+    /// rings or faces (an OBJ of bare vertices, a JSON `points` set) is read as a point set.
+    pub(super) fn read_as(&self) -> ReadAs {
+        if self.points {
+            ReadAs::Points
+        } else {
+            self.opts.read_as()
+        }
     }
-    if let Some(axis) = &args.axis {
-        let six = <[f64; 6]>::try_from(axis.as_slice()).map_err(|_| {
-            OptionError::new(
-                "axis",
-                format!("{axis:?}"),
-                "needs six numbers px,py,pz,dx,dy,dz",
-            )
-        })?;
-        opts.axis = Some(six);
+
+    /// Analyses one input.
+    pub(super) fn detect(
+        &self,
+        item: &Item<'_>,
+        args: &DetectArgs,
+        diag: Diag,
+        output: Output,
+        out: &mut dyn Write,
+    ) -> Result<(), CliError> {
+        let report = symcore::detect_exact(&item.input, &self.opts)
+            .map_err(|e| CliError::about(item.path, e))?;
+        let input = item.summary();
+        if let Some(png) = &args.png {
+            let scene = detection_scene(&item.input, &report.result);
+            let bytes = render::detection_png(&scene, &RenderOptions::new(800, 800))
+                .map_err(render_error)?;
+            io::write_bytes(png, &bytes, out)?;
+            diag.info(format!("wrote {png} ({} bytes)", bytes.len()));
+        }
+        if output != Output::Text {
+            return print_report(&Report::new("detect", input, report), output, out);
+        }
+        for w in &report.warnings {
+            diag.warn(w);
+        }
+        write_text(&item.name(), &input, &report.result, out)
+            .map_err(|e| CliError::Io(format!("stdout: {e}")))
     }
-    opts.validate()?;
-    // A polygon file unless --points or --axis; a file with no rings or faces (an OBJ of bare
-    // vertices, a JSON `points` set) is read as a point set.
-    let read_as = if args.points {
-        ReadAs::Points
-    } else {
-        opts.read_as()
-    };
-    let path = args.input.as_str();
-    let (loaded, format) = io::load(path, args.from.as_deref(), read_as)?;
-    let report = symcore::detect_exact(&loaded, &opts).map_err(|e| CliError::about(path, e))?;
-    let input = loaded.summary(path, format);
-    if let Some(png) = &args.png {
-        let scene = detection_scene(&loaded, &report.result);
-        let bytes =
-            render::detection_png(&scene, &RenderOptions::new(800, 800)).map_err(render_error)?;
-        io::write_bytes(png, &bytes, out)?;
-        diag.info(format!("wrote {png} ({} bytes)", bytes.len()));
-    }
-    if args.json {
-        return io::print_json(&Report::new("detect", input, report), out);
-    }
-    for w in &report.warnings {
-        diag.warn(w);
-    }
-    write_text(&input, &report.result, out).map_err(|e| CliError::Io(format!("stdout: {e}")))
 }
 
 fn fmt_vec(v: &[f64]) -> String {
@@ -66,13 +97,18 @@ fn fmt_vec(v: &[f64]) -> String {
     format!("({})", parts.join(", "))
 }
 
-fn write_text(input: &InputSummary, r: &ExactResult, out: &mut dyn Write) -> std::io::Result<()> {
+fn write_text(
+    name: &str,
+    input: &InputSummary,
+    r: &ExactResult,
+    out: &mut dyn Write,
+) -> std::io::Result<()> {
     let what = if input.rings > 0 {
         format!("{} rings, {} vertices", input.rings, input.vertices)
     } else {
         format!("{} points", input.vertices)
     };
-    writeln!(out, "{}: {what}", input.path)?;
+    writeln!(out, "{name}: {what}")?;
     writeln!(
         out,
         "group: {} (order {}): {} rotation{}, {} mirror{}",
