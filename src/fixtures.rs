@@ -104,3 +104,42 @@ pub fn d6_ring_points(n: usize) -> Vec<DVec2> {
     }
     pts
 }
+
+// Approximate-detection workloads (benches/approx.rs, tests/integration/approx.rs).
+
+/// A noisy stack of `rings` coaxial regular `n`-gons (radius 1, heights evenly spaced in
+/// `[-0.15·(rings−1)/2, +0.15·(rings−1)/2]`, as the shared `prism60` stacks its rings), every
+/// coordinate then moved by a uniform amount of up to `noise` times the ring edge. With
+/// `twisted`, every other ring is turned by π/n: an antiprism stack. The group before the
+/// noise is D_nh for a prism stack; for an antiprism stack D_nd when `rings` is even (the
+/// mirror in z swaps the two kinds of ring) and D_nh when it is odd. `n·rings` points.
+pub fn noisy_prism(
+    n: usize,
+    rings: usize,
+    twisted: bool,
+    noise: f64,
+    seed: u64,
+) -> Vec<glam::DVec3> {
+    let mut rng = SmallRng::seed_from_u64(seed);
+    let edge = 2.0 * (std::f64::consts::PI / n as f64).sin();
+    let step = 0.15;
+    let mut pts = Vec::with_capacity(n * rings);
+    for r in 0..rings {
+        let z = step * (r as f64 - (rings as f64 - 1.0) / 2.0);
+        let turn = if twisted && r % 2 == 1 {
+            std::f64::consts::PI / n as f64
+        } else {
+            0.0
+        };
+        for k in 0..n {
+            let a = TAU * k as f64 / n as f64 + turn;
+            let mut jitter = || rng.random_range(-noise..=noise) * edge;
+            pts.push(glam::DVec3::new(
+                a.cos() + jitter(),
+                a.sin() + jitter(),
+                z + jitter(),
+            ));
+        }
+    }
+    pts
+}

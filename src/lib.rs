@@ -2,6 +2,8 @@
 //! `tests/integration/`, with its helpers in `tests/support/`) and the criterion benches in
 //! `benches/`. The library itself is `symcore`; the CLI is `symcli`.
 //!
-//! [`fixtures`] holds the shapes those tests, benches and examples share.
+//! [`fixtures`] holds the shapes those tests, benches and examples share; [`molecules`] the
+//! small molecules with textbook point groups.
 
 pub mod fixtures;
+pub mod molecules;

@@ -8,7 +8,7 @@ use crate::support::planted::{
     cube_point, group_closure, planar_group, planted, point_group_generators, random_rotation,
 };
 use crate::support::threads::on_threads;
-use glam::DVec3;
+use glam::{DMat3, DVec3};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 use symcore::{ApproxOptions, ApproxResult, GroupingResult, PointCloud, detect_approx as detect};
@@ -156,6 +156,7 @@ fn rectified_sets_are_exactly_symmetric() {
             let cloud = PointCloud {
                 dim: s.cloud.dim,
                 points: rect,
+                labels: None,
             };
             let again = detect(
                 &cloud,
@@ -349,4 +350,150 @@ fn results_are_the_same_on_any_thread_count() {
             assert_eq!(run(1, &s, &opts), run(2, &s, &opts), "{}", s.name);
         }
     }
+}
+
+// ---------- labels, degenerate sets, tolerance rules ----------
+
+/// A regular unit hexagon with one vertex moved by about 10 % of an edge.
+fn perturbed_hexagon() -> PointCloud {
+    let mut pts: Vec<glam::DVec2> = (0..6)
+        .map(|k| glam::DVec2::from_angle(k as f64 * std::f64::consts::TAU / 6.0))
+        .collect();
+    let k = pts
+        .iter()
+        .position(|p| p.distance(glam::DVec2::new(0.5, -0.866)) < 0.01)
+        .unwrap();
+    pts[k] = glam::DVec2::new(0.57, -0.80);
+    PointCloud::planar(pts)
+}
+
+#[test]
+fn the_perturbed_hexagon_is_d6_under_every_rule() {
+    let c = perturbed_hexagon();
+    for (what, opts) in [
+        ("auto", ApproxOptions::default()),
+        (
+            "paper",
+            ApproxOptions::default().tolerance_rule(symcore::ToleranceRule::Paper),
+        ),
+        ("eps 0.2", ApproxOptions::default().eps(0.2)),
+    ] {
+        let r = detect(&c, &opts).unwrap_or_else(|e| panic!("{e}"));
+        let g = &r.groupings[0];
+        assert_eq!(
+            (g.points, g.group.name.as_str()),
+            (6, "D6"),
+            "{what}: {:?}",
+            g.sweep
+        );
+        assert!(g.closed, "{what}");
+    }
+    // The paper's tolerance is half the smallest centroid distance.
+    let r = detect(
+        &c,
+        &ApproxOptions::default().tolerance_rule(symcore::ToleranceRule::Paper),
+    )
+    .unwrap();
+    let g = &r.groupings[0];
+    let least = (0..6)
+        .flat_map(|i| (i + 1..6).map(move |j| (i, j)))
+        .map(|(i, j)| g.centroids[i].distance(g.centroids[j]))
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        (g.eps - least / 2.0).abs() < 1e-12,
+        "{} vs {}",
+        g.eps,
+        least / 2.0
+    );
+    assert_eq!(g.eps_source, "paper");
+}
+
+#[test]
+fn planted_labelled_rings_keep_only_same_label_maps() {
+    // A D6 ring (two orbits: 12 points) whose alternate points carry two labels: D3, and in
+    // 3D with a labelled apex above the centre C3v; unlabelled D6 / C6v. Random rigid
+    // motion and noise 0.2 % of the radius.
+    let mut rng = SmallRng::seed_from_u64(20);
+    for trial in 0..4 {
+        let rot = random_rotation(&mut rng);
+        let shift = DVec3::new(rng.random(), rng.random(), rng.random());
+        let mut jitter = || DVec3::new(rng.random(), rng.random(), rng.random()) * 0.004 - 0.002;
+        let ring: Vec<DVec3> = (0..6)
+            .map(|k| {
+                DVec3::new(0.0, 0.0, 0.0)
+                    + glam::DVec2::from_angle(k as f64 * std::f64::consts::TAU / 6.0).extend(0.0)
+            })
+            .collect();
+        let labels = ["a", "b", "a", "b", "a", "b"];
+        let planar: Vec<DVec3> = ring.iter().map(|p| rot * *p + shift + jitter()).collect();
+        let mut cone = planar.clone();
+        cone.push(rot * DVec3::new(0.0, 0.0, 0.8) + shift + jitter());
+        let name = |c: &PointCloud| {
+            let r = detect(c, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+            let g = &r.groupings[0];
+            if let Some(l) = &c.labels {
+                for p in &g.permutations {
+                    assert!(p.iter().enumerate().all(|(i, &j)| l[i] == l[j]), "{p:?}");
+                }
+            }
+            g.group.point_group_3d.clone()
+        };
+        let what = format!("trial {trial}");
+        assert_eq!(name(&PointCloud::spatial(planar.clone())), "D6h", "{what}");
+        assert_eq!(
+            name(&PointCloud::spatial(planar.clone()).with_labels(labels)),
+            "D3h",
+            "{what}"
+        );
+        assert_eq!(name(&PointCloud::spatial(cone.clone())), "C6v", "{what}");
+        let mut l7 = labels.to_vec();
+        l7.push("c");
+        assert_eq!(
+            name(&PointCloud::spatial(cone).with_labels(l7)),
+            "C3v",
+            "{what}"
+        );
+    }
+}
+
+#[test]
+fn degenerate_sets_get_their_full_groups() {
+    let name = |c: PointCloud| {
+        let r = detect(&c, &ApproxOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+        r.groupings[0].group.point_group_3d.clone()
+    };
+    let line = |zs: &[f64]| {
+        PointCloud::spatial(
+            zs.iter()
+                .map(|&z| DVec3::new(0.3, -0.2, 0.1) + DVec3::new(1.0, 2.0, 2.0) / 3.0 * z)
+                .collect(),
+        )
+    };
+    // Symmetric along the line: D∞h; not: C∞v.
+    assert_eq!(name(line(&[-1.0, 0.0, 1.0])), "D∞h");
+    assert_eq!(name(line(&[-2.0, 0.0, 1.0])), "C∞v");
+    assert_eq!(
+        name(line(&[0.0, 1.16, 2.32]).with_labels(["O", "C", "O"])),
+        "D∞h"
+    );
+    assert_eq!(
+        name(line(&[0.0, 1.07, 2.22]).with_labels(["H", "C", "N"])),
+        "C∞v"
+    );
+    assert_eq!(
+        name(PointCloud::spatial(vec![DVec3::new(1.0, 2.0, 3.0)])),
+        "Kh"
+    );
+    // A coplanar square in 3D: D4h; a coplanar isosceles triangle: C2v.
+    let sq: Vec<DVec3> = (0..4)
+        .map(|k| glam::DVec2::from_angle(k as f64 * std::f64::consts::FRAC_PI_2).extend(0.0))
+        .map(|p| DMat3::from_rotation_x(0.7) * p + DVec3::ONE)
+        .collect();
+    assert_eq!(name(PointCloud::spatial(sq)), "D4h");
+    let tri = vec![
+        DVec3::ZERO,
+        DVec3::new(2.0, 0.0, 0.0),
+        DVec3::new(1.0, 3.0, 0.0),
+    ];
+    assert_eq!(name(PointCloud::spatial(tri)), "C2v");
 }

@@ -146,8 +146,10 @@ fn bad_inputs_give_typed_errors_and_exit_codes() {
     assert_eq!(code(&["detect", "/nonexistent/p.xyz", "--approx"]), Some(5));
     let bad = input_file("bad.xyz", "1 2 3\n4 five 6\n");
     assert_eq!(code(&["detect", &bad, "--approx"]), Some(3));
+    // One point is a valid set (group Kh), not an error.
     let one = input_file("one.xyz", "1 2 3\n");
-    assert_eq!(code(&["detect", &one, "--approx"]), Some(4));
+    let text = sym(&["detect", &one, "--approx", "--json"]).unwrap_or_else(|e| panic!("{e}"));
+    assert!(text.contains("\"point_group_3d\": \"Kh\""), "{text}");
     let same = input_file("same.xyz", "1 2 3\n1 2 3\n1 2 3\n");
     let e = sym(&["detect", &same, "--approx"]).err();
     assert_eq!(e.as_ref().map(|e| e.exit_code()), Some(4));

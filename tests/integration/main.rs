@@ -26,6 +26,7 @@ mod approx;
 mod approx_cli;
 mod detectors_agree;
 mod exact_cli;
+mod molecules;
 
 // Symmetrization and the MIQP solver under it.
 mod miqp;

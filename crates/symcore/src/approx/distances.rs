@@ -14,8 +14,13 @@ pub struct Distances {
     pub dist: Vec<f64>,
     /// The largest distance from the centroid.
     pub radius: f64,
-    /// The median nearest-neighbour distance (the typical point spacing).
+    /// The median nearest-neighbour distance (the typical point spacing); in a labelled
+    /// set the nearest neighbour of the same label, and the radius when no two points share
+    /// a label.
     pub spacing: f64,
+    /// The median nearest-neighbour distance over points of any label (= `spacing` when
+    /// unlabelled): how far a point can move and still be told from every other point.
+    pub spacing_any: f64,
     /// Each point's [`NEAR_K`] nearest neighbours (row-major, fewer when `m ≤ NEAR_K`):
     /// the pairs a wrong permutation (swapped neighbours) usually breaks first.
     pub near: Vec<u32>,
@@ -68,6 +73,7 @@ impl Distances {
         let mut near = Vec::with_capacity(m * k);
         let mut signature = Vec::with_capacity(m * sk);
         let mut nn: Vec<f64> = Vec::with_capacity(m);
+        let mut nn_any: Vec<f64> = Vec::with_capacity(m);
         let mut bits: Vec<u64> = Vec::with_capacity(m);
         for i in 0..m {
             let row = &dist[i * m..(i + 1) * m];
@@ -79,16 +85,34 @@ impl Distances {
             bits[..sk].sort_unstable();
             signature.extend(bits[..sk].iter().map(|&b| f64::from_bits(b)));
             let best = nearest_others(row, i);
-            nn.push(
-                best.first()
-                    .filter(|_| k > 0)
-                    .map_or(f64::INFINITY, |e| f64::from_bits(e.0)),
-            );
+            let nearest = best
+                .first()
+                .filter(|_| k > 0)
+                .map_or(f64::INFINITY, |e| f64::from_bits(e.0));
+            nn_any.push(nearest);
+            match &labels {
+                // A point can be mistaken only for a point of its own label, so the
+                // spacing that bounds the tolerance is the nearest same-label distance
+                // (points alone in their label have none).
+                Some(l) => nn.extend(
+                    (0..m)
+                        .filter(|&j| j != i && l[j] == l[i])
+                        .map(|j| row[j])
+                        .min_by(f64::total_cmp),
+                ),
+                None => nn.push(nearest),
+            }
             near.extend(best[..k].iter().map(|e| e.1));
         }
         nn.sort_by(f64::total_cmp);
-        let spacing = nn
+        nn_any.sort_by(f64::total_cmp);
+        let spacing_any = nn_any
             .get(m / 2)
+            .copied()
+            .filter(|d| d.is_finite())
+            .unwrap_or(radius);
+        let spacing = nn
+            .get(nn.len() / 2)
             .copied()
             .filter(|d| d.is_finite())
             .unwrap_or(radius);
@@ -98,6 +122,7 @@ impl Distances {
             dist,
             radius,
             spacing,
+            spacing_any,
             near,
             signature,
             label: labels.unwrap_or_default(),

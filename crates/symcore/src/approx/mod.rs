@@ -905,7 +905,10 @@ impl Context<'_> {
                 }
             })
             .collect();
-        let shape = Degeneracy::of(&frame.pts, planar, eps);
+        // Turning about a line (or reflecting in a plane) moves a point at distance ρ from
+        // it by up to 2ρ; that counts as the identity only while 2ρ stays within the
+        // half-spacing of points of any label, so ρ is bounded by a quarter of it too.
+        let shape = Degeneracy::of(&frame.pts, planar, eps.min(frame.spacing_any / 4.0));
         let group = group_info(&frame.pts, &perms, &qs, &classes, n_classes, shape, dim);
         let rectified = table.as_ref().map(|t| {
             let exact = rectify::exact_representation(&qs, t);

@@ -84,9 +84,10 @@ pub struct Curve<'a> {
     pub top: f64,
 }
 
-/// The stability of the plateau `[lo, hi)` at the spacing `s`: `ln((s + hi)/(s + lo))`.
-pub fn stability(lo: f64, hi: f64, s: f64) -> f64 {
-    ((hi + s) / (lo + s)).ln()
+/// The stability of the plateau `[lo, hi)` measured from the resolution `r`:
+/// `ln((r + hi)/(r + lo))`.
+pub fn stability(lo: f64, hi: f64, r: f64) -> f64 {
+    ((hi + r) / (lo + r)).ln()
 }
 
 /// The tolerance inside `[lo, hi)`: the geometric mean of its ends, or `hi / 2` when
@@ -131,7 +132,9 @@ pub fn choose_joint(curves: &mut [Curve<'_>]) -> Option<Choice> {
     if !top.is_finite() {
         return None;
     }
-    let spacing = top / super::AUTO_TOP_SPACING;
+    // Four points enter every pair deviation, so the top deviation T stands for point
+    // displacements of T/4: below that the scale is linear (module docs, 5).
+    let floor = top / 4.0;
     let mut cuts: Vec<f64> = curves
         .iter()
         .flat_map(|c| c.sweep.iter().map(|p| p.tolerance[0]))
@@ -146,7 +149,7 @@ pub fn choose_joint(curves: &mut [Curve<'_>]) -> Option<Choice> {
             .iter()
             .map(|c| {
                 let own = plateau_at(c.sweep, lo).map_or([0.0, top], |k| c.sweep[k].tolerance);
-                stability(own[0], own[1].min(top), spacing)
+                stability(own[0], own[1].min(top), floor)
             })
             .fold(f64::INFINITY, f64::min)
     };

@@ -209,7 +209,8 @@ pub fn read_frames(text: &str, opts: &ReadOptions) -> Result<Vec<PointCloud>, Fo
         while k < lines.len() && lines[k].trim().is_empty() {
             k += 1;
         }
-        if k == lines.len() {
+        // A frame of 0 atoms whose comment line is missing ends past the last line.
+        if k >= lines.len() {
             break;
         }
         let count_line = k + 1;
