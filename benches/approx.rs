@@ -141,6 +141,24 @@ fn growth(c: &mut Criterion) {
     g.finish();
 }
 
+/// Noisy prism and antiprism stacks (D50h and D50d/D50h, 2–10 rings of 50 points, noise
+/// 1 % of the edge, made like the shared prism60) in automatic mode, all groupings: the
+/// cost should grow at most linearly in the points (issue 20: ≤ 10 ms per 100 points).
+fn prisms(c: &mut Criterion) {
+    let mut g = c.benchmark_group("approx_prisms");
+    for twisted in [false, true] {
+        for rings in [2usize, 4, 5, 6, 8, 10] {
+            let pts = symmetry::fixtures::noisy_prism(50, rings, twisted, 0.01, 250);
+            let cloud = PointCloud::spatial(pts);
+            let kind = if twisted { "antiprism" } else { "prism" };
+            g.bench_function(BenchmarkId::new(kind, 50 * rings), |b| {
+                b.iter(|| detect(black_box(&cloud), &ApproxOptions::default()))
+            });
+        }
+    }
+    g.finish();
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .sample_size(10)
@@ -151,6 +169,6 @@ fn config() -> Criterion {
 criterion_group! {
     name = benches;
     config = config();
-    targets = table1, growth
+    targets = table1, growth, prisms
 }
 criterion_main!(benches);

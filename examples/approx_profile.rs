@@ -4,7 +4,8 @@
 //! `cargo run --release --example approx_profile -- [set] [repeats] [eps|auto]
 //! [max-groupings]` (default prism60, 50, automatic, 32): prints the minimum and median
 //! wall time of `detect`, and per grouping its points, symmetries and search nodes.
-//! `RAYON_NUM_THREADS=1` runs it on one thread.
+//! `RAYON_NUM_THREADS=1` runs it on one thread. `prism:N:R` or `antiprism:N:R` in place of
+//! the set name times a generated noisy stack of R rings of N points.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -24,9 +25,25 @@ fn main() {
         eprintln!("approx_profile: {path}: {e}");
         std::process::exit(2)
     };
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| fail(&e));
-    let cloud: PointCloud =
-        symcore::read_points(&text, symcore::Format::Json).unwrap_or_else(|e| fail(&e));
+    // `prism:N:R` / `antiprism:N:R`: a generated noisy stack of R rings of N points
+    // (`symmetry::fixtures::noisy_prism`, noise 1 % of the edge, as benches/approx.rs).
+    let generated = name.split_once(':').and_then(|(kind, rest)| {
+        let (n, r) = rest.split_once(':')?;
+        let (n, r) = (n.parse().ok()?, r.parse().ok()?);
+        let twisted = match kind {
+            "prism" => false,
+            "antiprism" => true,
+            _ => return None,
+        };
+        Some(symmetry::fixtures::noisy_prism(n, r, twisted, 0.01, 250))
+    });
+    let cloud: PointCloud = match generated {
+        Some(pts) => PointCloud::spatial(pts),
+        None => {
+            let text = std::fs::read_to_string(&path).unwrap_or_else(|e| fail(&e));
+            symcore::read_points(&text, symcore::Format::Json).unwrap_or_else(|e| fail(&e))
+        }
+    };
     let groupings: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(32);
     let opts = match eps {
         Some(e) => ApproxOptions::default().eps(e),
