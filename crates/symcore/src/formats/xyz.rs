@@ -139,7 +139,7 @@ fn columns(comment: &str, line: usize, opts: &ReadOptions) -> Result<Columns, Fo
     };
     let bad = |msg: String| FormatError::new(NAME, line, FormatErrorKind::Structure, msg);
     let parts: Vec<&str> = props.split(':').collect();
-    if parts.len() % 3 != 0 {
+    if !parts.len().is_multiple_of(3) {
         return Err(bad(format!(
             "`Properties={props}` is not a list of name:type:count triples"
         )));

@@ -166,7 +166,7 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
     let read = io::read_options(args.label_field.as_deref());
     // Read every file first (an unreadable one is reported in its place), so that whether
     // the run is a batch is known before anything is printed.
-    let loads: Vec<(&str, Result<(Vec<Input>, Format), CliError>)> = args
+    let loads: Vec<(&str, Loaded)> = args
         .inputs
         .iter()
         .map(|p| (p.as_str(), load(p, args.from.as_deref(), read_as, &read)))
@@ -245,13 +245,16 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
     }
 }
 
+/// One file's inputs and format, or why it could not be read.
+type Loaded = Result<(Vec<Input>, Format), CliError>;
+
 /// Reads one file's inputs.
 fn load(
     path: &str,
     from: Option<&str>,
     read_as: ReadAs,
     read: &ReadOptions,
-) -> Result<(Vec<Input>, Format), CliError> {
+) -> Loaded {
     io::load_all(path, from, read_as, read)
 }
 
