@@ -249,12 +249,7 @@ pub fn run(args: DetectArgs, diag: Diag, out: &mut dyn Write) -> Result<(), CliE
 type Loaded = Result<(Vec<Input>, Format), CliError>;
 
 /// Reads one file's inputs.
-fn load(
-    path: &str,
-    from: Option<&str>,
-    read_as: ReadAs,
-    read: &ReadOptions,
-) -> Loaded {
+fn load(path: &str, from: Option<&str>, read_as: ReadAs, read: &ReadOptions) -> Loaded {
     io::load_all(path, from, read_as, read)
 }
 
