@@ -25,7 +25,10 @@ mod cli;
 mod approx;
 mod approx_cli;
 mod detectors_agree;
+mod exact3d;
+mod exact3d_cli;
 mod exact_cli;
+mod labels_cli;
 mod molecules;
 
 // Symmetrization and the MIQP solver under it.

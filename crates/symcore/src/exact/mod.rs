@@ -16,28 +16,37 @@
 //! the three algorithms, renamed `detect_exact_shape`, `detect_exact_points`,
 //! `detect_exact_axial`); their docs hold the tolerance and complexity notes.
 
+mod axes3d;
 mod axial3d;
 mod group;
+mod group3d;
 mod kmp;
 mod labels;
 mod multiring;
 mod par;
 mod points2d;
 mod polygon;
+mod ring_twist;
+mod surface;
 
 mod certify;
+mod detect3d;
 mod input;
 mod options;
 mod result;
 
 pub use certify::{MirrorCertificate, certify_mirror};
+pub use detect3d::{
+    Algorithm3d, Element3d, Exact3dResult, Group3dName, MirrorPlane, RotationAxis,
+    RotoreflectionAxis, Search3d, detect_points_3d, detect_polyhedron,
+};
 pub use group::Element;
 pub use options::ExactOptions;
 pub use result::{Algorithm, ExactResult, GroupName, Operation, OperationKind, ToleranceUsed};
 
 use crate::error::{Error, GeometryError, OptionError};
 use crate::input::Input;
-use crate::report::ExactReport;
+use crate::report::{ExactOutcome, ExactReport};
 use crate::shape::{Dim, Shape};
 use glam::{DVec2, DVec3};
 use input::{Extremes, check_shape, planar_setup};
@@ -80,10 +89,12 @@ pub fn detect_shape(shape: &Shape, opts: &ExactOptions) -> Result<ExactResult, E
     let angle_tol = opts.angle_tol_deg.to_radians();
     let single = shape.rings.len() == 1 && shape.rings[0].closed;
     let (algorithm, found) = if single {
-        (
-            Algorithm::Polygon,
-            polygon::detect_ring(&local, tolerance.abs, angle_tol),
-        )
+        let found = polygon::detect_ring(&local, tolerance.abs, angle_tol);
+        // A ring of turning number 0 may have symmetries against its order (the bow-tie).
+        match ring_twist::or_against_traversal(shape, &local, tolerance.abs, angle_tol, found) {
+            (found, false) => (Algorithm::Polygon, found),
+            (found, true) => (Algorithm::MultiRing, found),
+        }
     } else {
         (
             Algorithm::MultiRing,
@@ -253,11 +264,15 @@ fn axial_3d(
 }
 
 /// The exact symmetry of a validated input ([`crate::read_input`]), the algorithm chosen by
-/// what it is: a shape → [`detect_shape`]; a point set with [`ExactOptions::axis`] →
-/// [`detect_axial_3d`] about it; a planar point set (or a 3D one whose z are all 0) →
-/// [`detect_points_2d`]. Read the input as [`ExactOptions::read_as`] says. In a labelled
+/// what it is: a shape → [`detect_shape`]; a polyhedron → [`detect_polyhedron`]; a point set
+/// with [`ExactOptions::axis`] → [`detect_axial_3d`] about it; a planar point set (or a 3D one
+/// whose z are all 0) → [`detect_points_2d`]; any other 3D point set → [`detect_points_3d`]
+/// (the whole group). Read the input as [`ExactOptions::read_as`] says. The report holds an
+/// [`ExactOutcome::Axial`] result for the first and the last two, an
+/// [`ExactOutcome::PointGroup`] for the others. In a labelled
 /// point set ([`crate::PointCloud::labels`]) every operation maps points only onto points
-/// of the same label (rings are keyed by radius and label).
+/// of the same label (rings are keyed by radius and label); the whole-group 3D detector does
+/// not read labels yet, so a labelled 3D set without an axis is an [`Error::Option`].
 ///
 /// # Tolerance
 /// Real coordinates never match exactly, so symbols are compared with a tolerance:
@@ -300,8 +315,8 @@ fn axial_3d(
 ///
 ///
 /// # Errors
-/// As the algorithm chosen; a 3D point set that is not planar without an axis is an
-/// [`Error::Option`] saying the option `axis` is missing.
+/// As the algorithm chosen; a polyhedron with an axis is an [`Error::Option`] naming
+/// `axis` (an axis restricts a point set; read the mesh as points for that).
 ///
 /// # Examples
 /// ```
@@ -309,15 +324,17 @@ fn axial_3d(
 /// let opts = ExactOptions::default();
 /// let rect = read_input("0 0\n2 0\n2 1\n0 1\n", Format::Text, opts.read_as()).unwrap();
 /// let report = detect_exact(&rect, &opts).unwrap();
-/// assert_eq!(report.result.group.name, "D2");
-/// // The eight corners of a cube: 3D points need an axis.
+/// assert_eq!(report.result.group_name(), "D2");
+/// // The eight corners of a cube: the whole group in space, or the group about one axis.
 /// let cube = "0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n";
 /// let points = read_input(cube, Format::Text, opts.read_as()).unwrap();
-/// assert!(detect_exact(&points, &opts).is_err());
+/// let whole = detect_exact(&points, &opts).unwrap().result;
+/// assert_eq!((whole.group_name(), whole.order()), ("Oh", Some(48)));
+/// assert_eq!(whole.point_group().unwrap().axes_total, 13);
 /// let mut about_z = ExactOptions::default();
 /// about_z.axis = Some([0.5, 0.5, 0.0, 0.0, 0.0, 1.0]);
 /// let points = read_input(cube, Format::Text, about_z.read_as()).unwrap();
-/// assert_eq!(detect_exact(&points, &about_z).unwrap().result.group.name, "C4v");
+/// assert_eq!(detect_exact(&points, &about_z).unwrap().result.group_name(), "C4v");
 /// ```
 pub fn detect_exact(input: &Input, opts: &ExactOptions) -> Result<ExactReport, Error> {
     opts.validate()?;
@@ -326,24 +343,40 @@ pub fn detect_exact(input: &Input, opts: &ExactOptions) -> Result<ExactReport, E
     }
     let labels = input.points().and_then(|c| c.label_ids());
     let labels = labels.as_deref();
-    let result = match (input, opts.axis) {
-        (Input::Shape { document, .. }, _) => detect_shape(&document.shape, opts)?,
+    let result: ExactOutcome = match (input, opts.axis) {
+        (Input::Shape { document, .. }, _) => detect_shape(&document.shape, opts)?.into(),
+        (Input::Polyhedron { .. }, Some(a)) => {
+            return Err(OptionError::new(
+                "axis",
+                format!("{a:?}"),
+                "restricts a point set to one axis; a polyhedron's whole group is found \
+                 without it (read the mesh as points to use an axis)",
+            )
+            .into());
+        }
+        (Input::Polyhedron { mesh }, None) => detect_polyhedron(mesh, opts)?.into(),
         (Input::Points { cloud, .. }, Some(a)) => axial_3d(
             &cloud.points,
             labels,
             DVec3::new(a[0], a[1], a[2]),
             DVec3::new(a[3], a[4], a[5]),
             opts,
-        )?,
+        )?
+        .into(),
         (Input::Points { cloud, .. }, None) => {
             if cloud.dim == Dim::Three && cloud.points.iter().any(|p| p.z != 0.0) {
-                return Err(OptionError::missing(
-                    "axis",
-                    "3D points: exact detection needs an axis",
-                )
-                .into());
+                if labels.is_some() {
+                    return Err(OptionError::new(
+                        "axis",
+                        "none",
+                        "the whole-group 3D detector does not read point labels yet: give                          an axis, or use approximate detection for labelled 3D sets",
+                    )
+                    .into());
+                }
+                detect_points_3d(&cloud.points, opts)?.into()
+            } else {
+                points_2d(&cloud.points_2d(), labels, opts)?.into()
             }
-            points_2d(&cloud.points_2d(), labels, opts)?
         }
     };
     Ok(ExactReport::new(result, input.warnings()))

@@ -4,6 +4,7 @@
 mod geojson;
 mod json;
 mod obj;
+pub(crate) mod off;
 mod svg;
 mod text;
 mod wkt;
@@ -30,6 +31,7 @@ pub const MAX_NESTING: usize = 64;
 /// | WKT | `wkt` | `.wkt` | shapes, point sets (`MULTIPOINT`) | shapes, point sets |
 /// | SVG | `svg` | `.svg` | shapes (`polygon`, `polyline`, `path`), point sets (`circle`) | shapes, 2D point sets |
 /// | JSON (`{"points": …}` / `{"rings": …}`) | `json` | `.json` | point sets (`labels`), shapes | point sets (`labels`), shapes |
+/// | OFF (`OFF`, counts, vertices, faces) | `off` | `.off` | polyhedra ([`crate::read_polyhedron`]), shapes (planar faces), point sets | shapes (rings as faces), point sets |
 ///
 /// Point labels (element symbols, feature types) are read from the text label column, XYZ
 /// element symbols and extended XYZ columns, JSON `labels` and, with
@@ -47,7 +49,8 @@ pub const MAX_NESTING: usize = 64;
 /// Writers print `f64` in shortest round-trip form (Rust's `{:?}`, or serde_json's ryu), and
 /// the readers parse with correctly rounded `f64` parsing, so write → read gives back
 /// bit-identical coordinates in the same ring and vertex order (SVG's y flip is a negation,
-/// which is exact).
+/// which is exact). OFF has no polylines: an open ring is written as a face and reads back
+/// closed ([`Format::holds_polylines`]).
 ///
 /// # Examples
 /// ```
@@ -75,11 +78,13 @@ pub enum Format {
     /// XYZ molecules (standard or extended XYZ, one or several frames); plain text lines
     /// when the file has no atom count line.
     Xyz,
+    /// Object File Format: a polyhedron's vertices and faces.
+    Off,
 }
 
 impl Format {
     /// Every format, in a fixed order.
-    pub const ALL: [Format; 7] = [
+    pub const ALL: [Format; 8] = [
         Format::Obj,
         Format::Text,
         Format::GeoJson,
@@ -87,6 +92,7 @@ impl Format {
         Format::Svg,
         Format::Json,
         Format::Xyz,
+        Format::Off,
     ];
 
     /// Short name, as `--from/--to` spell it.
@@ -99,7 +105,20 @@ impl Format {
             Format::Svg => "svg",
             Format::Json => "json",
             Format::Xyz => "xyz",
+            Format::Off => "off",
         }
+    }
+
+    /// Whether the format can hold open polylines (all but OFF, whose faces are closed).
+    ///
+    /// # Examples
+    /// ```
+    /// use symcore::Format;
+    /// assert!(Format::Obj.holds_polylines());
+    /// assert!(!Format::Off.holds_polylines());
+    /// ```
+    pub fn holds_polylines(self) -> bool {
+        self != Format::Off
     }
 
     /// Parses a `--from/--to` name (case-insensitive; `text` and `xy` mean [`Format::Text`]).
@@ -121,17 +140,20 @@ impl Format {
             "wkt" => Ok(Format::Wkt),
             "svg" => Ok(Format::Svg),
             "json" => Ok(Format::Json),
+            "off" => Ok(Format::Off),
             other => Err(FormatError::new(
                 "unknown",
                 0,
                 FormatErrorKind::UnknownFormat,
-                format!("unknown format `{other}` (known: obj, txt, xyz, geojson, wkt, svg, json)"),
+                format!(
+                    "unknown format `{other}` (known: obj, txt, xyz, geojson, wkt, svg, json, off)"
+                ),
             )),
         }
     }
 
     /// Guesses the format from a file name's extension
-    /// (`.obj .txt .xy .xyz .geojson .json .wkt .svg`).
+    /// (`.obj .txt .xy .xyz .geojson .json .wkt .svg .off`).
     pub fn from_path(path: &str) -> Result<Format, FormatError> {
         let file = path.rsplit(['/', '\\']).next().unwrap_or(path);
         let ext = file.rsplit_once('.').map(|(_, e)| e).unwrap_or("");
@@ -149,15 +171,16 @@ impl Format {
 impl Format {
     /// Guesses the format of a text from its content (for stdin without `--from`): `<` → SVG,
     /// a JSON object or array → GeoJSON when it has a `"type"` member, else JSON, a WKT
-    /// keyword → WKT, an OBJ element tag (`v`, `f`, `l`, `o`, `g`, …) → OBJ, a line that is
-    /// one whole number (an atom count) → XYZ, a number or a labelled point line (`C 0 0 0`)
-    /// → text.
+    /// keyword → WKT, an OBJ element tag (`v`, `f`, `l`, `o`, `g`, …) → OBJ, an OFF header
+    /// (`OFF`, `COFF`, `NOFF`, `CNOFF`) → OFF, a line that is one whole number (an atom count)
+    /// → XYZ, a number or a labelled point line (`C 0 0 0`) → text.
     ///
     /// # Examples
     /// ```
     /// use symcore::Format;
     /// assert_eq!(Format::sniff("  polygon ((0 0, 1 0, 0 1, 0 0))"), Some(Format::Wkt));
     /// assert_eq!(Format::sniff("# c\nv 0 0 0\n"), Some(Format::Obj));
+    /// assert_eq!(Format::sniff("OFF\n4 4 6\n"), Some(Format::Off));
     /// assert_eq!(Format::sniff("1.5 2\n"), Some(Format::Text));
     /// assert_eq!(Format::sniff("3\nwater\nO 0 0 0\n"), Some(Format::Xyz));
     /// assert_eq!(Format::sniff("C 0 0 0\nO 0 0 1.13\n"), Some(Format::Text));
@@ -209,6 +232,8 @@ impl Format {
         let number = |f: &&str| f.parse::<f64>().is_ok();
         if OBJ.contains(&tag) {
             Some(Format::Obj)
+        } else if off::is_header(tag) {
+            Some(Format::Off)
         } else if fields.len() == 1 && tag.parse::<usize>().is_ok() {
             Some(Format::Xyz)
         } else if number(&tag) || (fields.len() >= 3 && fields[1..].iter().all(number)) {
@@ -272,6 +297,7 @@ pub fn read_shape(text: &str, format: Format) -> Result<Shape, FormatError> {
         Format::Svg => svg::read_shape(text),
         Format::Json => json::read_shape(text),
         Format::Xyz => xyz::read_shape(text),
+        Format::Off => off::read_shape(text),
     }
 }
 
@@ -322,6 +348,7 @@ pub fn write_shape(shape: &Shape, format: Format) -> String {
         Format::Svg => svg::write_shape(shape),
         Format::Json => json::write_shape(shape),
         Format::Xyz => text::write_shape(shape),
+        Format::Off => off::write(shape),
     }
 }
 
@@ -432,6 +459,7 @@ pub fn read_points_with(
         Format::Svg => svg::read_points(text),
         Format::Json => json::read_points(text, label_field),
         Format::Xyz => xyz::read_points(text, opts),
+        Format::Off => off::read_points(text),
     }
 }
 
@@ -466,7 +494,7 @@ pub fn read_point_frames(
 ///
 /// # Errors
 /// [`FormatErrorKind::Unsupported`] for a 3D set in SVG (a 2D picture), a labelled set in a
-/// format without labels (OBJ, WKT, SVG), or a label the text or XYZ column cannot hold
+/// format without labels (OBJ, WKT, SVG, OFF), or a label the text or XYZ column cannot hold
 /// (whitespace; in text also an empty label or one that reads as a number).
 ///
 /// # Examples
@@ -479,7 +507,12 @@ pub fn read_point_frames(
 /// assert!(write_points(&c, Format::Svg).is_err());
 /// ```
 pub fn write_points(cloud: &PointCloud, format: Format) -> Result<String, FormatError> {
-    if cloud.labels.is_some() && matches!(format, Format::Obj | Format::Wkt | Format::Svg) {
+    if cloud.labels.is_some()
+        && matches!(
+            format,
+            Format::Obj | Format::Wkt | Format::Svg | Format::Off
+        )
+    {
         return Err(FormatError::new(
             format.name(),
             0,
@@ -505,6 +538,7 @@ pub fn write_points(cloud: &PointCloud, format: Format) -> Result<String, Format
             svg::write_points(cloud)
         }
         Format::Json => json::write_points(cloud),
+        Format::Off => off::write_points(cloud),
     })
 }
 
@@ -664,7 +698,13 @@ mod tests {
                     .collect()
             };
             assert_eq!(bits(&back), bits(&shape), "{f}");
-            assert_eq!(back, shape, "{f}");
+            if f.holds_polylines() {
+                assert_eq!(back, shape, "{f}");
+            } else {
+                // OFF: the polyline comes back as a closed face, everything else as written.
+                let closed: Vec<bool> = back.rings.iter().map(|r| r.closed).collect();
+                assert_eq!(closed, [true, true]);
+            }
             for cloud in [&planar, &spatial] {
                 let Ok(text) = write_points(cloud, f) else {
                     assert!(f == Format::Svg && cloud.dim == Dim::Three);

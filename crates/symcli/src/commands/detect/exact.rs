@@ -1,6 +1,7 @@
 //! `sym detect --exact`: Wolter–Woo–Volz exact detection of polygons (one or several rings),
-//! planar point sets (`--points`, or OBJ files without faces) and 3D axial symmetry
-//! (`--axis px,py,pz,dx,dy,dz`).
+//! planar point sets (`--points`, or OBJ files without faces), 3D axial symmetry
+//! (`--axis px,py,pz,dx,dy,dz`), and the whole point group of a polyhedron or a 3D point set
+//! ([`super::exact3d`]).
 
 use super::{DetectArgs, Item, Output, print_report};
 use crate::error::render_error;
@@ -9,7 +10,8 @@ use glam::DVec2;
 use std::io::Write;
 use symcore::render::{self, DetectionScene, RenderOptions};
 use symcore::{
-    ExactOptions, ExactResult, InputSummary, OperationKind, OptionError, ReadAs, Report,
+    ExactOptions, ExactOutcome, ExactResult, InputSummary, OperationKind, OptionError, ReadAs,
+    Report,
 };
 
 /// `sym detect --exact` with its options checked.
@@ -75,9 +77,14 @@ impl Exact {
             .map_err(|e| CliError::about(item.path, e))?;
         let input = item.summary();
         if let Some(png) = &args.png {
-            let scene = detection_scene(&item.input, &report.result);
-            let bytes = render::detection_png(&scene, &RenderOptions::new(800, 800))
-                .map_err(render_error)?;
+            let bytes = match &report.result {
+                ExactOutcome::Axial(r) => {
+                    let scene = detection_scene(&item.input, r);
+                    render::detection_png(&scene, &RenderOptions::new(800, 800))
+                        .map_err(render_error)?
+                }
+                ExactOutcome::PointGroup(r) => super::exact3d::picture(&item.input, r)?,
+            };
             io::write_bytes(png, &bytes, out)?;
             diag.info(format!("wrote {png} ({} bytes)", bytes.len()));
         }
@@ -87,8 +94,11 @@ impl Exact {
         for w in &report.warnings {
             diag.warn(w);
         }
-        write_text(&item.name(), &input, &report.result, out)
-            .map_err(|e| CliError::Io(format!("stdout: {e}")))
+        match &report.result {
+            ExactOutcome::Axial(r) => write_text(&item.name(), &input, r, out),
+            ExactOutcome::PointGroup(r) => super::exact3d::write_text(&input, r, out),
+        }
+        .map_err(|e| CliError::Io(format!("stdout: {e}")))
     }
 }
 
@@ -189,6 +199,11 @@ fn detection_scene(input: &symcore::Input, r: &ExactResult) -> DetectionScene {
         symcore::Input::Points { cloud, .. } => (
             None,
             cloud.points.iter().map(|&p| r.plane_point(p)).collect(),
+        ),
+        // A polyhedron's group is a point group (drawn by `exact3d`), never an axial result.
+        symcore::Input::Polyhedron { mesh } => (
+            None,
+            mesh.vertices().iter().map(|&p| r.plane_point(p)).collect(),
         ),
     };
     let t = &r.tolerance;

@@ -8,6 +8,7 @@
 
 mod approx;
 mod exact;
+mod exact3d;
 
 use crate::{CliError, Diag, io};
 use clap::Args;
