@@ -38,6 +38,13 @@ mod sweep;
 mod symmetrize;
 mod symmetrize_cli;
 
+// Valid output on building footprints.
+mod footprints;
+mod valid_output;
+
+// The footprint gallery's pictures are current.
+mod gallery;
+
 // Pictures.
 mod render;
 mod render_cli;

@@ -49,6 +49,13 @@
 //!   scenes ([`ShapeScene`], [`SymmetrizationScene`], [`DetectionScene`],
 //!   [`Detection3dScene`]) drawn with [`RenderOptions`]; more in [`render`].
 //!
+//! ## Polygon validity
+//! - [`validate_polygon`] — exact check that a shape is a valid polygon (simple rings, no
+//!   two rings meeting, no spike or degenerate ring), every fault named by its edges
+//!   ([`ValidityReport`], [`Violation`], [`ViolationKind`]); [`validate_polygon_against`]
+//!   also compares the rings' [`Nesting`] with a reference; [`is_valid`]; [`check_edges`],
+//!   the incremental form for a search that moves a few vertices.
+//!
 //! ## Facts and reports
 //! - [`ShapeInfo::of`] (`sym info`), [`min_enclosing_circle`], [`self_intersections`],
 //!   [`Shape::area`], [`Shape::centroid`], [`Shape::bbox`].
@@ -108,7 +115,10 @@ pub use formats::{
     read_point_frames, read_points, read_points_with, read_shape, write_document, write_points,
     write_shape,
 };
-pub use geometry::{BBox, Circle, Crossing, min_enclosing_circle, self_intersections};
+pub use geometry::{
+    BBox, Circle, Crossing, Nesting, ValidityReport, Violation, ViolationKind, check_edges,
+    is_valid, min_enclosing_circle, self_intersections, validate_polygon, validate_polygon_against,
+};
 pub use input::{
     Converted, Input, ReadAs, convert, convert_with, read_input, read_input_with, read_inputs,
 };
@@ -127,8 +137,8 @@ pub use report::{
 pub use shape::{Dim, Edge, PointCloud, Ring, Shape};
 pub use splitmix::SplitMix64;
 pub use symmetrize::{
-    AngleResult, Axis, AxisMode, DEFAULT_LAMBDA, MirrorCheck, Quality, REFERENCE_RADIUS,
-    RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized, symmetrize,
-    symmetrize_with_progress,
+    AngleResult, Axis, AxisMode, CertificateScope, DEFAULT_LAMBDA, MirrorCheck, Quality,
+    REFERENCE_RADIUS, RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized,
+    symmetrize, symmetrize_with_progress,
 };
 pub use validate::{MAX_COORDINATE, ValidationWarning, validate, validate_points};
