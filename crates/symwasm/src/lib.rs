@@ -143,8 +143,9 @@ pub fn render_png(text: &str, format: &str, options: &JsValue) -> Result<Vec<u8>
 }
 
 /// `sym symmetrize --report -`: the report object, with the symmetrized shape as `output`.
-/// Options `{lambda, axis, step, hv, residual, timeLimit, nodeLimit, paper, noRefine, strict,
-/// removeDegenerate, allAngles}` (all optional; see [`api::SymmetrizeOptions`]).
+/// Options `{lambda, axis, step, hv, residual, maxMove, allowInvalid, keepContracted,
+/// timeLimit, nodeLimit, paper, noRefine, strict, allAngles}` (all optional; see
+/// [`api::SymmetrizeOptions`]).
 #[wasm_bindgen]
 pub fn symmetrize(text: &str, format: &str, options: &JsValue) -> Result<JsValue, JsValue> {
     let opts: api::SymmetrizeOptions = api::parse_options(&stringify(options)?).map_err(throw)?;
