@@ -14,8 +14,9 @@ use std::fmt::Write as _;
 use symcore::render::{Layout, RenderOptions, SymmetrizationScene, symmetrization_png};
 use symcore::{Format, Shape, SymmetrizeOptions, read_shape, symmetrize};
 
-/// Where the footprints are and where the pictures go, relative to the workspace root.
+/// Where the footprints are, relative to the workspace root.
 pub const FOOTPRINTS: &str = "assets/footprints";
+/// Where the pictures go, relative to the workspace root.
 pub const GALLERY: &str = "docs/img/gallery";
 
 /// The gallery's picture size.

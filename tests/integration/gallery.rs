@@ -3,21 +3,21 @@
 //! change in the symmetrizer's output shows as a changed picture someone looks at.
 
 #[path = "../../examples/gallery.rs"]
-mod gallery;
+mod make_gallery;
 
 use crate::support::data::ROOT;
 use crate::support::pixels::{decode, differing};
 
 #[test]
 fn every_gallery_picture_is_current() {
-    let files = gallery::footprint_files(ROOT);
+    let files = make_gallery::footprint_files(ROOT);
     assert_eq!(files.len(), 60);
-    let index = std::fs::read_to_string(format!("{ROOT}/{}/README.md", gallery::GALLERY))
+    let index = std::fs::read_to_string(format!("{ROOT}/{}/README.md", make_gallery::GALLERY))
         .expect("docs/img/gallery/README.md: run `cargo run --release --example gallery`");
     let mut stale = Vec::new();
     for (stem, path) in files {
-        let (png, row) = gallery::picture(&stem, &path);
-        let file = format!("{ROOT}/{}/{stem}.png", gallery::GALLERY);
+        let (png, row) = make_gallery::picture(&stem, &path);
+        let file = format!("{ROOT}/{}/{stem}.png", make_gallery::GALLERY);
         let on_disk = std::fs::read(&file).unwrap_or_else(|e| panic!("{file}: {e}"));
         // Anti-aliasing may differ in the last bit between platforms; a changed output moves
         // whole edges.

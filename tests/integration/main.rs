@@ -28,6 +28,8 @@ mod detectors_agree;
 mod exact3d;
 mod exact3d_cli;
 mod exact_cli;
+mod labels_cli;
+mod molecules;
 
 // Symmetrization and the MIQP solver under it.
 mod miqp;

@@ -217,8 +217,7 @@ pub struct BatchOptions {
 impl Default for BatchOptions {
     fn default() -> Self {
         Self {
-            symmetrize: SymmetrizeOptions::default()
-                .time_limit_s(Some(BATCH_TIME_LIMIT_S)),
+            symmetrize: SymmetrizeOptions::default().time_limit_s(Some(BATCH_TIME_LIMIT_S)),
             crs_mode: CrsMode::Auto,
             layer_crs: None,
             rfc7946: false,
@@ -334,6 +333,8 @@ impl FeatureOutcome {
             vertices,
             edges,
             faces: None,
+            frame: None,
+            labels: None,
         };
         #[derive(Serialize)]
         struct Line<'a> {

@@ -8,9 +8,12 @@
 //! - [`read_input`] — a text in a [`Format`] as a validated [`Input`]: a [`Shape`], a
 //!   [`Polyhedron`] or a [`PointCloud`], decided once ([`ReadAs`]); [`convert`] writes it in
 //!   another format.
+//! - [`read_input_with`], [`read_inputs`] (one input per XYZ frame), [`convert_with`] — the
+//!   same with [`ReadOptions`] (where point labels come from).
 //! - [`read_shape`], [`read_document`] (with GeoJSON metadata), [`read_points`],
-//!   [`read_polyhedron`] (OBJ, OFF) — the format readers alone; [`Format::from_name`],
-//!   [`Format::from_path`], [`Format::sniff`]. [`Polyhedron::new`] checks a mesh built in code.
+//!   [`read_points_with`], [`read_point_frames`], [`read_polyhedron`] (OBJ, OFF) — the format
+//!   readers alone; [`Format::from_name`], [`Format::from_path`], [`Format::sniff`].
+//!   [`Polyhedron::new`] checks a mesh built in code.
 //! - [`write_shape`], [`write_document`], [`write_points`] — the writers (exact round trips).
 //! - [`validate`] (shapes), [`validate_points`] (point sets) — the one input policy.
 //!
@@ -105,7 +108,7 @@ mod validate;
 
 pub use approx::{
     ApproxOptions, ApproxResult, ApproxStatus, GroupInfo, GroupingResult, Isometry, Plateau,
-    Rectified, detect as detect_approx, rectify,
+    Rectified, ToleranceRule, detect as detect_approx, rectify,
 };
 pub use batch::{
     BATCH_TIME_LIMIT_S, BatchOptions, CrsMode, FeatureOutcome, FeatureStatus, LocalFrame,
@@ -124,12 +127,13 @@ pub use exact::{
     detect_polyhedron as detect_exact_polyhedron, detect_shape as detect_exact_shape,
 };
 pub use formats::{
-    CollectionWriter, Column, Coord, Crs, Document, Feature, FeatureCollection, FeatureGeometry,
-    FeatureMeta, Format, Geometry, LayerInfo, MAX_NESTING, RawGeometry, SeqReader, ShapeRefusal,
-    WGS84_WKT, decode_gpkg_blob, decode_wkb, encode_gpkg_blob, encode_wkb, feature_from_json,
-    feature_to_json, geometry_from_json, geometry_to_json, is_feature_collection, read_document,
-    read_feature_collection, read_points, read_shape, write_document, write_feature_collection,
-    write_points, write_seq_feature, write_shape,
+    CollectionWriter, Column, Coord, Crs, Document, ELEMENTS, Feature, FeatureCollection,
+    FeatureGeometry, FeatureMeta, Format, Geometry, LayerInfo, MAX_NESTING, RawGeometry,
+    ReadOptions, SeqReader, ShapeRefusal, WGS84_WKT, decode_gpkg_blob, decode_wkb,
+    encode_gpkg_blob, encode_wkb, feature_from_json, feature_to_json, geometry_from_json,
+    geometry_to_json, is_feature_collection, read_document, read_feature_collection,
+    read_point_frames, read_points, read_points_with, read_shape, write_document,
+    write_feature_collection, write_points, write_seq_feature, write_shape,
 };
 #[cfg(feature = "gpkg")]
 pub use formats::{GpkgReader, GpkgWriter, gpkg_layers};
@@ -137,7 +141,9 @@ pub use geometry::{
     BBox, Circle, Crossing, Nesting, ValidityReport, Violation, ViolationKind, check_edges,
     is_valid, min_enclosing_circle, self_intersections, validate_polygon, validate_polygon_against,
 };
-pub use input::{Converted, Input, ReadAs, convert, read_input};
+pub use input::{
+    Converted, Input, ReadAs, convert, convert_with, read_input, read_input_with, read_inputs,
+};
 pub use miqp::{MiqpError, MiqpOptions, MiqpStatus, QpOptions};
 pub use polyhedron::{FaceDefect, Polyhedron, PolyhedronError, read_polyhedron};
 pub use render::{

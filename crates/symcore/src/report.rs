@@ -32,6 +32,13 @@ pub struct InputSummary {
     pub vertices: usize,
     /// Number of edges.
     pub edges: usize,
+    /// Which frame of a multi-frame file (an XYZ file of several molecules) this is,
+    /// counted from 0; absent for a file that holds one input.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frame: Option<usize>,
+    /// Number of distinct point labels; absent for unlabelled inputs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub labels: Option<usize>,
     /// Number of faces of a polyhedron (absent otherwise).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub faces: Option<usize>,
@@ -46,6 +53,8 @@ impl InputSummary {
             rings: shape.rings.len(),
             vertices: shape.vertex_count(),
             edges: shape.edge_count(),
+            frame: None,
+            labels: None,
             faces: None,
         }
     }
@@ -59,6 +68,8 @@ impl InputSummary {
             vertices: mesh.vertex_count(),
             edges: mesh.edge_count(),
             faces: Some(mesh.face_count()),
+            frame: None,
+            labels: None,
         }
     }
 
@@ -70,8 +81,21 @@ impl InputSummary {
             rings: 0,
             vertices: cloud.points.len(),
             edges: 0,
+            frame: None,
+            labels: cloud.labels.as_ref().map(|l| {
+                let mut d: Vec<&String> = l.iter().collect();
+                d.sort_unstable();
+                d.dedup();
+                d.len()
+            }),
             faces: None,
         }
+    }
+
+    /// The same summary, naming frame `k` of a multi-frame file.
+    pub fn frame(mut self, k: usize) -> Self {
+        self.frame = Some(k);
+        self
     }
 }
 

@@ -738,14 +738,17 @@ fn axial(s: &mut Search, u: DVec3, flips: bool) -> Axial {
         Some(poly) => match surface::detect(poly, &in_frame, ctx.tol) {
             Some(f) => (f, false),
             None => {
-                let rings = points2d::split_rings(&in_frame, ctx.tol, true);
+                let rings = points2d::split_rings(&in_frame, ctx.tol, true, None);
                 let f = points2d::search(&in_frame, &rings, ctx.tol, ctx.angle_tol, &|perm| {
                     surface::preserves_faces_either(poly, perm)
                 });
                 (f, true)
             }
         },
-        None => (axial3d::detect(&in_frame, ctx.tol, ctx.angle_tol), false),
+        None => (
+            axial3d::detect(&in_frame, ctx.tol, ctx.angle_tol, None),
+            false,
+        ),
     };
     let mut ax = Axial {
         u,

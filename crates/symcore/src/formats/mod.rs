@@ -13,6 +13,9 @@ mod svg;
 mod text;
 mod wkb;
 mod wkt;
+mod xyz;
+
+pub use xyz::ELEMENTS;
 
 pub use feature::{
     Column, Coord, Crs, Feature, FeatureCollection, FeatureGeometry, Geometry, LayerInfo,
@@ -41,18 +44,24 @@ pub const MAX_NESTING: usize = 64;
 /// | format | name | extensions | read | write |
 /// |---|---|---|---|---|
 /// | OBJ (`v`, `f`, `l`) | `obj` | `.obj` | shapes, point sets (`v`) | shapes, point sets |
-/// | plain text (`x y [z]`, blank line between rings) | `txt` | `.txt` `.xy` `.xyz` | shapes, point sets | shapes, point sets |
+/// | plain text (`x y [z] [label]`, blank line between rings) | `txt` | `.txt` `.xy` | shapes, point sets (labelled) | shapes, point sets (labelled) |
+/// | XYZ (standard and extended, frames; or plain text lines) | `xyz` | `.xyz` | point sets (labelled: elements), text-line shapes | point sets (labelled: extended XYZ) |
 /// | GeoJSON (RFC 7946) | `geojson` | `.geojson` | shapes (+ Feature properties), point sets | shapes, point sets |
 /// | GeoJSONSeq (RFC 8142) | `geojsonseq` | `.geojsons` `.geojsonl` | as GeoJSON (the lines' features) | as GeoJSON, one Feature a line |
 /// | WKT | `wkt` | `.wkt` | shapes, point sets (`MULTIPOINT`) | shapes, point sets |
 /// | SVG | `svg` | `.svg` | shapes (`polygon`, `polyline`, `path`), point sets (`circle`) | shapes, 2D point sets |
-/// | JSON (`{"points": …}` / `{"rings": …}`) | `json` | `.json` | point sets, shapes | point sets, shapes |
+/// | JSON (`{"points": …}` / `{"rings": …}`) | `json` | `.json` | point sets (`labels`), shapes | point sets (`labels`), shapes |
 /// | OFF (`OFF`, counts, vertices, faces) | `off` | `.off` | polyhedra ([`crate::read_polyhedron`]), shapes (planar faces), point sets | shapes (rings as faces), point sets |
 ///
 /// These are the text formats. Feature layers (GeoJSON FeatureCollections, GeoJSONSeq read
 /// as a stream, and GeoPackage `.gpkg` files with the `gpkg` cargo feature) are read
 /// feature by feature through [`read_feature_collection`], [`SeqReader`] and
 /// `GpkgReader`, each feature a [`Feature`] with a [`Geometry`].
+///
+/// Point labels (element symbols, feature types) are read from the text label column, XYZ
+/// element symbols and extended XYZ columns, JSON `labels` and, with
+/// [`ReadOptions::label_field`], GeoJSON Point properties; formats without labels (OBJ, WKT,
+/// SVG) refuse to write a labelled set.
 ///
 /// # Untrusted input
 /// Readers return a typed [`FormatError`] with the line (and column where it is known) and
@@ -81,7 +90,7 @@ pub const MAX_NESTING: usize = 64;
 pub enum Format {
     /// Wavefront OBJ.
     Obj,
-    /// Plain text `x y` per line (`x y z` for 3D point sets).
+    /// Plain text `x y` per line (`x y z` for 3D point sets, optionally a label).
     Text,
     /// GeoJSON (RFC 7946).
     GeoJson,
@@ -93,13 +102,16 @@ pub enum Format {
     Json,
     /// GeoJSONSeq (RFC 8142): one GeoJSON Feature (or Geometry) per line.
     GeoJsonSeq,
+    /// XYZ molecules (standard or extended XYZ, one or several frames); plain text lines
+    /// when the file has no atom count line.
+    Xyz,
     /// Object File Format: a polyhedron's vertices and faces.
     Off,
 }
 
 impl Format {
     /// Every format, in a fixed order.
-    pub const ALL: [Format; 8] = [
+    pub const ALL: [Format; 9] = [
         Format::Obj,
         Format::Text,
         Format::GeoJson,
@@ -107,6 +119,7 @@ impl Format {
         Format::Svg,
         Format::Json,
         Format::GeoJsonSeq,
+        Format::Xyz,
         Format::Off,
     ];
 
@@ -120,6 +133,7 @@ impl Format {
             Format::Svg => "svg",
             Format::Json => "json",
             Format::GeoJsonSeq => "geojsonseq",
+            Format::Xyz => "xyz",
             Format::Off => "off",
         }
     }
@@ -136,19 +150,21 @@ impl Format {
         self != Format::Off
     }
 
-    /// Parses a `--from/--to` name (case-insensitive; `text`, `xy`, `xyz` mean [`Format::Text`]).
+    /// Parses a `--from/--to` name (case-insensitive; `text` and `xy` mean [`Format::Text`]).
     ///
     /// # Examples
     /// ```
     /// use symcore::Format;
     /// assert_eq!(Format::from_name("GeoJSON").unwrap(), Format::GeoJson);
-    /// assert_eq!(Format::from_name("xyz").unwrap(), Format::Text);
+    /// assert_eq!(Format::from_name("xy").unwrap(), Format::Text);
+    /// assert_eq!(Format::from_name("xyz").unwrap(), Format::Xyz);
     /// assert!(Format::from_name("dxf").is_err());
     /// ```
     pub fn from_name(name: &str) -> Result<Format, FormatError> {
         match name.to_ascii_lowercase().as_str() {
             "obj" => Ok(Format::Obj),
-            "txt" | "text" | "xy" | "xyz" => Ok(Format::Text),
+            "txt" | "text" | "xy" => Ok(Format::Text),
+            "xyz" => Ok(Format::Xyz),
             "geojson" => Ok(Format::GeoJson),
             "wkt" => Ok(Format::Wkt),
             "svg" => Ok(Format::Svg),
@@ -160,7 +176,7 @@ impl Format {
                 0,
                 FormatErrorKind::UnknownFormat,
                 format!(
-                    "unknown format `{other}` (known: obj, txt, geojson, geojsonseq, wkt, svg, json, off)"
+                    "unknown format `{other}` (known: obj, txt, xyz, geojson, geojsonseq, wkt, svg, json, off)"
                 ),
             )),
         }
@@ -187,7 +203,8 @@ impl Format {
     /// a record separator or several lines that each hold a JSON object → GeoJSONSeq,
     /// a JSON object or array → GeoJSON when it has a `"type"` member, else JSON, a WKT
     /// keyword → WKT, an OBJ element tag (`v`, `f`, `l`, `o`, `g`, …) → OBJ, an OFF header
-    /// (`OFF`, `COFF`, `NOFF`, `CNOFF`) → OFF, a number → text.
+    /// (`OFF`, `COFF`, `NOFF`, `CNOFF`) → OFF, a line that is one whole number (an atom count)
+    /// → XYZ, a number or a labelled point line (`C 0 0 0`) → text.
     ///
     /// # Examples
     /// ```
@@ -196,6 +213,8 @@ impl Format {
     /// assert_eq!(Format::sniff("# c\nv 0 0 0\n"), Some(Format::Obj));
     /// assert_eq!(Format::sniff("OFF\n4 4 6\n"), Some(Format::Off));
     /// assert_eq!(Format::sniff("1.5 2\n"), Some(Format::Text));
+    /// assert_eq!(Format::sniff("3\nwater\nO 0 0 0\n"), Some(Format::Xyz));
+    /// assert_eq!(Format::sniff("C 0 0 0\nO 0 0 1.13\n"), Some(Format::Text));
     /// assert_eq!(Format::sniff("hello"), None);
     /// ```
     pub fn sniff(text: &str) -> Option<Format> {
@@ -239,11 +258,18 @@ impl Format {
             .split(|c: char| c.is_whitespace() || c == ',')
             .next()?;
         const OBJ: [&str; 10] = ["v", "vt", "vn", "f", "l", "o", "g", "s", "mtllib", "usemtl"];
+        let fields: Vec<&str> = first
+            .split(|c: char| c.is_whitespace() || c == ',')
+            .filter(|f| !f.is_empty())
+            .collect();
+        let number = |f: &&str| f.parse::<f64>().is_ok();
         if OBJ.contains(&tag) {
             Some(Format::Obj)
         } else if off::is_header(tag) {
             Some(Format::Off)
-        } else if tag.parse::<f64>().is_ok() {
+        } else if fields.len() == 1 && tag.parse::<usize>().is_ok() {
+            Some(Format::Xyz)
+        } else if number(&tag) || (fields.len() >= 3 && fields[1..].iter().all(number)) {
             Some(Format::Text)
         } else {
             None
@@ -316,6 +342,7 @@ pub fn read_shape(text: &str, format: Format) -> Result<Shape, FormatError> {
         Format::GeoJsonSeq => geojson::read(&feature_json::seq_as_collection(text)?)
             .map(|d| d.shape)
             .map_err(seq_error),
+        Format::Xyz => xyz::read_shape(text),
         Format::Off => off::read_shape(text),
     }
 }
@@ -379,6 +406,7 @@ pub fn write_shape(shape: &Shape, format: Format) -> String {
             shape: shape.clone(),
             features: Vec::new(),
         })),
+        Format::Xyz => text::write_shape(shape),
         Format::Off => off::write(shape),
     }
 }
@@ -407,13 +435,45 @@ pub fn write_document(doc: &Document, format: Format) -> String {
     }
 }
 
+/// Options of the point readers ([`read_points_with`], [`read_point_frames`]).
+///
+/// # Examples
+/// ```
+/// use symcore::{Format, ReadOptions, read_points_with};
+/// let text = r#"{"type": "FeatureCollection", "features": [
+///   {"type": "Feature", "properties": {"el": "C"}, "geometry": {"type": "Point", "coordinates": [0, 0, 0]}},
+///   {"type": "Feature", "properties": {"el": "O"}, "geometry": {"type": "Point", "coordinates": [0, 0, 1.13]}}]}"#;
+/// let co = read_points_with(text, Format::GeoJson, &ReadOptions::default().label_field("el"))?;
+/// assert_eq!(co.labels, Some(vec!["C".to_string(), "O".to_string()]));
+/// # Ok::<(), symcore::FormatError>(())
+/// ```
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct ReadOptions {
+    /// Where point labels come from, for the formats that name their fields: a GeoJSON
+    /// Feature property, a JSON member (instead of `labels`), an extended XYZ column
+    /// (instead of `species`). `None` reads each format's default (GeoJSON points are then
+    /// unlabelled, unless written by this crate with its `sym:label_field` member).
+    pub label_field: Option<String>,
+}
+
+impl ReadOptions {
+    /// Sets the label field.
+    pub fn label_field(mut self, name: impl Into<String>) -> Self {
+        self.label_field = Some(name.into());
+        self
+    }
+}
+
 /// Reads a point set (2D or 3D) from text in the given format.
 ///
 /// Formats that hold shapes give their vertices (OBJ `v` lines, SVG vertices, GeoJSON
 /// positions of any geometry); GeoJSON/WKT/JSON points with a third coordinate make a 3D set.
+/// Labels are read as [`Format`] lists; [`read_points_with`] chooses the label field.
 ///
 /// # Errors
-/// A [`FormatError`] with position and kind, as [`read_shape`].
+/// A [`FormatError`] with position and kind, as [`read_shape`]; an XYZ file of several
+/// frames is a [`FormatErrorKind::Structure`] error (read it with [`read_point_frames`]).
 ///
 /// # Examples
 /// ```
@@ -424,24 +484,82 @@ pub fn write_document(doc: &Document, format: Format) -> String {
 /// assert_eq!((v.dim, v.points.len()), (Dim::Two, 3)); // a shape file gives its vertices
 /// ```
 pub fn read_points(text: &str, format: Format) -> Result<PointCloud, FormatError> {
+    read_points_with(text, format, &ReadOptions::default())
+}
+
+/// [`read_points`] with [`ReadOptions`].
+///
+/// # Errors
+/// As [`read_points`]; a label field for a format without named fields (OBJ, text, WKT,
+/// SVG) is [`FormatErrorKind::Unsupported`], a label field that some point lacks
+/// [`FormatErrorKind::Structure`].
+pub fn read_points_with(
+    text: &str,
+    format: Format,
+    opts: &ReadOptions,
+) -> Result<PointCloud, FormatError> {
+    if let Some(f) = &opts.label_field
+        && !matches!(format, Format::GeoJson | Format::Json | Format::Xyz)
+    {
+        return Err(FormatError::new(
+            format.name(),
+            0,
+            FormatErrorKind::Unsupported,
+            format!(
+                "label field `{f}`: only geojson, json and xyz name their fields (text labels are a column)"
+            ),
+        ));
+    }
+    let label_field = opts.label_field.as_deref();
     match format {
         Format::Obj => obj::read_points(text),
         Format::Text => text::read_points(text),
-        Format::GeoJson => geojson::read_points(text),
+        Format::GeoJson => geojson::read_points(text, label_field),
         Format::Wkt => wkt::read_points(text),
         Format::Svg => svg::read_points(text),
-        Format::Json => json::read_points(text),
         Format::GeoJsonSeq => {
-            geojson::read_points(&feature_json::seq_as_collection(text)?).map_err(seq_error)
+            geojson::read_points(&feature_json::seq_as_collection(text)?, label_field)
+                .map_err(seq_error)
         }
+        Format::Json => json::read_points(text, label_field),
+        Format::Xyz => xyz::read_points(text, opts),
         Format::Off => off::read_points(text),
     }
 }
 
-/// Writes a point set in the given format.
+/// Every point set a text holds: the frames of an XYZ file (one molecule each), or the one
+/// set of any other format.
 ///
 /// # Errors
-/// [`FormatErrorKind::Unsupported`] for a 3D set in SVG (a 2D picture).
+/// As [`read_points_with`].
+///
+/// # Examples
+/// ```
+/// use symcore::{Format, ReadOptions, read_point_frames};
+/// let two = "2\nCO\nC 0 0 0\nO 0 0 1.128\n2\nH2\nH 0 0 0\nH 0 0 0.741\n";
+/// let frames = read_point_frames(two, Format::Xyz, &ReadOptions::default())?;
+/// assert_eq!(frames.len(), 2);
+/// assert_eq!(frames[1].label(0), Some("H"));
+/// # Ok::<(), symcore::FormatError>(())
+/// ```
+pub fn read_point_frames(
+    text: &str,
+    format: Format,
+    opts: &ReadOptions,
+) -> Result<Vec<PointCloud>, FormatError> {
+    match format {
+        Format::Xyz => xyz::read_frames(text, opts),
+        _ => read_points_with(text, format, opts).map(|c| vec![c]),
+    }
+}
+
+/// Writes a point set in the given format, with its labels where the format holds them
+/// (text label column, extended XYZ, JSON `labels`, GeoJSON Point properties).
+///
+/// # Errors
+/// [`FormatErrorKind::Unsupported`] for a 3D set in SVG (a 2D picture), a labelled set in a
+/// format without labels (OBJ, WKT, SVG, OFF), or a label the text or XYZ column cannot hold
+/// (whitespace; in text also an empty label or one that reads as a number).
 ///
 /// # Examples
 /// ```
@@ -453,9 +571,23 @@ pub fn read_points(text: &str, format: Format) -> Result<PointCloud, FormatError
 /// assert!(write_points(&c, Format::Svg).is_err());
 /// ```
 pub fn write_points(cloud: &PointCloud, format: Format) -> Result<String, FormatError> {
+    if cloud.labels.is_some()
+        && matches!(
+            format,
+            Format::Obj | Format::Wkt | Format::Svg | Format::Off
+        )
+    {
+        return Err(FormatError::new(
+            format.name(),
+            0,
+            FormatErrorKind::Unsupported,
+            format!("{format} cannot hold point labels; use xyz, txt, json or geojson"),
+        ));
+    }
     Ok(match format {
         Format::Obj => obj::write_points(cloud),
-        Format::Text => text::write_points(cloud),
+        Format::Text => text::write_points(cloud)?,
+        Format::Xyz => xyz::write_points(cloud)?,
         Format::GeoJson => geojson::write_points(cloud),
         Format::Wkt => wkt::write_points(cloud),
         Format::Svg => {
@@ -593,7 +725,8 @@ mod tests {
             Format::from_path("a/b.c/x.GeoJSON").unwrap(),
             Format::GeoJson
         );
-        assert_eq!(Format::from_path("pts.xyz").unwrap(), Format::Text);
+        assert_eq!(Format::from_path("pts.xyz").unwrap(), Format::Xyz);
+        assert_eq!(Format::from_path("pts.xy").unwrap(), Format::Text);
         assert_eq!(Format::from_path("p.json").unwrap(), Format::Json);
         let e = Format::from_path("dir.obj/noext").unwrap_err();
         assert_eq!(e.kind, FormatErrorKind::UnknownFormat);
