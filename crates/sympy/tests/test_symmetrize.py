@@ -189,8 +189,8 @@ def test_detect_exact_shapes_and_points():
     assert symmetry.detect_exact(np.array(rect))["group"]["name"] == "D2"
     cube = [(x, y, z) for x in (0, 1) for y in (0, 1) for z in (0, 1)]
     assert symmetry.detect_exact(cube, axis=[0.5, 0.5, 0, 0, 0, 1])["group"]["name"] == "C4v"
-    with pytest.raises(symmetry.OptionError, match="axis"):
-        symmetry.detect_exact(cube)
+    # Without an axis, a 3D set gets its whole point group.
+    assert symmetry.detect_exact(cube)["group"] == {"name": "Oh", "order": 48}
     with pytest.raises(symmetry.InvalidGeometry):
         symmetry.detect_exact([(0, 0), (math.nan, 1), (1, 1)])
     with pytest.raises(symmetry.InvalidGeometry):

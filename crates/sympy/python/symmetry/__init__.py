@@ -304,7 +304,8 @@ def detect_exact(obj: Any, *, eps: float = 1e-3, axis: Optional[Sequence[float]]
         obj: a shapely geometry / ``__geo_interface__`` object (its rings), or points, an
             array-like of shape (n, 2) or (n, 3).
         eps: length tolerance relative to the minimum enclosing circle's radius.
-        axis: for 3D points, ``[px, py, pz, dx, dy, dz]``: the rotation axis to test.
+        axis: for 3D points, ``[px, py, pz, dx, dy, dz]``: test only this rotation axis
+            (default: the whole point group, e.g. ``Oh`` for a cube).
 
     Returns:
         The JSON of ``sym detect --exact --json`` as a dict: ``group`` (``name`` such as
