@@ -217,7 +217,8 @@ pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
 /// - `residual`: `"unbiased"` (default) or `"paper"`;
 /// - `maxMove` (no vertex moves farther, input units), `allowInvalid` (accept an invalid
 ///   polygon as output), `keepContracted` (keep contracted edges as zero-length edges);
-/// - `timeLimit` (seconds), `nodeLimit`, `paper`, `noRefine`, `strict`,
+/// - `timeLimit` (seconds; default [`symcore::SINGLE_TIME_LIMIT_S`], as the CLI), `nodeLimit`,
+///   `paper`, `noRefine`, `strict`,
 ///   `allAngles` (prove every swept angle, as `--all-angles`).
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -278,7 +279,8 @@ impl SymmetrizeOptions {
         if let Some(st) = self.step {
             s.step_deg = st;
         }
-        s.time_limit_s = self.time_limit;
+        // The CLI's default limit for one shape, so that nothing hangs the page either.
+        s.time_limit_s = Some(self.time_limit.unwrap_or(symcore::SINGLE_TIME_LIMIT_S));
         if let Some(n) = self.node_limit {
             s.node_limit = n;
         }

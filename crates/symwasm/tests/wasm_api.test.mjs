@@ -138,9 +138,12 @@ test('version matches the CLI', () => {
 
 for (const s of all) {
   const text = readFileSync(s.path, 'utf8');
+  // The page reads a GeoJSON FeatureCollection as one shape; the CLI does that with
+  // --as-one (by default it takes a feature layer feature by feature).
+  const asOne = s.format === 'geojson' ? ['--as-one'] : [];
 
   test(`info(${s.name}) equals sym info --json`, () => {
-    const r = againstCli(s.name, () => sym.info(text, s.format), ['info', s.path, '--from', s.format, '--json']);
+    const r = againstCli(s.name, () => sym.info(text, s.format), ['info', s.path, '--from', s.format, '--json', ...asOne]);
     if (r) assert.deepEqual(compare(r.got, r.want), []);
   });
 
@@ -170,7 +173,7 @@ for (const s of all) {
   const quick = !SYMMETRIZE_SLOW.test(s.name);
   const options = quick ? {} : { nodeLimit: 2000 };
   test(`symmetrize(${s.name}) equals sym symmetrize --report -`, { skip: !hasSym }, (t) => {
-    const args = ['symmetrize', s.path, '--from', s.format, '--report', '-'];
+    const args = ['symmetrize', s.path, '--from', s.format, '--report', '-', ...asOne];
     if (!quick) args.push('--node-limit', '2000');
     const native = cli(args);
     if (native.code !== 0 && /unrecognized subcommand|being built/.test(native.stderr)) {
@@ -185,7 +188,7 @@ for (const s of all) {
 
   test(`detect(${s.name}) equals sym detect --json`, (t) => {
     for (const mode of ['exact', 'approx']) {
-      const args = ['detect', s.path, '--from', s.format, '--json', ...(mode === 'approx' ? ['--approx'] : [])];
+      const args = ['detect', s.path, '--from', s.format, '--json', ...asOne, ...(mode === 'approx' ? ['--approx'] : [])];
       const native = cli(args);
       if (native.code !== 0 && /being built/.test(native.stderr)) {
         // The CLI's detect is not wired yet: the wasm must still answer or throw a typed Error.
@@ -238,9 +241,8 @@ test('detect: shapes, 2D and 3D points, options', () => {
   assert.equal(a.dim, 2);
   assert.ok(a.groupings.some((g) => g.group && g.symmetries === 4), JSON.stringify(a.groupings.map((g) => g.symmetries)));
   const cube = '0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n1 1 1\n';
-  const e = mustThrow(() => sym.detect(cube, 'txt', {}), '3D without axis');
-  assert.equal(e.name, 'OptionError');
-  assert.equal(e.kind, 'axis');
+  // Without an axis, a 3D set gets its whole point group.
+  assert.equal(sym.detect(cube, 'txt', {}).group.name, 'Oh');
   const ax = sym.detect(cube, 'txt', { axis: [0.5, 0.5, 0, 0, 0, 1] });
   assert.equal(ax.group.name, 'C4v');
   for (const bad of [{ mode: 'fuzzy' }, { eps: -1 }, { eps: 2 }, { axis: [0, 0, 0, 0, 0, 0] }, { axis: [1, 2] }, { modes: 'exact' }]) {
@@ -335,7 +337,7 @@ function badCases() {
 test('every bad input throws a typed JS Error from every export, never aborts', () => {
   const cases = badCases();
   assert.ok(cases.length >= 25);
-  const names = new Set(['FormatError', 'GeometryError', 'OptionError', 'RenderError', 'MiqpError']);
+  const names = new Set(['FormatError', 'GeometryError', 'OptionError', 'RenderError', 'MiqpError', 'MeshError']);
   for (const c of cases) {
     const calls = c.readAs === 'points' ? {
       parsePoints: () => sym.parsePoints(c.text, c.format),
