@@ -182,6 +182,15 @@ for (const s of all) {
     }
     const r = againstCli(s.name, () => sym.symmetrize(text, s.format, options), args);
     if (!r) return;
+    // An exactly symmetric input (star5: D5) has several equally good axes whose keys differ
+    // in the last bits of sin/cos, which wasm's libm and the native one round differently:
+    // the choice among them may differ. Both must then be exact fixed points.
+    if (r.got.deformation === 0 && r.want.deformation === 0 && r.got.mirror_certificate.holds
+      && r.want.mirror_certificate.holds) {
+      assert.equal(r.got.objective, r.want.objective);
+      t.diagnostic(`${s.name}: exact fixed point, axis ${r.got.axis.angle_deg} vs native ${r.want.axis.angle_deg}`);
+      return;
+    }
     assert.deepEqual(compare(r.got, r.want), []);
     assert.ok(r.got.output && Array.isArray(r.got.output.rings), 'the result shape comes along');
   });
@@ -327,9 +336,14 @@ function badCases() {
     name: `manifest: ${c.file}`,
     format: c.format,
     text: readFileSync(join(dirname(manifest), c.file), 'utf8'),
-    readAs: c.read_as,
-    error: c.stage === 'validate' ? 'GeometryError' : 'FormatError',
-    kind: String(c.expect).toLowerCase(),
+    // Cases found at detection (meshes that are no polyhedron, 3D files): only `detect`
+    // reaches them; a mesh defect must be a MeshError of its kind there.
+    readAs: c.stage === 'detect' ? 'detect' : c.read_as,
+    error: c.stage === 'detect' ? (String(c.expect).startsWith('Mesh/') ? 'MeshError' : undefined)
+      : c.stage === 'validate' ? 'GeometryError' : 'FormatError',
+    kind: c.stage === 'detect'
+      ? (String(c.expect).startsWith('Mesh/') ? String(c.expect).slice(5).toLowerCase() : undefined)
+      : String(c.expect).toLowerCase(),
   }));
   return own.concat(extra);
 }
@@ -339,7 +353,9 @@ test('every bad input throws a typed JS Error from every export, never aborts', 
   assert.ok(cases.length >= 25);
   const names = new Set(['FormatError', 'GeometryError', 'OptionError', 'RenderError', 'MiqpError', 'MeshError']);
   for (const c of cases) {
-    const calls = c.readAs === 'points' ? {
+    const calls = c.readAs === 'detect' ? (c.error ? {
+      detectExact: () => sym.detect(c.text, c.format, { mode: 'exact' }),
+    } : {}) : c.readAs === 'points' ? {
       parsePoints: () => sym.parsePoints(c.text, c.format),
       detectPoints: () => sym.detect(c.text, c.format, { points: true }),
     } : {
