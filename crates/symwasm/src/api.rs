@@ -747,7 +747,11 @@ mod tests {
             .unwrap()
             .settings()
             .unwrap();
-        assert_eq!(s, symcore::SymmetrizeOptions::default());
+        // The engine's defaults, with the CLI's time limit for one shape.
+        assert_eq!(
+            s,
+            symcore::SymmetrizeOptions::default().time_limit_s(Some(symcore::SINGLE_TIME_LIMIT_S))
+        );
         let o: SymmetrizeOptions = parse_options(
             r#"{"lambda": 50, "axis": 30, "step": 5, "hv": true, "timeLimit": 2, "nodeLimit": 9}"#,
         )
