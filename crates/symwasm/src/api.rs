@@ -792,7 +792,7 @@ mod tests {
         let paper: SymmetrizeOptions = parse_options(r#"{"paper": true}"#).unwrap();
         assert_eq!(
             paper.settings().unwrap(),
-            symcore::SymmetrizeOptions::paper()
+            symcore::SymmetrizeOptions::paper().time_limit_s(Some(symcore::SINGLE_TIME_LIMIT_S))
         );
         for bad in [
             r#"{"axis": "x"}"#,
