@@ -55,6 +55,67 @@ pub fn planted_mirror_polygon(h: usize, seed: u64, alpha: f64, noise: f64) -> Sh
     )
 }
 
+/// A star-shaped polygon whose exact group is `D_k` (`mirrors`) or `C_k` before the noise:
+/// `m` vertices per fundamental domain (the half sector of `D_k`, the sector of `C_k`) at
+/// random angles and radii in `[0.5, 1]`, then a random rotation, scale in `[0.5, 20.5]` and
+/// shift, noise of up to `sigma` (of the radius) per coordinate and a random start vertex.
+/// (`C_k` needs `m ≥ 3`: two vertices per sector always have a mirror too.)
+pub fn planted_group_polygon(k: u32, m: usize, mirrors: bool, sigma: f64, seed: u64) -> Shape {
+    let mut rng = SmallRng::seed_from_u64(seed);
+    let kf = f64::from(k);
+    let span = if mirrors { TAU / (2.0 * kf) } else { TAU / kf };
+    let dom: Vec<(f64, f64)> = (0..m)
+        .map(|i| {
+            let a = span * (i as f64 + rng.random_range(0.2..0.8)) / m as f64;
+            (a, rng.random_range(0.5..1.0))
+        })
+        .collect();
+    let mut unit: Vec<(f64, f64)> = Vec::new();
+    if mirrors {
+        unit.extend(dom.iter().rev().map(|&(a, r)| (-a, r)));
+    }
+    unit.extend(dom.iter().copied());
+    let mut pts: Vec<DVec2> = (0..k)
+        .flat_map(|j| {
+            let base = TAU * f64::from(j) / kf;
+            unit.iter()
+                .map(move |&(a, r)| DVec2::from_angle(base + a) * r)
+        })
+        .collect();
+    let rot = DVec2::from_angle(rng.random_range(0.0..TAU));
+    let scale = rng.random_range(0.5..20.5);
+    let shift = DVec2::new(
+        rng.random_range(-100.0..100.0),
+        rng.random_range(-100.0..100.0),
+    );
+    let start = rng.random_range(0..pts.len());
+    pts.rotate_left(start);
+    Shape::polygon(
+        pts.into_iter()
+            .map(|p| {
+                let n = DVec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+                rot.rotate(p + sigma * n) * scale + shift
+            })
+            .collect(),
+    )
+}
+
+/// The first seed from `seed` on (stepping by 1,000,003) whose noise-free
+/// [`planted_group_polygon`] has exactly its group and no larger one at `eps` of its radius
+/// (the exact detector): a shape closer than that to a larger group is fairly symmetrized to
+/// the larger one at the default λ, so it does not test which group is chosen.
+pub fn clearly_planted_seed(k: u32, m: usize, mirrors: bool, seed: u64, eps: f64) -> u64 {
+    let want = format!("{}{k}", if mirrors { "D" } else { "C" });
+    (0..)
+        .map(|j: u64| seed.wrapping_add(j.wrapping_mul(1_000_003)))
+        .find(|&s| {
+            let shape = planted_group_polygon(k, m, mirrors, 0.0, s);
+            symcore::detect_exact_shape(&shape, &symcore::ExactOptions::with_eps(eps))
+                .is_ok_and(|r| r.group.name == want)
+        })
+        .unwrap_or(seed)
+}
+
 // Exact-detection workloads (benches/exact.rs, examples/exact_profile.rs).
 
 /// A regular n-gon (group D_n).

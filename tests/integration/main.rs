@@ -32,6 +32,7 @@ mod labels_cli;
 mod molecules;
 
 // Symmetrization and the MIQP solver under it.
+mod groups;
 mod miqp;
 mod miqp_cli;
 mod sweep;

@@ -179,6 +179,10 @@ fn house_scene() -> SymmetrizationScene {
         axis_point: DVec2::ZERO,
         axis_direction: DVec2::Y,
         contracted_edges: vec![4],
+        orbits: vec![],
+        extra_axes: vec![],
+        center: None,
+        draw_axis: true,
         legend: Legend {
             angle_deg: 90.0,
             lambda: 0.25,
@@ -206,6 +210,10 @@ fn paired_edges_share_a_colour_and_unpaired_edges_are_black() {
         axis_point: DVec2::ZERO,
         axis_direction: DVec2::Y,
         contracted_edges: vec![],
+        orbits: vec![],
+        extra_axes: vec![],
+        center: None,
+        draw_axis: true,
         legend: Legend::default(),
     };
     // 220×120, margin 10: scale 50 px/unit; x = -2 → 10, x = 2 → 210; y = 0 → 110, y = 2 → 10.
@@ -239,6 +247,10 @@ fn axis_crosses_the_image_at_the_right_angle() {
             axis_point: DVec2::ZERO,
             axis_direction: DVec2::new(t.cos(), t.sin()),
             contracted_edges: vec![],
+            orbits: vec![],
+            extra_axes: vec![],
+            center: None,
+            draw_axis: true,
             legend: Legend::default(),
         };
         let png = render::symmetrization_png(&scene, Layout::Overlay, &opts(200, 200, 20)).unwrap();

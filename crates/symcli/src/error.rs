@@ -82,6 +82,9 @@ const FLAGS: &[(&str, &str, &str)] = &[
     ("background", "--background", ""),
     ("to", "--to", ""),
     ("grouping", "--grouping", ""),
+    ("group", "--group", ""),
+    ("paper", "--paper", ""),
+    ("relaxation", "--relaxation", ""),
 ];
 
 /// The message of an option error, spelled with the CLI's flag.

@@ -159,8 +159,9 @@ pub use report::{
 pub use shape::{Dim, Edge, PointCloud, Ring, Shape};
 pub use splitmix::SplitMix64;
 pub use symmetrize::{
-    AngleResult, Axis, AxisMode, CertificateScope, DEFAULT_LAMBDA, MirrorCheck, Quality,
-    REFERENCE_RADIUS, RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized,
-    symmetrize, symmetrize_with_progress,
+    AngleResult, AutoCandidate, Axis, AxisMode, CertificateScope, DEFAULT_LAMBDA, GroupCertificate,
+    GroupChoice, GroupReport, MAX_GROUP_K, MirrorCheck, PlanarGroup, Quality, REFERENCE_RADIUS,
+    RelaxationKind, Residual, SymmetrizeOptions, SymmetrizeReport, Symmetrized, symmetrize,
+    symmetrize_with_progress,
 };
 pub use validate::{MAX_COORDINATE, ValidationWarning, validate, validate_points};

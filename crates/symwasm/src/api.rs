@@ -219,7 +219,8 @@ pub fn to_json<T: Serialize>(value: &T) -> Result<String, Error> {
 ///   polygon as output), `keepContracted` (keep contracted edges as zero-length edges);
 /// - `timeLimit` (seconds; default [`symcore::SINGLE_TIME_LIMIT_S`], as the CLI), `nodeLimit`,
 ///   `paper`, `noRefine`, `strict`,
-///   `allAngles` (prove every swept angle, as `--all-angles`).
+///   `allAngles` (prove every swept angle, as `--all-angles`);
+/// - `group`: `"D1"` (default), `"Ck"`, `"Dk"` or `"auto"`, as `--group`.
 #[derive(Clone, Debug, Default, PartialEq, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SymmetrizeOptions {
@@ -251,6 +252,8 @@ pub struct SymmetrizeOptions {
     pub keep_contracted: bool,
     /// Prove every swept angle optimal (`--all-angles`).
     pub all_angles: bool,
+    /// The output's symmetry group (`--group`).
+    pub group: Option<String>,
 }
 
 fn option_error(name: &'static str, value: impl std::fmt::Display, why: &str) -> Error {
@@ -301,6 +304,9 @@ impl SymmetrizeOptions {
             Some("paper") => Residual::Paper,
             Some(other) => return Err(option_error("residual", other, "use unbiased or paper")),
         };
+        if let Some(g) = &self.group {
+            s.group = g.parse()?;
+        }
         s.strict = self.strict;
         s.keep_contracted = self.keep_contracted;
         s.max_move = self.max_move;

@@ -129,6 +129,11 @@ function loadText(text, format, name) {
 function symmetrizeOptions() {
   const mode = $('axis-mode').value;
   const axis = mode === 'angle' ? Number($('axis-angle').value) : mode;
+  const group = $('group').value.trim() || 'D1';
+  // A group other than the mirror sweeps its own frames (the axis, H/V and paper settings are the mirror's).
+  if (group.toUpperCase() !== 'D1') {
+    return { lambda: Number($('lambda').value), step: Number($('step').value), timeLimit: Number($('time-limit').value), group };
+  }
   return {
     lambda: Number($('lambda').value),
     axis,
@@ -307,6 +312,17 @@ function drawAxis(g, axis, box) {
   }, g);
 }
 
+/** The centre of a group as a small cross. */
+function drawCenter(g, c, box) {
+  const s = Math.max(box[2] - box[0], box[3] - box[1]) * 0.02 + 1e-9;
+  for (const [dx, dy] of [[s, 0], [0, s]]) {
+    el('line', {
+      x1: c[0] - dx, y1: -(c[1] - dy), x2: c[0] + dx, y2: -(c[1] + dy),
+      stroke: '#c03', 'stroke-width': 2, 'vector-effect': 'non-scaling-stroke', class: 'center',
+    }, g);
+  }
+}
+
 /** The mirror lines of an exact detection report, as axes `{point, direction}`. */
 function mirrorAxes(r) {
   if (!r || !Array.isArray(r.operations)) return [];
@@ -337,26 +353,31 @@ function draw() {
   if (!state.shape) return;
   const r = state.resultKind === 'symmetrize' ? state.result : null;
   const colours = new Map();
-  pairList(r).forEach(([a, b], i) => { colours.set(a, pairColour(i)); colours.set(b, pairColour(i)); });
+  // A group run colours each orbit (the edges its relations join); the mirror, each pair.
+  const orbits = r && Array.isArray(r.orbits) ? r.orbits : pairList(r);
+  orbits.forEach((o, i) => { for (const e of o) colours.set(e, pairColour(i)); });
   const before = state.shape;
   const after = r && r.output ? r.output : null;
   const box = bboxOf([before, after]);
   const mode = after ? layout() : 'before';
-  const axis = r && r.axis;
+  // Every mirror axis of a group run (none for Ck) and its centre; else the one axis.
+  const axes = r ? (Array.isArray(r.axes) ? r.axes : (r.axis ? [r.axis] : [])) : [];
+  const center = r && Array.isArray(r.center) ? r.center : null;
+  const drawAxes = (g) => { for (const a of axes) drawAxis(g, a, box); if (center) drawCenter(g, center, box); };
   if (mode === 'side' && box) {
     const dx = (box[2] - box[0]) * 1.15;
     const left = el('g', { class: 'before' }, root);
     drawShape(left, before, { colours });
-    drawAxis(left, axis, box);
+    drawAxes(left);
     const right = el('g', { class: 'after', transform: `translate(${dx},0)` }, root);
     drawShape(right, after, { colours });
-    drawAxis(right, axis, box);
+    drawAxes(right);
     fitIfNeeded([box[0], box[1], box[2] + dx, box[3]]);
   } else {
     if (mode === 'overlay') drawShape(el('g', { class: 'ghost' }, root), before, { colours, ghost: true });
     const shown = mode === 'before' ? before : after;
     drawShape(el('g', { class: mode }, root), shown, { colours });
-    drawAxis(root, axis, box);
+    drawAxes(root);
     if (state.resultKind === 'detect') for (const a of mirrorAxes(state.result)) drawAxis(root, a, box);
     fitIfNeeded(box);
   }
@@ -526,7 +547,7 @@ function wireControls() {
     clearTimeout(timer);
     timer = setTimeout(run, 120);
   };
-  for (const id of ['lambda', 'axis-mode', 'axis-angle', 'step', 'hv', 'hv-deg', 'time-limit', 'paper']) {
+  for (const id of ['lambda', 'axis-mode', 'axis-angle', 'step', 'hv', 'hv-deg', 'time-limit', 'paper', 'group']) {
     $(id).addEventListener('input', changed);
   }
   $('run').addEventListener('click', run);

@@ -66,6 +66,11 @@ pub struct SymmetrizeArgs {
     /// `y` (the paper's fixed vertical axis), or two points `x1,y1,x2,y2`.
     #[arg(long, default_value = "sweep", allow_hyphen_values = true)]
     pub axis: String,
+    /// Symmetry group of the output: `D1` (one mirror, the default), `Ck` (k-fold
+    /// rotation), `Dk` (k mirrors and the rotations), or `auto` (the group that explains the
+    /// shape best).
+    #[arg(long, default_value = "D1")]
+    pub group: String,
     /// Sweep step in degrees.
     #[arg(long, default_value_t = 10.0)]
     pub step: f64,
@@ -170,6 +175,7 @@ pub fn settings_of(args: &SymmetrizeArgs) -> Result<SymmetrizeOptions, CliError>
     s.lambda = args.lambda;
     s.axis = parse_axis(&args.axis)?;
     s.step_deg = args.step;
+    s.group = args.group.parse()?;
     s.hv_deg = args.hv;
     s.time_limit_s = Some(args.time_limit.unwrap_or(symcore::SINGLE_TIME_LIMIT_S));
     s.threads = args.threads;
@@ -291,6 +297,42 @@ fn summary(r: &SymmetrizeReport, out: &mut dyn Write) -> std::io::Result<()> {
         },
         r.mirror_certificate.max_residual
     )?;
+    if let Some(g) = &r.group {
+        writeln!(
+            out,
+            "group: {} (order {}) about ({}, {}); {} mirror axes; {} orbits",
+            g.group.name,
+            g.group.order,
+            g.center[0],
+            g.center[1],
+            g.axes.len(),
+            g.orbits.len()
+        )?;
+        writeln!(
+            out,
+            "exact detector: the output is {} ({} {})",
+            g.certificate.detected.name,
+            if g.certificate.contains {
+                "contains"
+            } else {
+                "does NOT contain"
+            },
+            g.group.name
+        )?;
+        for c in &g.auto {
+            writeln!(
+                out,
+                "  auto: {} key {:.3}{}",
+                c.group,
+                c.key,
+                if c.eligible {
+                    ""
+                } else {
+                    " (not exact: ineligible)"
+                }
+            )?;
+        }
+    }
     if r.per_angle.len() > 1 {
         let count = |st: MiqpStatus| r.per_angle.iter().filter(|a| a.status == st).count();
         writeln!(

@@ -333,6 +333,30 @@ impl Builder {
     }
 
     /// Strokes every edge in the colour of its pair, unpaired ones in black.
+    /// The axis (unless the scene has none), a group's further mirror axes and its centre.
+    fn group_marks(&mut self, scene: &SymmetrizationScene, fit: &Fit, area: Rect, width: f32) {
+        if scene.draw_axis {
+            self.axis(
+                fit,
+                area,
+                scene.axis_point,
+                scene.axis_direction,
+                style::AXIS,
+            );
+        }
+        for &(p, d) in &scene.extra_axes {
+            self.axis(fit, area, p, d, style::AXIS);
+        }
+        if let Some(c) = scene.center {
+            self.push(Item::Dots {
+                centers: vec![fit.px(c)],
+                radius: 2.0 * width + 1.5,
+                fill: Some(style::CENTER),
+                outline: None,
+            });
+        }
+    }
+
     fn pair_edges(&mut self, shape: &Shape, fit: &Fit, pair_of: &[Option<usize>], width: f32) {
         let mut unpaired = Vec::new();
         let mut by_pair: Vec<Vec<(Vec<Px>, bool)>> = Vec::new();
@@ -511,6 +535,32 @@ pub(crate) fn symmetrization_canvas(
             pair_of[e] = Some(i);
         }
     }
+    if !scene.orbits.is_empty() {
+        pair_of = vec![None; edge_count];
+        for (i, orbit) in scene.orbits.iter().enumerate() {
+            for &e in orbit {
+                check_edge(e, edge_count)?;
+                pair_of[e] = Some(i);
+            }
+        }
+    }
+    for (i, &(p, d)) in scene.extra_axes.iter().enumerate() {
+        if !p.is_finite() {
+            return Err(RenderError::NonFinite {
+                what: "axis point",
+                index: i + 1,
+            });
+        }
+        check_direction(d, i + 1)?;
+    }
+    if let Some(c) = scene.center
+        && !c.is_finite()
+    {
+        return Err(RenderError::NonFinite {
+            what: "center",
+            index: 0,
+        });
+    }
     for &e in &scene.contracted_edges {
         check_edge(e, edge_count)?;
     }
@@ -566,13 +616,7 @@ pub(crate) fn symmetrization_canvas(
             b.fill_shape(&scene.output, &fit, style::FILL_TRANSLUCENT);
             b.outline_shape(&scene.input, &fit, style::GHOST, (w * 0.6).max(1.0));
             b.pair_edges(&scene.output, &fit, &pair_of, w);
-            b.axis(
-                &fit,
-                axis_area,
-                scene.axis_point,
-                scene.axis_direction,
-                style::AXIS,
-            );
+            b.group_marks(scene, &fit, axis_area, w);
             b.contracted_marks(&scene.output, &fit, &scene.contracted_edges);
             if layout == Layout::SideBySide {
                 b.title(panel, "after");
@@ -580,13 +624,7 @@ pub(crate) fn symmetrization_canvas(
         } else {
             b.fill_shape(&scene.input, &fit, style::FILL);
             b.pair_edges(&scene.input, &fit, &pair_of, w);
-            b.axis(
-                &fit,
-                axis_area,
-                scene.axis_point,
-                scene.axis_direction,
-                style::AXIS,
-            );
+            b.group_marks(scene, &fit, axis_area, w);
             b.contracted_marks(&scene.input, &fit, &scene.contracted_edges);
             b.title(panel, "before");
         }

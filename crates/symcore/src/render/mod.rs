@@ -342,6 +342,10 @@ pub fn shape_svg(scene: &ShapeScene, options: &RenderOptions) -> Result<String, 
 ///     axis_point: DVec2::ZERO,
 ///     axis_direction: DVec2::X,
 ///     contracted_edges: vec![],
+///     orbits: vec![],
+///     extra_axes: vec![],
+///     center: None,
+///     draw_axis: true,
 ///     legend: Default::default(),
 /// };
 /// let svg = symmetrization_svg(&scene, Layout::Overlay, &RenderOptions::new(300, 200)).unwrap();
@@ -471,6 +475,10 @@ pub fn shape_png(scene: &ShapeScene, options: &RenderOptions) -> Result<Vec<u8>,
 ///     axis_point: DVec2::ZERO,
 ///     axis_direction: DVec2::Y,
 ///     contracted_edges: vec![],
+///     orbits: vec![],
+///     extra_axes: vec![],
+///     center: None,
+///     draw_axis: true,
 ///     legend: Legend { angle_deg: 90.0, lambda: 0.1, pairs: 3, edges: 4, deformation: 0.02 },
 /// };
 /// let png = render::symmetrization_png(&scene, Layout::SideBySide, &RenderOptions::new(400, 200))

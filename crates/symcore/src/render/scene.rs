@@ -66,6 +66,15 @@ pub struct SymmetrizationScene {
     pub axis_direction: DVec2,
     /// Global ids of edges contracted to (near) zero length in the output.
     pub contracted_edges: Vec<usize>,
+    /// Edge orbits of a group symmetrization, one colour each (when non-empty they colour
+    /// the edges instead of `pairs`).
+    pub orbits: Vec<Vec<usize>>,
+    /// Further mirror axes `(point, direction)` of a group, drawn like the axis.
+    pub extra_axes: Vec<(DVec2, DVec2)>,
+    /// The group's centre, marked (none for the mirror).
+    pub center: Option<DVec2>,
+    /// Draw the axis (`false` for a rotation group, which has none).
+    pub draw_axis: bool,
     /// The numbers for the legend band.
     pub legend: Legend,
 }
@@ -83,6 +92,32 @@ impl SymmetrizationScene {
             axis_point: DVec2::new(r.axis.point[0], r.axis.point[1]),
             axis_direction: DVec2::new(r.axis.direction[0], r.axis.direction[1]),
             contracted_edges: r.contracted_edges.clone(),
+            orbits: r
+                .group
+                .as_ref()
+                .map(|g| g.orbits.clone())
+                .unwrap_or_default(),
+            extra_axes: r
+                .group
+                .as_ref()
+                .map(|g| {
+                    g.axes
+                        .iter()
+                        .skip(1)
+                        .map(|a| {
+                            (
+                                DVec2::new(a.point[0], a.point[1]),
+                                DVec2::new(a.direction[0], a.direction[1]),
+                            )
+                        })
+                        .collect()
+                })
+                .unwrap_or_default(),
+            center: r
+                .group
+                .as_ref()
+                .map(|g| DVec2::new(g.center[0], g.center[1])),
+            draw_axis: r.group.as_ref().is_none_or(|g| !g.axes.is_empty()),
             legend: Legend {
                 // The report's θ (0° = the Y axis, counter-clockwise), so picture and report
                 // agree.

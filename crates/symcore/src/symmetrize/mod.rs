@@ -34,9 +34,15 @@
 //! ```
 
 mod axis;
+mod choice;
 mod dense;
 mod frame;
+mod group;
+mod group_solve;
 mod hypotheses;
+mod orbit_dsu;
+mod orbit_search;
+mod orbits;
 mod output;
 mod refine;
 mod relaxation;
@@ -44,8 +50,9 @@ mod sweep;
 mod union_find;
 mod valid;
 
+pub use choice::symmetrize_with_progress;
 pub use frame::REFERENCE_RADIUS;
-pub use sweep::symmetrize_with_progress;
+pub use group::{GroupChoice, MAX_GROUP_K, PlanarGroup};
 
 use crate::clock::Deadline;
 use crate::error::{Error, OptionError};
@@ -156,6 +163,11 @@ pub struct SymmetrizeOptions {
     /// bound shows it cannot beat that angle (status [`MiqpStatus::Pruned`]); the chosen
     /// axis and its answer are the same either way.
     pub all_angles: bool,
+    /// The symmetry the output must have (default [`GroupChoice::Mirror`], `D1`: one mirror
+    /// axis, the paper's formulation). `Ck` / `Dk` enforce a rotation group or a dihedral
+    /// group about a centre; `auto` proposes groups from the shape and keeps the one that
+    /// explains it (see the docs).
+    pub group: GroupChoice,
 }
 
 impl Default for SymmetrizeOptions {
@@ -179,6 +191,7 @@ impl Default for SymmetrizeOptions {
             threads: None,
             relaxation: RelaxationKind::ClosedForm,
             all_angles: false,
+            group: GroupChoice::Mirror,
         }
     }
 }
@@ -261,6 +274,22 @@ impl SymmetrizeOptions {
                 d,
                 "must be a positive finite distance",
             ));
+        }
+        self.group.validate()?;
+        if !matches!(self.group, GroupChoice::Mirror) {
+            let why = "applies to the mirror (D1) only";
+            if self.paper {
+                return Err(OptionError::new("paper", true, why));
+            }
+            if let Some(h) = self.hv_deg {
+                return Err(OptionError::new("hv_deg", h, why));
+            }
+            if self.axis != AxisMode::Sweep {
+                return Err(OptionError::new("axis", format!("{:?}", self.axis), why));
+            }
+            if self.relaxation != RelaxationKind::ClosedForm {
+                return Err(OptionError::new("relaxation", "dense_qp", why));
+            }
         }
         if self.threads == Some(0) {
             return Err(OptionError::new("threads", 0, "must be at least 1"));
@@ -359,6 +388,11 @@ impl SymmetrizeOptions {
     /// Sets [`SymmetrizeOptions::relaxation`].
     pub fn relaxation(mut self, v: RelaxationKind) -> Self {
         self.relaxation = v;
+        self
+    }
+    /// Sets [`SymmetrizeOptions::group`].
+    pub fn group(mut self, v: GroupChoice) -> Self {
+        self.group = v;
         self
     }
     /// Sets [`SymmetrizeOptions::all_angles`].
@@ -541,6 +575,53 @@ pub struct SymmetrizeReport {
     pub nodes: u64,
     /// Wall time of the whole run.
     pub time_ms: f64,
+    /// The group, its centre, axes and orbits (runs with a group other than the default
+    /// `D1`; `auto` reports the choice even when it is `D1`).
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub group: Option<GroupReport>,
+}
+
+/// What a group symmetrization did: serialised as top-level fields of the report.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GroupReport {
+    /// The enforced group.
+    pub group: crate::exact::GroupName,
+    /// Its centre (input coordinates).
+    pub center: [f64; 2],
+    /// Its mirror axes (none for `Ck`), the first at [`SymmetrizeReport::axis`].
+    pub axes: Vec<Axis>,
+    /// The smallest rotation, `360°/k` (`360` for `D1`).
+    pub rotation_deg: f64,
+    /// Edge orbits: the edges joined by selected relations (input edge ids; orbits of one
+    /// edge left out).
+    pub orbits: Vec<Vec<usize>>,
+    /// The exact detector's group of the output.
+    pub certificate: GroupCertificate,
+    /// With `auto`: every group solved, its ranking key and whether it was eligible.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub auto: Vec<AutoCandidate>,
+}
+
+/// The exact detector's verdict on the output of a group symmetrization.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GroupCertificate {
+    /// The output's exact group at `tolerance`.
+    pub detected: crate::exact::GroupName,
+    /// Whether it contains the enforced group.
+    pub contains: bool,
+    /// The tolerance: 1e-9 of the input's enclosing radius.
+    pub tolerance: f64,
+}
+
+/// One group `auto` solved.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AutoCandidate {
+    /// `D1`, `Ck`, `Dk`.
+    pub group: String,
+    /// `E_d − Σ savings` (solve-frame units; the ranking key, lower is better).
+    pub key: f64,
+    /// Whether the output has the group exactly (`D1` always counts).
+    pub eligible: bool,
 }
 
 /// The symmetrized shape and the report.

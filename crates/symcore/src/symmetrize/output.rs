@@ -226,6 +226,7 @@ pub(super) fn finish(best: Solved, run: RunFacts<'_>, settings: &SymmetrizeOptio
         per_angle,
         nodes: run.nodes,
         time_ms: run.clock.elapsed_ms(),
+        group: None,
     };
     Symmetrized { shape, report }
 }
@@ -233,7 +234,7 @@ pub(super) fn finish(best: Solved, run: RunFacts<'_>, settings: &SymmetrizeOptio
 /// The exact detector's independent verdict on a whole shape ([`crate::certify_mirror`]) at
 /// `tolerance` (1e-9 of the enclosing radius: far above the solver's round-off, far below any
 /// real asymmetry).
-fn certify(shape: &Shape, axis: &Axis, tolerance: f64) -> MirrorCheck {
+pub(super) fn certify(shape: &Shape, axis: &Axis, tolerance: f64) -> MirrorCheck {
     let point = DVec2::new(axis.point[0], axis.point[1]);
     let direction = DVec2::new(axis.direction[0], axis.direction[1]);
     match crate::exact::certify_mirror(shape, point, direction, tolerance) {
@@ -256,7 +257,7 @@ fn certify(shape: &Shape, axis: &Axis, tolerance: f64) -> MirrorCheck {
 /// Removes every contracted edge (both endpoints at one point) by dropping its start vertex,
 /// and maps each input vertex to its output vertex (a dropped vertex to the one that took its
 /// place). A ring that would keep fewer than three (two when open) vertices is kept whole.
-fn remove_contracted(shape: &Shape) -> (Shape, Vec<usize>) {
+pub(super) fn remove_contracted(shape: &Shape) -> (Shape, Vec<usize>) {
     let mut rings = Vec::with_capacity(shape.rings.len());
     let mut map = Vec::with_capacity(shape.vertex_count());
     let mut out_offset = 0;

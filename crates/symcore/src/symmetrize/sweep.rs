@@ -229,7 +229,7 @@ fn key_offset(problem: &Problem, residual: Residual) -> f64 {
 
 /// Maps `f(index, item)` over `items` in parallel (rayon) or sequentially; the output is in
 /// the items' order.
-fn map_vec<T: Send, U: Send>(
+pub(super) fn map_vec<T: Send, U: Send>(
     items: Vec<T>,
     threads: Option<usize>,
     f: &(dyn Fn(usize, T) -> U + Sync),
@@ -260,7 +260,7 @@ fn map_vec<T: Send, U: Send>(
 }
 
 /// Index of the first minimum (ties go to the smaller index; NaN never wins).
-fn first_min(keys: impl Iterator<Item = f64>) -> Option<usize> {
+pub(super) fn first_min(keys: impl Iterator<Item = f64>) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     for (i, k) in keys.enumerate() {
         if best.is_none_or(|(_, b)| k < b) {
@@ -270,11 +270,12 @@ fn first_min(keys: impl Iterator<Item = f64>) -> Option<usize> {
     best.map(|(i, _)| i)
 }
 
-/// [`super::symmetrize`] with a progress callback `progress(done, total)` over the axes.
+/// The mirror (`D1`) symmetrization with a progress callback `progress(done, total)` over
+/// the axes.
 ///
 /// # Errors
 /// As [`super::symmetrize`].
-pub fn symmetrize_with_progress(
+pub(super) fn symmetrize_mirror(
     shape: &Shape,
     settings: &SymmetrizeOptions,
     progress: &(dyn Fn(usize, usize) + Sync),
