@@ -18,12 +18,11 @@ fn noisy(shape: &Shape, sigma: f64, seed: u64) -> Shape {
     let mut rng = SplitMix64(seed);
     let c = shape.vertices().fold(DVec2::ZERO, |a, p| a + p) / shape.vertex_count() as f64;
     let radius = shape.vertices().map(|p| p.distance(c)).fold(0.0, f64::max);
-    Shape::polygon(
-        shape
-            .vertices()
-            .map(|p| p + DVec2::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)) * sigma * radius)
-            .collect(),
-    )
+    let moved: Vec<DVec2> = shape
+        .vertices()
+        .map(|p| p + DVec2::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)) * sigma * radius)
+        .collect();
+    shape.with_positions(&moved).expect("same ring structure")
 }
 
 fn bench(c: &mut Criterion) {
@@ -42,7 +41,13 @@ fn bench(c: &mut Criterion) {
     g.bench_function("gear192_d24", |b| {
         b.iter(|| symmetrize(black_box(&gear192), &d24).unwrap())
     });
-    for (k, mirrors, m) in [(4u32, true, 3usize), (12, true, 3), (24, true, 2), (5, false, 3), (24, false, 3)] {
+    for (k, mirrors, m) in [
+        (4u32, true, 3usize),
+        (12, true, 3),
+        (24, true, 2),
+        (5, false, 3),
+        (24, false, 3),
+    ] {
         let seed = clearly_planted_seed(k, m, mirrors, u64::from(k), 0.1);
         let shape = planted_group_polygon(k, m, mirrors, 0.01, seed);
         let group = if mirrors {

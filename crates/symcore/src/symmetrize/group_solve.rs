@@ -586,7 +586,15 @@ pub(super) fn finish_group(
         Vec::new()
     };
     let axis = Axis::new(frame.center, frame.angle);
-    let certificate = group_certificate(&shape, group, tolerance, run.radius);
+    let (certificate, exact_orbits) = group_certificate(&shape, group, tolerance);
+    // The output's own orbits when it has the group and keeps the input's numbering (every
+    // edge, also where neighbouring relations imply a link that was no candidate); else the
+    // edges the selected links join.
+    let identity = vertex_map.iter().enumerate().all(|(i, &m)| i == m);
+    let orbits = match exact_orbits {
+        Some(o) if certificate.contains && identity => o,
+        _ => orbits,
+    };
     let mirror_certificate: MirrorCheck = certify(&shape, &axis, tolerance);
     let deformation = if fixed_point {
         0.0
@@ -643,28 +651,77 @@ pub(super) fn finish_group(
     Symmetrized { shape, report }
 }
 
-/// The exact detector's group of the output at 1e-9 of the input's radius, and whether it
-/// contains the requested group.
+/// The exact detector's group of the output at 1e-9 of the input's radius, whether it
+/// contains the requested group, and the output's edge orbits under the detected group
+/// (output edge ids; `None` when the detector cannot read the output).
 fn group_certificate(
     shape: &Shape,
     group: PlanarGroup,
     tolerance: f64,
-    radius: f64,
-) -> GroupCertificate {
-    let opts = crate::ExactOptions::with_eps(1e-9);
+) -> (GroupCertificate, Option<Vec<Vec<usize>>>) {
+    let mut opts = crate::ExactOptions::with_eps(1e-9);
+    opts.max_listed_operations = 2 * super::MAX_GROUP_K as usize;
     match crate::exact::detect_shape(shape, &opts) {
-        Ok(r) => GroupCertificate {
-            contains: group.is_contained_in(&r.group.name),
-            detected: r.group,
-            tolerance,
-        },
-        Err(_) => GroupCertificate {
-            contains: false,
-            detected: crate::exact::GroupName {
-                name: "C1".into(),
-                order: 1,
+        Ok(r) => {
+            let orbits = edge_orbits(shape, &r.operations());
+            (
+                GroupCertificate {
+                    contains: group.is_contained_in(&r.group.name),
+                    detected: r.group,
+                    tolerance,
+                },
+                Some(orbits),
+            )
+        }
+        Err(_) => (
+            GroupCertificate {
+                contains: false,
+                detected: crate::exact::GroupName {
+                    name: "C1".into(),
+                    order: 1,
+                },
+                tolerance,
             },
-            tolerance: tolerance.max(1e-9 * radius),
-        },
+            None,
+        ),
     }
+}
+
+/// The orbits of the edges of `shape` under the vertex permutations of `ops` (edges as
+/// unordered vertex pairs); orbits of one edge left out.
+fn edge_orbits(shape: &Shape, ops: &[crate::exact::Operation]) -> Vec<Vec<usize>> {
+    let edges: Vec<(usize, usize)> = shape.edges().map(|e| (e.start, e.end)).collect();
+    let key = |a: usize, b: usize| (a.min(b), a.max(b));
+    let index: std::collections::HashMap<(usize, usize), usize> = edges
+        .iter()
+        .enumerate()
+        .map(|(i, &(a, b))| (key(a, b), i))
+        .collect();
+    let mut parent: Vec<usize> = (0..edges.len()).collect();
+    fn root(parent: &mut [usize], mut e: usize) -> usize {
+        while parent[e] != e {
+            parent[e] = parent[parent[e]];
+            e = parent[e];
+        }
+        e
+    }
+    for op in ops {
+        for (i, &(a, b)) in edges.iter().enumerate() {
+            let (Some(&pa), Some(&pb)) = (op.permutation.get(a), op.permutation.get(b)) else {
+                continue;
+            };
+            if let Some(&j) = index.get(&key(pa, pb)) {
+                let (x, y) = (root(&mut parent, i), root(&mut parent, j));
+                if x != y {
+                    parent[x.max(y)] = x.min(y);
+                }
+            }
+        }
+    }
+    let mut orbits: Vec<Vec<usize>> = vec![Vec::new(); edges.len()];
+    for e in 0..edges.len() {
+        let r = root(&mut parent, e);
+        orbits[r].push(e);
+    }
+    orbits.into_iter().filter(|o| o.len() > 1).collect()
 }
