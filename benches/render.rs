@@ -62,6 +62,10 @@ fn bench(c: &mut Criterion) {
         axis_point: DVec2::ZERO,
         axis_direction: DVec2::Y,
         contracted_edges: vec![0, 400],
+        orbits: vec![],
+        extra_axes: vec![],
+        center: None,
+        draw_axis: true,
         legend: Legend {
             angle_deg: 90.0,
             lambda: 0.1,

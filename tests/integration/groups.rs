@@ -73,7 +73,7 @@ fn planted_groups_come_out_with_exactly_that_group() {
         let (kind, order) = found.group.name.split_at(1);
         let order: u32 = order.parse().unwrap();
         assert!(
-            order % k == 0 && (kind == "D" || !mirrors),
+            order.is_multiple_of(k) && (kind == "D" || !mirrors),
             "{g} m{m} σ{sigma} seed {seed}: output is {} (radius {radius})",
             found.group.name
         );
