@@ -73,6 +73,7 @@ fn symmetrize_options(
     hv: Option<f64>,
     time_limit: Option<f64>,
     paper: bool,
+    group: &str,
 ) -> PyResult<SymmetrizeOptions> {
     let mut o = if paper {
         SymmetrizeOptions::paper()
@@ -83,6 +84,7 @@ fn symmetrize_options(
     o.hv_deg = hv;
     o.time_limit_s = time_limit;
     o.max_move = max_move;
+    o.group = group.parse().map_err(|e| option_error(&e))?;
     o.axis = if let Ok(s) = axis.extract::<String>() {
         match s.to_ascii_lowercase().as_str() {
             "sweep" => AxisMode::Sweep,
@@ -167,7 +169,7 @@ fn solve_one(index: usize, wkb: Option<&[u8]>, opts: &SymmetrizeOptions, geograp
 /// `threads` workers (default: all cores) with the GIL released; rows in input order,
 /// identical on any thread count.
 #[pyfunction]
-#[pyo3(signature = (wkbs, *, lam, max_move, axis, hv, time_limit, paper, geographic, threads))]
+#[pyo3(signature = (wkbs, *, lam, max_move, axis, hv, time_limit, paper, geographic, threads, group="D1"))]
 #[allow(clippy::too_many_arguments)]
 fn symmetrize_wkb(
     py: Python<'_>,
@@ -180,8 +182,9 @@ fn symmetrize_wkb(
     paper: bool,
     geographic: bool,
     threads: Option<usize>,
+    group: &str,
 ) -> PyResult<Vec<Py<PyAny>>> {
-    let mut opts = symmetrize_options(lam, max_move, axis, hv, time_limit, paper)?;
+    let mut opts = symmetrize_options(lam, max_move, axis, hv, time_limit, paper, group)?;
     if threads == Some(0) {
         return Err(OptionError::new_err(
             "option `threads` = 0: must be at least 1",
@@ -285,10 +288,11 @@ fn detect_exact(
 
 /// Approximate symmetry of a point set: the JSON of `sym detect --approx --json`.
 #[pyfunction]
-#[pyo3(signature = (points, *, eps=None, max_groupings=32, time_limit=None))]
+#[pyo3(signature = (points, *, labels=None, eps=None, max_groupings=32, time_limit=None))]
 fn detect_approx(
     py: Python<'_>,
     points: Vec<Vec<f64>>,
+    labels: Option<Vec<String>>,
     eps: Option<f64>,
     max_groupings: usize,
     time_limit: Option<f64>,
@@ -296,6 +300,21 @@ fn detect_approx(
     let input = points_input(&points)?;
     let symcore::Input::Points { cloud, .. } = &input else {
         return Err(InvalidGeometry::new_err("not a point set"));
+    };
+    let labelled;
+    let cloud = match labels {
+        Some(l) if l.len() != cloud.points.len() => {
+            return Err(OptionError::new_err(format!(
+                "option `labels`: {} labels for {} points",
+                l.len(),
+                cloud.points.len()
+            )));
+        }
+        Some(l) => {
+            labelled = cloud.clone().with_labels(l);
+            &labelled
+        }
+        None => cloud,
     };
     let mut opts = symcore::ApproxOptions::default();
     opts.eps = eps;

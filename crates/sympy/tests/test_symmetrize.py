@@ -209,3 +209,31 @@ def test_detect_approx_finds_a_noisy_square():
         symmetry.detect_approx([(0, 0), (1, math.inf)])
     with pytest.raises(symmetry.OptionError, match="max_groupings"):
         symmetry.detect_approx(pts, max_groupings=0)
+
+
+def test_detect_approx_maps_points_only_onto_their_own_label():
+    # A regular hexagon: D6 unlabelled; alternate labels leave D3.
+    pts = [(math.cos(k * math.pi / 3), math.sin(k * math.pi / 3)) for k in range(6)]
+    plain = symmetry.detect_approx(pts)
+    assert plain["groupings"][0]["group"]["name"] == "D6"
+    rep = symmetry.detect_approx(pts, labels=["C", "N"] * 3)
+    assert rep["groupings"][0]["group"]["name"] == "D3"
+    with pytest.raises(symmetry.OptionError, match="labels"):
+        symmetry.detect_approx(pts, labels=["C"] * 5)
+
+
+def test_symmetrize_enforces_a_group():
+    # A noisy regular pentagon with a notch per side: made exactly C5 / D5.
+    rng = np.random.default_rng(11)
+    ring = []
+    for k in range(5):
+        a = 2 * math.pi * k / 5
+        for da, r in [(0.0, 10.0), (0.35, 8.0), (0.8, 6.5)]:
+            ring.append((r * math.cos(a + da), r * math.sin(a + da)))
+    pts = np.array(ring) + rng.normal(0, 0.05, (len(ring), 2))
+    r = symmetry.symmetrize(shapely.Polygon(pts), group="C5")
+    assert r.report["group"]["name"] == "C5"
+    assert r.report["certificate"]["contains"]
+    assert r.geometry.is_valid
+    with pytest.raises(symmetry.OptionError, match="group"):
+        symmetry.symmetrize(shapely.Polygon(pts), group="C1")

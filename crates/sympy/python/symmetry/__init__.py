@@ -161,11 +161,13 @@ def _wkbs(geoms: Sequence[Optional[BaseGeometry]]) -> list:
     return list(shapely.to_wkb(list(geoms), include_srid=False, flavor="iso"))
 
 
-def _options(lam, max_move, axis, hv, time_limit, paper) -> dict:
+def _options(lam, max_move, axis, hv, time_limit, paper, group="D1") -> dict:
     if isinstance(axis, bool):
         raise OptionError(f"option `axis` = {axis!r}: must be \"sweep\", \"y\" or degrees")
+    if not isinstance(group, str):
+        raise OptionError(f"option `group` = {group!r}: must be \"D1\", \"Ck\", \"Dk\" or \"auto\"")
     return dict(lam=float(lam), max_move=None if max_move is None else float(max_move),
-                axis=axis, hv=hv, time_limit=time_limit, paper=bool(paper))
+                axis=axis, hv=hv, time_limit=time_limit, paper=bool(paper), group=group)
 
 
 def _run(shapes, opts, geographic, threads) -> list:
@@ -193,6 +195,7 @@ def symmetrize(
     time_limit: Optional[float] = SINGLE_TIME_LIMIT_S,
     paper: bool = False,
     geographic: bool = False,
+    group: str = "D1",
 ) -> Result:
     """Symmetrizes one polygon or multipolygon.
 
@@ -209,6 +212,9 @@ def symmetrize(
         paper: the paper's exact formulation (raw coordinates, f32 frame, its ranking).
         geographic: coordinates are longitude/latitude degrees: solved in a local metric
             frame, so ``max_move`` and ``Result.max_move`` are metres.
+        group: the output's symmetry group: ``"D1"`` (one mirror), ``"Ck"`` (k-fold
+            rotation), ``"Dk"`` (k mirrors) or ``"auto"``; the report then has ``group``,
+            ``center``, ``axes`` and ``orbits``.
 
     Returns:
         A :class:`Result`; when the search gives no usable answer (``time_limit``,
@@ -219,7 +225,7 @@ def symmetrize(
             coordinates, crossing edges, unreadable).
         OptionError: an option is out of range (the message names it).
     """
-    opts = _options(lam, max_move, axis, hv, time_limit, paper)
+    opts = _options(lam, max_move, axis, hv, time_limit, paper, group)
     shape = _as_shapely(geom)
     r = _run([shape], opts, geographic, None)[0]
     if r.status in _REFUSED:
@@ -238,6 +244,7 @@ def symmetrize_many(
     time_limit: Optional[float] = BATCH_TIME_LIMIT_S,
     paper: bool = False,
     geographic: bool = False,
+    group: str = "D1",
 ) -> list:
     """Symmetrizes many geometries, each on its own, in parallel with the GIL released.
 
@@ -258,7 +265,7 @@ def symmetrize_many(
     Raises:
         OptionError: an option is out of range (before any work).
     """
-    opts = _options(lam, max_move, axis, hv, time_limit, paper)
+    opts = _options(lam, max_move, axis, hv, time_limit, paper, group)
     shapes = []
     bad = {}
     for i, g in enumerate(geoms):
@@ -353,9 +360,10 @@ def detect_approx(
             raise OptionError(
                 f"option `labels`: {len(labels)} labels for {len(pts)} points"
             )
-        raise OptionError("option `labels`: labelled detection is not in this build yet")
+        labels = [str(x) for x in labels]
     return json.loads(
         _symmetry.detect_approx(
-            pts, eps=eps, max_groupings=int(max_groupings), time_limit=time_limit
+            pts, labels=labels, eps=eps, max_groupings=int(max_groupings),
+            time_limit=time_limit,
         )
     )

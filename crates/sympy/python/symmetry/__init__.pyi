@@ -41,6 +41,7 @@ def symmetrize(
     time_limit: Optional[float] = ...,
     paper: bool = ...,
     geographic: bool = ...,
+    group: str = ...,
 ) -> Result: ...
 def symmetrize_many(
     geoms: Iterable[Any],
@@ -53,6 +54,7 @@ def symmetrize_many(
     time_limit: Optional[float] = ...,
     paper: bool = ...,
     geographic: bool = ...,
+    group: str = ...,
 ) -> list[Result]: ...
 def detect_exact(
     obj: Any, *, eps: float = ..., axis: Optional[Sequence[float]] = ...

@@ -20,6 +20,7 @@ def symmetrize_wkb(
     paper: bool,
     geographic: bool,
     threads: Optional[int],
+    group: str = ...,
 ) -> list[tuple[Any, ...]]: ...
 def detect_exact(
     *,
@@ -31,6 +32,7 @@ def detect_exact(
 def detect_approx(
     points: Sequence[Sequence[float]],
     *,
+    labels: Optional[Sequence[str]] = ...,
     eps: Optional[float] = ...,
     max_groupings: int = ...,
     time_limit: Optional[float] = ...,
