@@ -32,6 +32,10 @@ use super::group::{Algebra, Element, PlanarGroup};
 use super::hypotheses::RingLayout;
 use glam::DVec2;
 
+/// A link is a candidate when its endpoints land within this many times the longer edge's
+/// length of the endpoints they must match.
+const PROXIMITY: f64 = 0.5;
+
 /// Which generator a link uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum LinkKind {
@@ -154,7 +158,7 @@ pub(crate) fn build_orbit_problem(
         for (i, &(si, ti)) in edge_vertices.iter().enumerate() {
             let (a, b) = (alg.apply(r, get(si)), alg.apply(r, get(ti)));
             for (j, &(sj, tj)) in edge_vertices.iter().enumerate() {
-                let tol = 0.5 * len[i].max(len[j]);
+                let tol = PROXIMITY * len[i].max(len[j]);
                 if i != j && close(a, get(sj), tol) && close(b, get(tj), tol) {
                     links.push(Link {
                         kind: LinkKind::Rotation,
@@ -174,7 +178,7 @@ pub(crate) fn build_orbit_problem(
         for (i, &(si, ti)) in edge_vertices.iter().enumerate() {
             let (a, b) = (alg.apply(s, get(si)), alg.apply(s, get(ti)));
             for (j, &(sj, tj)) in edge_vertices.iter().enumerate().skip(i) {
-                let tol = 0.5 * len[i].max(len[j]);
+                let tol = PROXIMITY * len[i].max(len[j]);
                 if !(close(a, get(tj), tol) && close(b, get(sj), tol)) {
                     continue;
                 }
