@@ -19,10 +19,11 @@ use super::frame::AxisFrame;
 use super::group::{Algebra, PlanarGroup};
 use super::hypotheses::RingLayout;
 use super::orbit_dsu::OrbitDsu;
-use super::orbit_search::{GroupOutputCheck, OrbitSearch};
+use super::orbit_search::OrbitSearch;
 use super::orbits::{LinkKind, OrbitProblem, build_orbit_problem};
 use super::output::{certify, remove_contracted};
 use super::sweep::{first_min, map_vec};
+use super::valid::OutputCheck;
 use super::{
     AngleResult, Axis, GroupCertificate, GroupReport, MirrorCheck, Quality, SymmetrizeOptions,
     SymmetrizeReport, Symmetrized,
@@ -138,7 +139,7 @@ impl GroupRun<'_> {
     ) -> Result<GroupSolved, Error> {
         let problem = self.problem_at(group, frame);
         let clock = Deadline::unlimited();
-        let check = self.enforce().map(|nesting| GroupOutputCheck {
+        let check = self.enforce().map(|nesting| OutputCheck {
             input: self.clean,
             pts: self.pts,
             nesting,

@@ -28,23 +28,10 @@
 use super::frame::AxisFrame;
 use super::orbit_dsu::{Component, OrbitDsu, Stabiliser};
 use super::orbits::OrbitProblem;
+use super::valid::OutputCheck;
 use crate::miqp::{Incumbent, NodeBound, Relaxation};
-use crate::shape::Shape;
-use crate::{Nesting, Violation, check_edges};
+use crate::{Violation, check_edges};
 use glam::DVec2;
-
-/// What the validity check needs of the input.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct GroupOutputCheck<'a> {
-    /// The (valid) input shape.
-    pub(crate) input: &'a Shape,
-    /// Its vertices in global order.
-    pub(crate) pts: &'a [DVec2],
-    /// Its nesting, which the output keeps.
-    pub(crate) nesting: &'a Nesting,
-    /// The frame, to map positions back.
-    pub(crate) frame: AxisFrame,
-}
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum State {
@@ -62,7 +49,7 @@ pub(crate) struct OrbitSearch<'a> {
     /// Fixings in order (link, selected?).
     log: Vec<(usize, bool)>,
     saving: f64,
-    check: Option<GroupOutputCheck<'a>>,
+    check: Option<OutputCheck<'a>>,
     /// Per link, its reduced cost after the last bound.
     reduced: Vec<f64>,
     /// Per link, its last gain (scores).
@@ -76,7 +63,7 @@ pub(crate) struct OrbitSearch<'a> {
 pub(crate) struct OrbitMark(usize, usize, f64);
 
 impl<'a> OrbitSearch<'a> {
-    pub(crate) fn new(pr: &'a OrbitProblem, check: Option<GroupOutputCheck<'a>>) -> Self {
+    pub(crate) fn new(pr: &'a OrbitProblem, check: Option<OutputCheck<'a>>) -> Self {
         let n = pr.links.len();
         Self {
             pr,
@@ -518,7 +505,7 @@ impl Relaxation for OrbitSearch<'_> {
 mod tests {
     use super::*;
     use crate::miqp::{LinearConstraint, MiqpOptions, MiqpStatus, Problem as Dense, Sense};
-    use crate::shape::Ring;
+    use crate::shape::{Ring, Shape};
     use crate::splitmix::SplitMix64;
     use crate::symmetrize::group::PlanarGroup;
     use crate::symmetrize::hypotheses::RingLayout;
